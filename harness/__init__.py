@@ -1,0 +1,1 @@
+"""DEM validation harness for Goel, Wadley & Deshpande (granular slugs on rigid targets)."""

@@ -1,0 +1,103 @@
+"""The external codes: where they are, which version, and how a run is launched and watched.
+
+A code that is missing, exits non-zero or leaves no output raises :class:`CodeError` carrying the
+tail of its log; the caller records nothing as a result.
+"""
+from __future__ import annotations
+
+import functools
+import os
+import re
+import shutil
+import subprocess
+import sys
+import time
+from dataclasses import dataclass
+
+REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+YADE_SCRIPTS = os.path.join(REPO, "yade_scripts")
+LIGGGHTS_DECKS = os.path.join(REPO, "liggghts_decks")
+LAMMPS_DECKS = os.path.join(REPO, "lammps_decks")
+CODES = ("yade", "liggghts", "lammps")
+LOG_TAIL_LINES = 25
+
+
+class CodeError(RuntimeError):
+    def __init__(self, code: str, what: str, log: str = ""):
+        tail = "\n".join(log.strip().splitlines()[-LOG_TAIL_LINES:])
+        super().__init__(f"{code}: {what}" + (f"\n--- last lines of the {code} log ---\n{tail}"
+                                               if tail else ""))
+        self.code, self.what, self.log_tail = code, what, tail
+
+
+def executable(code: str) -> str:
+    name = {"yade": "yade", "liggghts": "liggghts", "lammps": "lmp"}[code]
+    # lmp comes from the PyPI wheel, installed next to this interpreter
+    here = os.path.join(os.path.dirname(sys.executable), name)
+    path = here if os.path.exists(here) else shutil.which(name)
+    if not path:
+        raise CodeError(code, f"executable {name!r} not found (run `make install`)")
+    return path
+
+
+def env_for(code: str) -> dict:
+    env = dict(os.environ)
+    env["OMP_NUM_THREADS"] = env.get("OMP_NUM_THREADS", "1")
+    env["OMP_WAIT_POLICY"] = "PASSIVE"
+    if code == "yade":
+        # YADE runs on Debian's own python3: keep the harness' virtual environment out of it
+        for k in ("PYTHONPATH", "PYTHONHOME", "VIRTUAL_ENV"):
+            env.pop(k, None)
+    if code == "lammps":
+        lib = os.path.join(os.path.dirname(os.path.dirname(sys.executable)), "lib")
+        env["LD_LIBRARY_PATH"] = lib + os.pathsep + env.get("LD_LIBRARY_PATH", "")
+    return env
+
+
+@functools.lru_cache(maxsize=None)
+def version(code: str) -> str:
+    exe = executable(code)
+    if code == "yade":
+        out = _capture([exe, "--version"], code)
+        m = re.search(r"Yade version:\s*(\S+)", out)
+        return "Yade " + (m.group(1) if m else out.strip())
+    if code == "liggghts":
+        out = _capture([exe, "-in", "/dev/null", "-log", "none"], code)
+        m = re.search(r"\(Version ([^,)]+)", out)
+        return m.group(1) if m else out.strip().splitlines()[0]
+    out = _capture([exe, "-h"], code)
+    m = re.search(r"Large-scale Atomic/Molecular Massively Parallel Simulator - (.+)", out)
+    return "LAMMPS " + (m.group(1).strip() if m else "unknown")
+
+
+def _capture(cmd, code) -> str:
+    p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                       env=env_for(code), stdin=subprocess.DEVNULL, timeout=120)
+    return p.stdout
+
+
+@dataclass
+class RunResult:
+    log: str
+    wall_s: float
+
+
+def run(code: str, args, *, cwd: str, log_path: str, timeout: float = 3600) -> RunResult:
+    """run one code, log to ``log_path``; raise CodeError on a missing code, crash or timeout."""
+    cmd = [executable(code)] + list(args)
+    t0 = time.perf_counter()
+    try:
+        p = subprocess.run(cmd, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                           text=True, env=env_for(code), stdin=subprocess.DEVNULL,
+                           timeout=timeout)
+    except subprocess.TimeoutExpired as exc:
+        out = exc.stdout.decode() if isinstance(exc.stdout, bytes) else (exc.stdout or "")
+        raise CodeError(code, f"timed out after {timeout:.0f} s: {' '.join(cmd)}", out)
+    wall = time.perf_counter() - t0
+    with open(log_path, "w") as f:
+        f.write(p.stdout)
+    failed = p.returncode != 0 or re.search(r"^ERROR", p.stdout, re.M) or (
+        code == "yade" and "Traceback (most recent call last)" in p.stdout)
+    if failed:
+        raise CodeError(code, f"exited with status {p.returncode}: {' '.join(cmd)}", p.stdout)
+    return RunResult(p.stdout, wall)

@@ -1,0 +1,62 @@
+"""Grain geometry: sub-particle layout of each shape in its body frame, mass and inertia.
+
+Section 2.1 of the paper: a rod of aspect ratio Phi is a line of n = Phi touching spheres of
+diameter d_p = D / Phi^(1/3); a cube is a simple-cubic block of n = 8 spheres, d_p = D / 2.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+
+def body_offsets(shape: str, d_p: float) -> np.ndarray:
+    """(n, 3) sub-particle centres relative to the grain centroid, body frame.
+
+    Rods lie along x; the cube's faces are normal to x, y, z.
+    """
+    if shape == "sphere":
+        return np.zeros((1, 3))
+    if shape.startswith("rod"):
+        n = int(shape[3:])
+        x = (np.arange(n) - (n - 1) / 2.0) * d_p
+        return np.column_stack([x, np.zeros(n), np.zeros(n)])
+    if shape == "cube8":
+        h = d_p / 2.0
+        return np.array([[sx * h, sy * h, sz * h] for sx in (-1, 1) for sy in (-1, 1)
+                         for sz in (-1, 1)], dtype=float)
+    raise ValueError(f"unknown grain shape {shape!r}")
+
+
+def inertia_tensor(offsets: np.ndarray, d_p: float, rho: float) -> np.ndarray:
+    """exact inertia tensor about the centroid of non-overlapping spheres (solid sphere plus
+    parallel-axis term for each)."""
+    m = math.pi / 6.0 * d_p**3 * rho
+    own = 0.4 * m * (d_p / 2.0) ** 2
+    J = np.zeros((3, 3))
+    for r in offsets:
+        J += own * np.eye(3) + m * (np.dot(r, r) * np.eye(3) - np.outer(r, r))
+    return J
+
+
+def quat_to_matrix(q) -> np.ndarray:
+    """rotation matrix of a unit quaternion (w, x, y, z)."""
+    w, x, y, z = np.asarray(q, float) / np.linalg.norm(q)
+    return np.array([
+        [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+        [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+        [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
+    ])
+
+
+def quat_between(a, b) -> np.ndarray:
+    """unit quaternion (w, x, y, z) rotating direction a onto direction b."""
+    a = np.asarray(a, float) / np.linalg.norm(a)
+    b = np.asarray(b, float) / np.linalg.norm(b)
+    c = np.dot(a, b)
+    if c < -1 + 1e-12:  # opposite: any perpendicular axis
+        axis = np.cross(a, [1, 0, 0] if abs(a[0]) < 0.9 else [0, 1, 0])
+        axis /= np.linalg.norm(axis)
+        return np.array([0.0, *axis])
+    q = np.array([1.0 + c, *np.cross(a, b)])
+    return q / np.linalg.norm(q)

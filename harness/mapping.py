@@ -1,0 +1,70 @@
+"""From the parameter model to each code's own input values.
+
+The physics is one law (params.Model); the codes differ only in how they are told it:
+
+* YADE ViscElMat holds per-*material* kn, ks, cn; a contact gets a1*a2/(a1+a2) of the two
+  materials' values (measured, see dem-facts.md and tests/test_verification.py; the docstring's
+  2*a1*a2/(a1+a2) is not what runs). Grain values are therefore doubled, and the target's are
+  solved so that the grain-target contact gets the paper's value. Friction is per material pair
+  through MatchMaker. YADE always clips the normal force at zero.
+* LIGGGHTS hooke/stiffness takes per-type-pair values (type 1 grain, type 2 target) and, with
+  absolute_damping on, the dashpot coefficient c = m_eff gamma_n itself: that keeps the
+  sub-particle m_eff of eq. (2.1) inside rigid bodies (relative damping would use the body mass).
+  limitForce on/off is the clip.
+* LAMMPS pair granular: hooke with ``damping velocity`` (absolute coefficient), tangential
+  linear_history with no tangential dashpot; ``limit_damping`` is the clip.
+"""
+from __future__ import annotations
+
+from .params import Model, ParameterError
+
+# a target dashpot "infinitely" larger than the grain's makes YADE's a*b/(a+b) return the grain's
+_YADE_HUGE = 1e20
+
+
+def _yade_partner(own: float, want: float, what: str) -> float:
+    """x such that own*x/(own+x) == want (YADE's combination of two materials)."""
+    if abs(want - own) <= 1e-12 * own:  # equal up to rounding: the target adds nothing
+        return own * _YADE_HUGE
+    if want > own:
+        raise ParameterError(f"{what}: YADE's a*b/(a+b) material rule cannot make the grain-target "
+                             f"value {want:.4g} exceed the grain material's {own:.4g}")
+    return own * want / (own - want)
+
+
+def yade_values(m: Model) -> dict:
+    """ViscElMat values for the grain and target materials, and the friction coefficients."""
+    if not m.clipped:
+        raise ParameterError("option normal_force = unclipped cannot run in YADE: "
+                             "Law2_ScGeom_ViscElPhys_Basic always clips the normal force at zero;"
+                             " allowed for yade: clipped")
+    kn, ks, cn = 2.0 * m.Kn, 2.0 * m.Ks, 2.0 * m.damping_coefficient("grain")
+    return {
+        "kn": kn, "ks": ks, "cn": cn,
+        "knW": _yade_partner(kn, m.Kn, "Kn"),
+        "ksW": _yade_partner(ks, m.Ks, "Ks"),
+        "cnW": _yade_partner(cn, m.damping_coefficient("target"), "target dashpot"),
+        "muP": m.mu_p, "muT": m.mu_T, "density": m.rho_p,
+    }
+
+
+def liggghts_vars(m: Model) -> dict:
+    """-var overrides for liggghts_decks/contact_law.in."""
+    return {
+        "kn_gg": m.Kn, "kn_gt": m.Kn, "kt_gg": m.Ks, "kt_gt": m.Ks,
+        "cn_gg": m.damping_coefficient("grain"), "cn_gt": m.damping_coefficient("target"),
+        "mu_p": m.mu_p, "mu_T": m.mu_T, "clip": "on" if m.clipped else "off",
+    }
+
+
+def lammps_vars(m: Model) -> dict:
+    """-var overrides for lammps_decks/contact_law.in (pair granular and fix wall/gran)."""
+    return {
+        "kn": m.Kn, "kt": m.Ks,
+        "cn_gg": m.damping_coefficient("grain"), "cn_gt": m.damping_coefficient("target"),
+        "mu_p": m.mu_p, "mu_T": m.mu_T, "clip": "limit_damping" if m.clipped else "",
+    }
+
+
+def for_code(code: str, m: Model) -> dict:
+    return {"yade": yade_values, "liggghts": liggghts_vars, "lammps": lammps_vars}[code](m)

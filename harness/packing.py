@@ -1,0 +1,153 @@
+"""The code-neutral packing: grains, their sub-particles and bonds, written once, read by every code.
+
+Files (``FILE`` is what the user names):
+
+* ``FILE``            CSV, one row per sub-particle:
+                      ``id, grain, x, y, z, radius, vx, vy, vz`` (SI units; ``id`` from 0).
+                      A rigid grain's velocity and spin are those of its sub-particles; ``grain``
+                      groups them. Readable by pandas and by YADE's own Python (csv module).
+* ``FILE.bonds.csv``  CSV ``i, j, breakable`` (sub-particle ids); present only with bonds.
+* ``FILE.json``       sidecar: shape, counts, density, provenance (seed, build parameters ...).
+
+Writers for the codes' own formats (LIGGGHTS/LAMMPS ``read_data`` files) live here too, so that
+every code starts from the identical state.
+"""
+from __future__ import annotations
+
+import csv
+import json
+import os
+from dataclasses import dataclass, field
+from typing import Any, Dict, List
+
+import numpy as np
+
+from .grains import body_offsets, quat_to_matrix
+from .io import atomic_write
+
+COLUMNS = ("id", "grain", "x", "y", "z", "radius", "vx", "vy", "vz")
+
+
+@dataclass
+class Packing:
+    grain: np.ndarray                    # (N,) grain index of each sub-particle
+    pos: np.ndarray                      # (N, 3)
+    radius: np.ndarray                   # (N,)
+    vel: np.ndarray                      # (N, 3)
+    density: float
+    shape: str
+    bonds: np.ndarray = field(default_factory=lambda: np.zeros((0, 3), int))  # i, j, breakable
+    meta: Dict[str, Any] = field(default_factory=dict)
+
+    @property
+    def n_sub(self) -> int:
+        return len(self.radius)
+
+    @property
+    def n_grains(self) -> int:
+        return int(self.grain.max()) + 1 if len(self.grain) else 0
+
+    @property
+    def masses(self) -> np.ndarray:
+        return np.pi / 6.0 * (2 * self.radius) ** 3 * self.density
+
+    def sidecar(self) -> Dict[str, Any]:
+        return {"shape": self.shape, "n_grains": self.n_grains, "n_subparticles": self.n_sub,
+                "n_bonds": int(len(self.bonds)), "density": self.density,
+                "mass": float(self.masses.sum()), **self.meta}
+
+    # ---------------- code-neutral files -------------------------------------------------
+    def write(self, path: str) -> None:
+        rows = [COLUMNS] + [
+            (i, int(self.grain[i]), *map(_num, self.pos[i]), _num(self.radius[i]),
+             *map(_num, self.vel[i])) for i in range(self.n_sub)]
+        atomic_write(path, "\n".join(",".join(map(str, r)) for r in rows) + "\n")
+        if len(self.bonds):
+            atomic_write(path + ".bonds.csv", "i,j,breakable\n" + "".join(
+                f"{i},{j},{b}\n" for i, j, b in self.bonds))
+        atomic_write(path + ".json", json.dumps(self.sidecar(), indent=2, default=float) + "\n")
+
+    @classmethod
+    def read(cls, path: str) -> "Packing":
+        with open(path + ".json") as f:
+            side = json.load(f)
+        a = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
+        bonds = np.zeros((0, 3), int)
+        if os.path.exists(path + ".bonds.csv"):
+            bonds = np.loadtxt(path + ".bonds.csv", delimiter=",", skiprows=1, ndmin=2).astype(int)
+        meta = {k: v for k, v in side.items() if k not in (
+            "shape", "n_grains", "n_subparticles", "n_bonds", "density", "mass")}
+        return cls(grain=a[:, 1].astype(int), pos=a[:, 2:5], radius=a[:, 5], vel=a[:, 6:9],
+                   density=side["density"], shape=side["shape"], bonds=bonds, meta=meta)
+
+    # ---------------- LIGGGHTS / LAMMPS read_data --------------------------------------------
+    def write_lammps_data(self, path: str, box, *, style: str, ntypes: int = 1) -> None:
+        """A ``read_data`` file. ``style``:
+
+        * ``granular``                   LIGGGHTS spheres: id type diameter density x y z
+        * ``hybrid granular molecular``  LIGGGHTS rigid grains: id type x y z diameter density mol
+        * ``sphere``                     LAMMPS spheres: id type diameter density x y z
+        * ``hybrid sphere molecular``    LAMMPS rigid grains: id type x y z diameter density mol
+        Molecule ids are grain index + 1, which ``fix rigid ... molecule`` turns into bodies.
+        """
+        (x0, x1), (y0, y1), (z0, z1) = ((_num(a), _num(b)) for a, b in box)
+        d = [_num(2.0 * r) for r in self.radius]
+        rho = _num(self.density)
+        lines = ["# packing " + json.dumps({k: v for k, v in self.sidecar().items()
+                                            if isinstance(v, (str, int, float))}), "",
+                 f"{self.n_sub} atoms", f"{ntypes} atom types", "",
+                 f"{x0} {x1} xlo xhi", f"{y0} {y1} ylo yhi", f"{z0} {z1} zlo zhi",
+                 "", "Atoms", ""]
+        for i in range(self.n_sub):
+            x, y, z = (_num(c) for c in self.pos[i])
+            if style in ("granular", "sphere"):
+                lines.append(f"{i + 1} 1 {d[i]} {rho} {x} {y} {z}")
+            elif style in ("hybrid granular molecular", "hybrid sphere molecular"):
+                lines.append(f"{i + 1} 1 {x} {y} {z} {d[i]} {rho} "
+                             f"{int(self.grain[i]) + 1}")
+            else:
+                raise ValueError(f"unknown data style {style!r}")
+        lines += ["", "Velocities", ""]
+        lines += [f"{i + 1} {' '.join(_num(v) for v in self.vel[i])} 0 0 0"
+                  for i in range(self.n_sub)]
+        atomic_write(path, "\n".join(lines) + "\n")
+
+
+def _num(x) -> str:
+    """shortest text that reads back to the same double (quaternions and positions need it)."""
+    return repr(float(x))
+
+
+def single_grain(shape: str, d_p: float, density: float, centroid, quat, velocity,
+                 meta: Dict[str, Any] | None = None) -> Packing:
+    """one grain, placed and oriented, moving rigidly at ``velocity``."""
+    R = quat_to_matrix(quat)
+    pos = np.asarray(centroid, float) + body_offsets(shape, d_p) @ R.T
+    n = len(pos)
+    return Packing(grain=np.zeros(n, int), pos=pos, radius=np.full(n, d_p / 2.0),
+                   vel=np.tile(np.asarray(velocity, float), (n, 1)), density=density,
+                   shape=shape, meta=dict(meta or {}))
+
+
+def concat(parts: List[Packing]) -> Packing:
+    """several packings of the same density as one (grain and sub-particle ids renumbered)."""
+    off, goff, grains, bonds = 0, 0, [], []
+    for p in parts:
+        grains.append(p.grain + goff)
+        if len(p.bonds):
+            bonds.append(p.bonds + [off, off, 0])
+        off += p.n_sub
+        goff += p.n_grains
+    shapes = {p.shape for p in parts}
+    return Packing(grain=np.concatenate(grains), pos=np.vstack([p.pos for p in parts]),
+                   radius=np.concatenate([p.radius for p in parts]),
+                   vel=np.vstack([p.vel for p in parts]), density=parts[0].density,
+                   shape=shapes.pop() if len(shapes) == 1 else "mixed",
+                   bonds=np.vstack(bonds) if bonds else np.zeros((0, 3), int),
+                   meta=dict(parts[0].meta))
+
+
+def read_csv_rows(path: str):
+    """stdlib reader (for YADE's Python, which has no pandas): list of dicts of floats."""
+    with open(path) as f:
+        return [{k: float(v) for k, v in r.items()} for r in csv.DictReader(f)]

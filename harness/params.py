@@ -1,0 +1,336 @@
+"""The parameter model: the paper's table as the single source of truth.
+
+Everything a deck or script needs is computed here from the handful of numbers in
+Goel, Wadley & Deshpande, section 2.4 (and 2.1-2.3 for geometry and the slug).
+Nothing derived is typed in by hand anywhere else in the repository.
+
+Where the paper is ambiguous, the reading is a named *option* (see ``OPTIONS``);
+every output records the options that produced it.
+"""
+from __future__ import annotations
+
+import dataclasses
+import math
+from dataclasses import dataclass, field
+from typing import Any, Dict, Mapping
+
+from . import contact_law as cl
+
+
+class ParameterError(ValueError):
+    """A parameter is outside its allowed range. Raised before any code runs."""
+
+
+# --------------------------------------------------------------------------------------
+# The paper's table. Each entry: default, unit, allowed (lo, hi, lo_open, hi_open), source.
+# --------------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class Spec:
+    default: Any
+    unit: str
+    lo: float | None
+    hi: float | None
+    lo_open: bool
+    hi_open: bool
+    source: str
+    kind: type = float
+
+    def range_text(self) -> str:
+        lo = "-inf" if self.lo is None else repr(self.lo)
+        hi = "inf" if self.hi is None else repr(self.hi)
+        return f"{'(' if self.lo_open else '['}{lo}, {hi}{')' if self.hi_open else ']'}"
+
+    def admits(self, v: float) -> bool:
+        if not math.isfinite(v):
+            return False
+        if self.lo is not None and (v < self.lo or (self.lo_open and v == self.lo)):
+            return False
+        if self.hi is not None and (v > self.hi or (self.hi_open and v == self.hi)):
+            return False
+        return True
+
+
+SPECS: Dict[str, Spec] = {
+    # grains (section 2.4)
+    "D": Spec(600e-6, "m", 0.0, None, True, True, "2.4: reference sphere diameter 600 um"),
+    "rho_p": Spec(2700.0, "kg/m^3", 0.0, None, True, True, "2.4: sub-particle density"),
+    "Kn": Spec(0.69e6, "N/m", 0.0, None, True, True, "2.4: normal spring constant"),
+    "Ks_over_Kn": Spec(2.0 / 7.0, "-", 0.0, None, True, True, "2.4: Ks/Kn = 2/7"),
+    "e": Spec(0.7, "-", 0.0, 1.0, True, False, "2.4: coefficient of restitution"),
+    "mu_p": Spec(0.6, "-", 0.0, None, False, True, "2.4: sub-particle friction"),
+    "mu_T": Spec(1.0, "-", 0.0, None, False, True, "2.4: target friction, varied 0..2"),
+    # impact (sections 2, 3)
+    "v0": Spec(100.0, "m/s", 0.0, None, True, True, "3: slug velocity 100 m/s"),
+    "alpha": Spec(90.0, "deg", 0.0, 90.0, True, False, "2: target angle, 90 normal, 45 inclined"),
+    # slug (sections 2, 2.3, 2.4)
+    "slug_D": Spec(12.7e-3, "m", 0.0, None, True, True, "2: slug diameter 12.7 mm"),
+    "slug_L": Spec(50e-3, "m", 0.0, None, True, True, "2: slug length 50 mm"),
+    "volume_fraction": Spec(0.25, "-", 0.0, 0.64, True, False, "2.4: grain volume fraction"),
+    # numerics (section 2.2: dt < t_e/10)
+    "dt_over_te": Spec(0.1, "-", 0.0, None, True, True, "2.2: time step below t_e/10"),
+    "seed": Spec(1, "-", 0, None, False, True, "packing seed (ours)", int),
+}
+
+# Interpretation options: where the paper admits more than one reading.
+# value -> one-line meaning; the first listed is the default.
+OPTIONS: Dict[str, Dict[str, str]] = {
+    "normal_force": {
+        "clipped": "F_n = max(0, Kn*delta + m_eff*gamma_n*d(delta)/dt): no tension at the end of a "
+        "contact (what YADE always does; LIGGGHTS limitForce on; LAMMPS limit_damping)",
+        "unclipped": "eq. (2.1) as written, including the small attractive force at the end of a "
+        "contact (LIGGGHTS and LAMMPS only; YADE cannot do this)",
+    },
+    "damping": {
+        "match_e": "gamma_n re-solved so that the grain-grain contact, under the chosen normal-force "
+        "law, restitutes exactly e (identical to eq. 2.3 when unclipped)",
+        "eq2.3": "gamma_n from eq. (2.3) as printed, whatever the clipping does to the restitution",
+    },
+    "target_damping": {
+        "same_gamma": "eq. (2.1) read literally: the same gamma_n against the target, with m_eff = m_p "
+        "(so the grain-target restitution is lower than e)",
+        "same_e": "the target contact has its own gamma_n so that it restitutes e too",
+    },
+}
+
+GRAIN_SHAPES = ("sphere", "rod2", "rod3", "rod4", "cube8")
+
+# a time step is refused above this fraction of the critical step (see dt_critical)
+DT_SAFETY = 0.5
+
+
+def _grain_n(shape: str) -> int:
+    if shape == "sphere":
+        return 1
+    if shape.startswith("rod") and shape[3:].isdigit():
+        return int(shape[3:])
+    if shape == "cube8":
+        return 8
+    raise ParameterError(f"grain shape {shape!r} is unknown; allowed: {', '.join(GRAIN_SHAPES)}")
+
+
+@dataclass(frozen=True)
+class Model:
+    """The paper's parameters, a grain shape and the interpretation options.
+
+    Build with :func:`make_model`, which validates. All derived quantities are properties.
+    """
+
+    values: Mapping[str, Any]
+    options: Mapping[str, str]
+    grain: str = "sphere"
+    allow_unsafe_dt: bool = False
+
+    def __getattr__(self, name: str) -> Any:  # values as attributes: m.Kn, m.e ...
+        values = object.__getattribute__(self, "values")
+        if name in values:
+            return values[name]
+        raise AttributeError(name)
+
+    # ---------------- geometry ---------------------------------------------------------
+    @property
+    def n_sub(self) -> int:
+        """sub-particles per grain (Phi = n for rods, n = 8 for cubes)."""
+        return _grain_n(self.grain)
+
+    @property
+    def d_p(self) -> float:
+        """sub-particle diameter: equal grain volume, d_p = D / n^(1/3) (section 2.1)."""
+        return self.D / self.n_sub ** (1.0 / 3.0)
+
+    @property
+    def m_p(self) -> float:
+        return math.pi / 6.0 * self.d_p**3 * self.rho_p
+
+    @property
+    def m_grain(self) -> float:
+        return self.n_sub * self.m_p
+
+    # ---------------- contact law ------------------------------------------------------
+    @property
+    def Ks(self) -> float:
+        return self.Ks_over_Kn * self.Kn
+
+    def m_eff(self, kind: str) -> float:
+        """reduced mass of eq. (2.1): m_p/2 between sub-particles, m_p against the target."""
+        return {"grain": self.m_p / 2.0, "target": self.m_p}[kind]
+
+    @property
+    def clipped(self) -> bool:
+        return self.options["normal_force"] == "clipped"
+
+    @property
+    def gamma_n_paper(self) -> float:
+        """gamma_n of eq. (2.3) for the grain-grain contact (m_eff = m_p/2)."""
+        return cl.gamma_from_zeta(cl.zeta_from_e_unclipped(self.e), self.Kn, self.m_eff("grain"))
+
+    @property
+    def t_e(self) -> float:
+        """collision time of eq. (2.4), -2 ln(e)/gamma_n with the paper's gamma_n: the time unit
+        of every time step in this repository, independent of the interpretation options."""
+        return -2.0 * math.log(self.e) / self.gamma_n_paper if self.e < 1 else math.pi / math.sqrt(
+            self.Kn / self.m_eff("grain"))
+
+    def zeta(self, kind: str) -> float:
+        """damping ratio c / (2 sqrt(Kn m_eff)) of the contact kind, options applied."""
+        z_grain = (cl.zeta_for_e(self.e, self.clipped) if self.options["damping"] == "match_e"
+                   else cl.zeta_from_e_unclipped(self.e))
+        if kind == "grain":
+            return z_grain
+        if self.options["target_damping"] == "same_e":
+            return z_grain
+        # same gamma_n, twice the reduced mass: c doubles, sqrt(Kn m_eff) grows by sqrt(2)
+        return z_grain * math.sqrt(2.0)
+
+    def gamma_n(self, kind: str) -> float:
+        """gamma_n of eq. (2.1) for this contact kind [1/s]."""
+        return cl.gamma_from_zeta(self.zeta(kind), self.Kn, self.m_eff(kind))
+
+    def damping_coefficient(self, kind: str) -> float:
+        """absolute dashpot coefficient c = m_eff * gamma_n [N s/m]."""
+        return self.m_eff(kind) * self.gamma_n(kind)
+
+    def restitution(self, kind: str) -> float:
+        """e of a binary (sub-particle/sub-particle or sub-particle/target) collision."""
+        return cl.restitution(self.zeta(kind), self.clipped)
+
+    def contact_time(self, kind: str) -> float:
+        return cl.contact_time(self.zeta(kind), self.Kn, self.m_eff(kind), self.clipped)
+
+    def mu(self, kind: str) -> float:
+        return {"grain": self.mu_p, "target": self.mu_T}[kind]
+
+    # ---------------- time step ---------------------------------------------------------
+    @property
+    def dt(self) -> float:
+        return self.dt_over_te * self.t_e
+
+    def stability_modes(self):
+        """(name, stiffness, mass, zeta) of every oscillator the step must resolve.
+
+        Contacts of the lightest body (a sub-particle) are the stiffest modes of rigid-grain
+        scenes; the tangential modes use the sphere's reduced tangential mass (2/7 for a solid
+        sphere). Bonded grains add their bond modes here.
+        """
+        modes = []
+        for kind in ("grain", "target"):
+            m = self.m_eff(kind)
+            modes.append((f"normal {kind}", self.Kn, m, self.zeta(kind)))
+            modes.append((f"tangential {kind}", self.Ks, m * 2.0 / 7.0, 0.0))
+        return modes
+
+    @property
+    def dt_critical(self) -> float:
+        """the largest stable explicit step over all modes (central difference with dashpot)."""
+        return min(cl.dt_critical(k, m, z) for _, k, m, z in self.stability_modes())
+
+    # ---------------- slug --------------------------------------------------------------
+    @property
+    def slug_volume(self) -> float:
+        return math.pi / 4.0 * self.slug_D**2 * self.slug_L
+
+    @property
+    def n_grains(self) -> int:
+        """grain count of the slug from its volume fraction (14,000 at the paper's values)."""
+        return int(round(self.volume_fraction * self.slug_volume / (math.pi / 6.0 * self.D**3)))
+
+    @property
+    def m_slug(self) -> float:
+        return self.n_grains * self.m_grain
+
+    @property
+    def I0(self) -> float:
+        return self.m_slug * self.v0
+
+    # ---------------- record -------------------------------------------------------------
+    def derived(self) -> Dict[str, float]:
+        """every derived number, for outputs and reports."""
+        out = {
+            "grain": self.grain, "n_sub": self.n_sub, "d_p": self.d_p, "m_p": self.m_p,
+            "m_grain": self.m_grain, "Ks": self.Ks, "gamma_n_paper": self.gamma_n_paper,
+            "t_e": self.t_e, "dt": self.dt, "dt_critical": self.dt_critical,
+            "n_grains": self.n_grains, "m_slug": self.m_slug, "I0": self.I0,
+        }
+        for kind in ("grain", "target"):
+            out[f"m_eff_{kind}"] = self.m_eff(kind)
+            out[f"zeta_{kind}"] = self.zeta(kind)
+            out[f"gamma_n_{kind}"] = self.gamma_n(kind)
+            out[f"c_n_{kind}"] = self.damping_coefficient(kind)
+            out[f"restitution_{kind}"] = self.restitution(kind)
+            out[f"contact_time_{kind}"] = self.contact_time(kind)
+        return out
+
+    def record(self) -> Dict[str, Any]:
+        return {"values": dict(self.values), "options": dict(self.options),
+                "derived": self.derived()}
+
+    def with_values(self, **kw) -> "Model":
+        return make_model(grain=self.grain, options=dict(self.options),
+                          allow_unsafe_dt=self.allow_unsafe_dt, **{**self.values, **kw})
+
+
+def _coerce(name: str, raw: Any) -> Any:
+    spec = SPECS[name]
+    try:
+        if spec.kind is int:
+            f = float(raw)
+            if f != int(f):
+                raise ValueError
+            return int(f)
+        return float(raw)
+    except (TypeError, ValueError):
+        raise ParameterError(f"parameter {name} = {raw!r} is not a number; allowed range "
+                             f"{spec.range_text()} {spec.unit}") from None
+
+
+def make_model(grain: str = "sphere", options: Mapping[str, str] | None = None,
+               allow_unsafe_dt: bool = False, **values: Any) -> Model:
+    """Validated model. Unknown names, out-of-range values, unknown options and a time step
+    above ``DT_SAFETY`` times the critical step raise :class:`ParameterError`."""
+    _grain_n(grain)
+    vals = {k: s.default for k, s in SPECS.items()}
+    for k, v in values.items():
+        if k not in SPECS:
+            raise ParameterError(f"unknown parameter {k!r}; known: {', '.join(SPECS)}")
+        vals[k] = _coerce(k, v)
+    for k, v in vals.items():
+        if not SPECS[k].admits(v):
+            s = SPECS[k]
+            raise ParameterError(f"parameter {k} = {v!r} is outside its allowed range "
+                                 f"{s.range_text()} {s.unit} ({s.source})")
+    opts = {k: next(iter(v)) for k, v in OPTIONS.items()}
+    for k, v in (options or {}).items():
+        if k not in OPTIONS:
+            raise ParameterError(f"unknown option {k!r}; known: {', '.join(OPTIONS)}")
+        if v not in OPTIONS[k]:
+            raise ParameterError(f"option {k} = {v!r} is not allowed; allowed: "
+                                 f"{', '.join(OPTIONS[k])}")
+        opts[k] = v
+    m = Model(values=vals, options=opts, grain=grain, allow_unsafe_dt=allow_unsafe_dt)
+    if opts["damping"] == "match_e" and m.clipped and vals["e"] < cl.E_MIN_CLIPPED:
+        raise ParameterError(f"parameter e = {vals['e']} cannot be reached by a clipped linear "
+                             f"dashpot; allowed range with normal_force=clipped and damping=match_e:"
+                             f" [{cl.E_MIN_CLIPPED:.4f}, 1]")
+    if not allow_unsafe_dt and m.dt > DT_SAFETY * m.dt_critical:
+        lim = DT_SAFETY * m.dt_critical / m.t_e
+        raise ParameterError(
+            f"parameter dt_over_te = {vals['dt_over_te']} gives dt = {m.dt:.4g} s, above "
+            f"{DT_SAFETY} x the critical step {m.dt_critical:.4g} s; allowed range (0, {lim:.4g}]"
+            " (pass the explicit unsafe-step override to run it anyway)")
+    return m
+
+
+def parse_sets(items) -> tuple[Dict[str, str], Dict[str, str]]:
+    """``--set name=value`` items -> (values, options). Options use the same syntax."""
+    values, options = {}, {}
+    for item in items or ():
+        if "=" not in item:
+            raise ParameterError(f"--set {item!r}: expected name=value")
+        k, v = (s.strip() for s in item.split("=", 1))
+        if k in OPTIONS:
+            options[k] = v
+        elif k in SPECS:
+            values[k] = v
+        else:
+            raise ParameterError(f"--set {k}: unknown name; parameters: {', '.join(SPECS)}; "
+                                 f"options: {', '.join(OPTIONS)}")
+    return values, options

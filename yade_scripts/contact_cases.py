@@ -1,0 +1,112 @@
+# -*- coding: utf-8 -*-
+"""Two-body contact cases (verification suite): spheres or rigid clumps against each other or a
+fixed plane, with the paper's linear spring-dashpot law (ViscElMat, Law2_ScGeom_ViscElPhys_Basic).
+
+Parameters come the YADE way, as a parameter table (one case per line, ``description`` column;
+see yade.utils.TableParamReader). Run every line in one process:
+
+    yade -n -x yade_scripts/contact_cases.py cases.table
+
+or one line per process with ``yade-batch cases.table yade_scripts/contact_cases.py``
+(yade-batch sets PARAM_TABLE). Table columns (SI units):
+
+  description  case name; the trajectory (CSV) goes to <outdir>/<description>.traj
+  packing      code-neutral packing CSV (harness/packing.py): sub-particles with grain ids
+  wall         1: a fixed plane z = 0 (normal +z) is the second body; 0: two grains
+  kn ks cn     grain material values (already doubled for YADE's a*b/(a+b) combination)
+  knW ksW cnW  target material values
+  muP muT      friction coefficients grain-grain and grain-target (MatchMaker per pair)
+  dt nSteps    time step and steps to run
+  outdir       folder for the trajectories
+
+Each trajectory row: time, force on grain 0 (minus that on the wall, or on grain 1), and the
+position, velocity and angular velocity of grain 0 (and of grain 1 in a pair).
+"""
+import csv
+import math
+import os
+import sys
+
+from yade import utils
+
+
+def read_packing(path):
+    with open(path) as f:
+        rows = [{k: float(v) for k, v in r.items()} for r in csv.DictReader(f)]
+    grains = {}
+    for r in rows:
+        grains.setdefault(int(r["grain"]), []).append(r)
+    return [grains[g] for g in sorted(grains)]
+
+
+def run_case(p):
+    O.reset()
+    # ViscElMat holds absolute kn, ks, cn (N/m, N s/m); cs = 0: no tangential dashpot in eq. (2.2)
+    gmat = O.materials.append(ViscElMat(kn=p["kn"], ks=p["ks"], cn=p["cn"], cs=0.0,
+                                        frictionAngle=math.atan(p["muP"]), density=p["density"]))
+    wmat = O.materials.append(ViscElMat(kn=p["knW"], ks=p["ksW"], cn=p["cnW"], cs=0.0,
+                                        frictionAngle=math.atan(p["muT"])))
+    other = None
+    if p["wall"]:
+        other = O.bodies.append(utils.wall(0.0, axis=2, sense=1, material=wmat))
+    grain_ids = []
+    for subs in read_packing(p["packing"]):
+        spheres = [utils.sphere((s["x"], s["y"], s["z"]), s["radius"], material=gmat)
+                   for s in subs]
+        vel = Vector3(subs[0]["vx"], subs[0]["vy"], subs[0]["vz"])
+        if len(spheres) == 1:
+            bid = O.bodies.append(spheres[0])
+        else:  # rigid grain: exact mass and inertia from the member spheres
+            bid, _ = O.bodies.appendClumped(spheres)
+        O.bodies[bid].state.vel = vel
+        grain_ids.append(bid)
+    if other is None:
+        other = grain_ids[1]
+    fa, fw = math.atan(p["muP"]), math.atan(p["muT"])
+    O.engines = [
+        ForceResetter(),
+        InsertionSortCollider([Bo1_Sphere_Aabb(), Bo1_Wall_Aabb()]),
+        InteractionLoop(
+            [Ig2_Sphere_Sphere_ScGeom(), Ig2_Wall_Sphere_ScGeom()],
+            [Ip2_ViscElMat_ViscElMat_ViscElPhys(
+                frictAngle=MatchMaker(matches=((gmat, gmat, fa), (gmat, wmat, fw))))],
+            [Law2_ScGeom_ViscElPhys_Basic()]),
+        NewtonIntegrator(damping=0.0, gravity=(0, 0, 0)),
+    ]
+    O.dt = p["dt"]
+    tracked = grain_ids[:2]
+    rows = []
+    for step in range(int(p["nSteps"])):
+        O.step()
+        f = -O.forces.f(other)  # force on grain 0 (the wall or grain 1 takes the reaction)
+        row = [O.time, f[0], f[1], f[2]]
+        for b in tracked:
+            st = O.bodies[b].state
+            row += list(st.pos) + list(st.vel) + list(st.angVel)
+        rows.append(row)
+    head = ["t", "fx", "fy", "fz"]
+    for k in range(len(tracked)):
+        head += [c + str(k) for c in ("x", "y", "z", "vx", "vy", "vz", "wx", "wy", "wz")]
+    out = os.path.join(p["outdir"], p["description"] + ".traj")
+    with open(out + ".part", "w") as f:
+        w = csv.writer(f)
+        w.writerow(head)
+        w.writerows(rows)
+    os.replace(out + ".part", out)
+
+
+def main():
+    strings = ("description", "packing", "outdir")
+    if os.environ.get("PARAM_TABLE"):  # yade-batch: one line
+        fname, line = os.environ["PARAM_TABLE"].rsplit(":", 1)
+        lines = {int(line): utils.TableParamReader(fname).paramDict()[int(line)]}
+    else:
+        lines = utils.TableParamReader(sys.argv[1]).paramDict()
+    for n in sorted(lines):
+        raw = lines[n]
+        p = {k: (v if k in strings else float(v)) for k, v in raw.items()}
+        run_case(p)
+        print("case done:", p["description"], flush=True)
+
+
+main()
