@@ -28,24 +28,52 @@ def _model(args, grain="sphere") -> params.Model:
                              allow_unsafe_dt=args.allow_unsafe_dt, **values)
 
 
+def _dt_ladder(args, verification) -> tuple:
+    """--set dt_over_te=X runs at X only; --dt-inverse N.. at t_e/N; default: the ladder."""
+    values, _ = params.parse_sets(args.set)
+    if "dt_over_te" in values:
+        return (float(values["dt_over_te"]),)
+    if args.dt_inverse:
+        try:
+            inv = [float(x) for x in args.dt_inverse]
+        except ValueError:
+            raise params.ParameterError(f"--dt-inverse {args.dt_inverse}: expected numbers")
+        if any(not x > 0 for x in inv):
+            raise params.ParameterError("--dt-inverse: allowed range (0, inf)")
+        return tuple(1.0 / x for x in inv)
+    return verification.DT_VALUES
+
+
 def cmd_verify(args) -> int:
     from . import verification
     model = _model(args)
-    cases = verification.default_cases(
-        tuple(1.0 / float(x) for x in args.dt_inverse) if args.dt_inverse else
-        verification.DT_VALUES)
+    cases = verification.default_cases(_dt_ladder(args, verification))
     doc = verification.run_suite(args.code, model, cases,
                                  progress=(lambda s: print(s, file=sys.stderr))
                                  if args.progress else None)
+    failed = [t for t in doc["tests"] if not t["passed"]]
     if args.json:
         json.dump(doc, sys.stdout, indent=1)
         print()
     else:
-        worst = max(doc["tests"], key=lambda t: t["rel_error"])
         print(f"{doc['code']} ({doc['code_version']}): {len(doc['tests'])} checks, "
-              f"largest relative error {worst['rel_error']:.3g} in {worst['name']} "
-              f"{worst['quantity']}")
-    return 0
+              f"{len(failed)} outside tolerance")
+        for t in failed:
+            print(f"  FAIL {t['name']} {t['quantity']}: measured {t['measured']:.6g}, analytic "
+                  f"{t['analytic']:.6g}, rel. error {t['rel_error']:.3g} > {t['tolerance']:.3g}")
+    return 1 if failed else 0
+
+
+def cmd_verify_report(args) -> int:
+    from . import report_verification
+    model = _model(args)
+    docs = report_verification.run_all(args.codes, model,
+                                       progress=lambda s: print(s, file=sys.stderr))
+    report_verification.write(docs, args.out, model)
+    failed = sum(not t["passed"] for d in docs for t in d["tests"])
+    print(f"wrote {args.out}/README.md: {sum(len(d['tests']) for d in docs)} checks in "
+          f"{len(docs)} codes, {failed} outside tolerance")
+    return 1 if failed else 0
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -59,6 +87,12 @@ def build_parser() -> argparse.ArgumentParser:
     v.add_argument("--progress", action="store_true", help="progress on stderr")
     _model_args(v)
     v.set_defaults(func=cmd_verify)
+    r = sub.add_parser("verify-report", help="verification suite in several codes, written to "
+                       "results/verification/ (make verify)")
+    r.add_argument("--codes", nargs="+", default=list(codes.CODES), choices=codes.CODES)
+    r.add_argument("--out", default="results/verification")
+    _model_args(r)
+    r.set_defaults(func=cmd_verify_report)
     return ap
 
 

@@ -71,7 +71,7 @@ def version(code: str) -> str:
 
 
 def _capture(cmd, code) -> str:
-    p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+    p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, errors="replace",
                        env=env_for(code), stdin=subprocess.DEVNULL, timeout=120)
     return p.stdout
 
@@ -88,7 +88,7 @@ def run(code: str, args, *, cwd: str, log_path: str, timeout: float = 3600) -> R
     t0 = time.perf_counter()
     try:
         p = subprocess.run(cmd, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                           text=True, env=env_for(code), stdin=subprocess.DEVNULL,
+                           text=True, errors="replace", env=env_for(code), stdin=subprocess.DEVNULL,
                            timeout=timeout)
     except subprocess.TimeoutExpired as exc:
         out = exc.stdout.decode() if isinstance(exc.stdout, bytes) else (exc.stdout or "")

@@ -12,10 +12,12 @@ with damping ratio zeta = c / (2 sqrt(Kn m_eff)) and omega0 = sqrt(Kn / m_eff).
 
 The tangential law, eq. (2.2) (linear spring Ks in series with a Coulomb slider), has no closed
 form through stick-slip transitions; :func:`oblique_wall_impact` integrates it with the exact
-normal force and a step of 1/20000 of the contact, converged to better than 1e-5 (see tests).
+normal force at 20000 and 40000 steps per contact and extrapolates (Richardson; the scheme is
+first order): converged to better than 1e-5 (see tests).
 """
 from __future__ import annotations
 
+import functools
 import math
 
 import numpy as np
@@ -87,17 +89,33 @@ def dt_critical(k: float, m: float, zeta: float = 0.0) -> float:
     return 2.0 / w0 * (math.sqrt(1.0 + zeta * zeta) - zeta)
 
 
+@functools.lru_cache(maxsize=None)
 def oblique_wall_impact(vn: float, vt: float, *, Kn: float, Ks: float, c: float, mu: float,
                         m: float, radius: float, inertia: float, clipped: bool,
-                        steps: int = 20000) -> dict:
+                        lever_kappa: float = 0.0, steps: int = 20000) -> dict:
     """Reference solution of a sphere hitting a fixed plane at normal speed vn (> 0, towards
     the plane) and tangential speed vt, with no initial spin.
 
-    Returns the rebound normal and tangential velocities and the spin (as radius*omega, signed
+    Richardson extrapolation of two step counts (``steps`` and twice that). Returns the rebound
+    normal and tangential velocities and the spin (as radius*omega, signed
     so that a rolling sphere moving at +vt has radius*omega = +vt) and the contact duration.
     The normal motion is integrated exactly (closed form); the tangential spring-slider of
     eq. (2.2) with the incremental update every code uses, at ``steps`` steps per contact.
+
+    ``lever_kappa``: the contact point sits at radius - kappa * overlap from the centre, for the
+    torque and for the slip velocity: 0 for the undeformed radius, 1/2 for the middle of the
+    overlap, 1 for the plane itself. Codes differ here (see :data:`harness.verification.LEVER`);
+    at 100 m/s the overlap is a fifth of the radius against the target and the choice shows.
     """
+    coarse = _oblique(vn, vt, Kn, Ks, c, mu, m, radius, inertia, clipped, lever_kappa, steps)
+    fine = _oblique(vn, vt, Kn, Ks, c, mu, m, radius, inertia, clipped, lever_kappa, 2 * steps)
+    out = dict(fine)
+    for k in ("vt_out", "radius_omega"):
+        out[k] = 2.0 * fine[k] - coarse[k]
+    return out
+
+
+def _oblique(vn, vt, Kn, Ks, c, mu, m, radius, inertia, clipped, lever_kappa, steps):
     w0 = math.sqrt(Kn / m)
     zeta = c / (2.0 * math.sqrt(Kn * m))
     s = math.sqrt(1.0 - zeta * zeta)
@@ -112,16 +130,17 @@ def oblique_wall_impact(vn: float, vt: float, *, Kn: float, Ks: float, c: float,
     if clipped:
         fn = np.maximum(fn, 0.0)
     fmax = mu * np.abs(fn)
-    v, rw, xi = vt, 0.0, 0.0  # tangential velocity, radius*omega, spring elongation
-    k_rot = radius * radius / inertia
+    arm = radius - lever_kappa * d
+    v, w, xi = vt, 0.0, 0.0  # tangential velocity, spin, spring elongation
     for i in range(steps):
-        u = v - rw                       # slip velocity of the contact point
+        u = v - arm[i] * w               # slip velocity of the contact point
         xi += u * dt
         ft = -Ks * xi
         if abs(ft) > fmax[i]:
             ft = math.copysign(fmax[i], ft)
             xi = -ft / Ks
         v += ft / m * dt
-        rw -= ft * k_rot * dt            # friction at the contact point spins the sphere up
+        w -= ft * arm[i] / inertia * dt  # friction at the contact point spins the sphere up
     vn_out = restitution(zeta, clipped) * vn
-    return {"vn_out": vn_out, "vt_out": v, "radius_omega": rw, "contact_time": t_c}
+    return {"vn_out": vn_out, "vt_out": v, "radius_omega": radius * w, "contact_time": t_c,
+            "max_overlap": float(d.max())}

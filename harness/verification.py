@@ -5,11 +5,14 @@ Each case is data (:class:`Case`); each code gets the same packing file and the 
 and :mod:`harness.contact_law` gives the analytic ones.
 
 Cases
-  normal    sphere-sphere and sphere-target head-on, e in E_VALUES: restitution, contact time
-  oblique   sphere-target at incidence angles ANGLES (from the target normal), mu_T in MU_VALUES:
-            rebound tangential velocity and spin
-  grain     rigid rod (n = 3) end-on and flat, rigid cube (n = 8) face-first and corner-first:
-            restitution with the sub-particle m_eff of eq. (2.1)
+  normal      sphere-sphere and sphere-target head-on, e in E_VALUES: restitution, contact time
+  oblique     sphere-target at incidence angles ANGLES (from the target normal), mu_T in
+              MU_VALUES, at 1% of v0: rebound tangential velocity and spin
+  oblique_v0  two of those at the full v0, where each code's lever arm shows (LEVER)
+  grain       rigid rod (n = 3) end-on and flat, rigid cube (n = 8) face-first and
+              corner-first: restitution with the sub-particle m_eff of eq. (2.1)
+  phase       sphere-sphere at dt = t_e/10 with the first contact at different fractions of a
+              step: how much of the coarse-step error is the (random, in a slug) onset phase
 each at every dt/t_e of DT_VALUES (the paper's t_e/10 and finer).
 """
 from __future__ import annotations
@@ -37,10 +40,18 @@ DT_VALUES = (1 / 10, 1 / 50, 1 / 200, 1 / 1000)
 # codes' lever-arm conventions (radius vs radius minus half the overlap) cannot show; at v0 the
 # overlap reaches 20% of the radius against the target
 OBLIQUE_SPEED_FRACTION = 0.01
-# first contact half-way through the step after LEAD_STEPS steps: a contact that begins exactly
-# on a step boundary would start one step early or late depending on the last bit of the
-# initial gap, and at dt = t_e/10 that alone changes e by several percent
-LEAD_STEPS = 3.5
+# first contact LEAD_STEPS steps after the start, plus ONSET_PHASE of a step: a contact that
+# begins exactly on a step boundary starts one step early or late depending on the last bit of
+# the initial gap, and at dt = t_e/10 that alone changes e by several percent
+LEAD_STEPS = 3
+ONSET_PHASE = 0.5
+PHASES = (0.05, 0.25, 0.5, 0.75, 0.95)
+# where each code puts the sphere-target contact point, as radius - kappa * overlap, for the
+# torque and the slip velocity (sources: YADE Ig2_Facet_Sphere_ScGeom and LIGGGHTS
+# tangential_model_history use the middle of the overlap -- a YADE utils.wall would put it on
+# the plane, kappa = 1 --; LAMMPS fix wall/gran the undeformed radius; confirmed by the
+# oblique_v0 cases)
+LEVER = {"yade": 0.5, "liggghts": 0.5, "lammps": 0.0}
 
 
 @dataclass(frozen=True)
@@ -55,6 +66,7 @@ class Case:
     angle: float = 0.0          # incidence angle from the target normal [deg]
     speed_fraction: float = 1.0  # impact speed / v0
     dt_over_te: float = 0.1
+    onset_phase: float = ONSET_PHASE
 
     def model(self, base: Model) -> Model:
         kw = {"dt_over_te": self.dt_over_te}
@@ -78,10 +90,17 @@ def default_cases(dt_values=DT_VALUES) -> List[Case]:
             for a in ANGLES:
                 out.append(Case(f"oblique_mu{mu:g}_a{a:g}_{tag}", "oblique", "wall", mu_T=mu,
                                 angle=a, speed_fraction=OBLIQUE_SPEED_FRACTION, dt_over_te=dt))
+        for mu, a in ((0.5, 30.0), (1.0, 50.0)):
+            out.append(Case(f"oblique_v0_mu{mu:g}_a{a:g}_{tag}", "oblique_v0", "wall", mu_T=mu,
+                            angle=a, dt_over_te=dt))
         for grain, pose in (("rod3", "end"), ("rod3", "flat"), ("cube8", "face"),
                             ("cube8", "corner")):
             out.append(Case(f"grain_{grain}_{pose}_{tag}", "grain", "wall", grain=grain,
                             pose=pose, dt_over_te=dt))
+    if 0.1 in dt_values:
+        for ph in PHASES:
+            out.append(Case(f"phase_pair_e0.7_p{ph:g}_dt10", "phase", "pair", e=0.7,
+                            dt_over_te=0.1, onset_phase=ph))
     return out
 
 
@@ -103,7 +122,7 @@ def n_contacts(grain: str, pose: str) -> int:
 
 def build_packing(case: Case, m: Model) -> Packing:
     v = m.v0 * case.speed_fraction
-    gap = LEAD_STEPS * v * m.dt  # first contact after LEAD_STEPS steps
+    gap = (LEAD_STEPS + case.onset_phase) * v * m.dt
     r = m.d_p / 2.0
     if case.scene == "pair":
         a = single_grain("sphere", m.d_p, m.rho_p, (-(r + gap / 2), 0, 0), (1, 0, 0, 0),
@@ -136,8 +155,8 @@ def n_steps(case: Case, m: Model) -> int:
 # ------------------------------------------------------------------------------------------
 # analytic values
 # ------------------------------------------------------------------------------------------
-def analytic(case: Case, m: Model) -> Dict[str, float]:
-    if case.family == "normal":
+def analytic(case: Case, m: Model, code: str) -> Dict[str, float]:
+    if case.family in ("normal", "phase"):
         kind = "grain" if case.scene == "pair" else "target"
         return {"restitution": m.restitution(kind), "contact_time": m.contact_time(kind)}
     if case.family == "grain":
@@ -152,9 +171,11 @@ def analytic(case: Case, m: Model) -> Dict[str, float]:
     r = m.d_p / 2.0
     ref = cl.oblique_wall_impact(v * math.cos(th), v * math.sin(th), Kn=m.Kn, Ks=m.Ks,
                                  c=m.damping_coefficient("target"), mu=m.mu_T, m=m.m_p,
-                                 radius=r, inertia=0.4 * m.m_p * r * r, clipped=m.clipped)
+                                 radius=r, inertia=0.4 * m.m_p * r * r, clipped=m.clipped,
+                                 lever_kappa=LEVER[code])
     return {"rebound_tangential_velocity": ref["vt_out"],
-            "rebound_spin": ref["radius_omega"] / r}
+            "rebound_spin": ref["radius_omega"] / r,
+            "_max_overlap_over_radius": ref["max_overlap"] / r}
 
 
 # ------------------------------------------------------------------------------------------
@@ -175,7 +196,7 @@ def measure(case: Case, traj: pd.DataFrame, dt: float) -> Dict[str, float]:
         out["restitution"] = -(last.vx1 - last.vx0) / (first.vx1 - first.vx0)
     else:
         out["restitution"] = -last.vz0 / first.vz0
-    if case.family == "oblique":
+    if case.family.startswith("oblique"):
         out["rebound_tangential_velocity"] = float(last.vx0)
         out["rebound_spin"] = float(last.wy0)
     return out
@@ -238,14 +259,21 @@ def _deck_for(c: Case, code: str):
     return "in.sphere_wall", ("granular" if code == "liggghts" else "sphere")
 
 
+def prepare(code: str, base: Model, cases: Optional[List[Case]] = None):
+    """validate every case for ``code`` (parameters, step bound, the code's own limits) and
+    find the code; raises before anything runs."""
+    cases = cases if cases is not None else default_cases()
+    models = {c.name: c.model(base) for c in cases}
+    for mdl in models.values():
+        mapping.for_code(code, mdl)
+    codes.executable(code)
+    return cases, models
+
+
 def run_suite(code: str, base: Model, cases: Optional[List[Case]] = None,
               workdir: Optional[str] = None, progress=None) -> dict:
     """run every case in ``code``; the JSON document of ``harness verify``."""
-    cases = cases if cases is not None else default_cases()
-    models = {c.name: c.model(base) for c in cases}   # validates every case before any run
-    if code == "yade":
-        for mdl in models.values():
-            mapping.yade_values(mdl)
+    cases, models = prepare(code, base, cases)
     version = codes.version(code)
     t0 = time.perf_counter()
     with tempfile.TemporaryDirectory(prefix=f"verify-{code}-", dir=workdir) as work:
@@ -263,10 +291,13 @@ def run_suite(code: str, base: Model, cases: Optional[List[Case]] = None,
         for c in cases:
             m = models[c.name]
             meas = measure(c, trajs[c.name], m.dt)
-            for q, a in analytic(c, m).items():
-                tests.append(_record(c, m, q, meas[q], a))
-    return {"code": code, "code_version": version, "parameters": base.record(),
-            "wall_s": time.perf_counter() - t0, "tests": tests}
+            ana = analytic(c, m, code)
+            extra = {k[1:]: ana.pop(k) for k in list(ana) if k.startswith("_")}
+            for q, a in ana.items():
+                tests.append({**_record(c, m, q, meas[q], a), **extra})
+    return check({"code": code, "code_version": version, "parameters": base.record(),
+                  "lever_kappa": LEVER[code], "wall_s": time.perf_counter() - t0,
+                  "tests": tests})
 
 
 # scale of each quantity, for relative errors of quantities whose analytic value is zero
@@ -287,3 +318,89 @@ def _record(c: Case, m: Model, q: str, meas: float, ana: float) -> dict:
             "impact_speed": m.v0 * c.speed_fraction, "quantity": q, "measured": float(meas),
             "analytic": float(ana), "rel_error": float(rel), "error_basis": basis,
             "dt_over_te": m.dt_over_te, "dt": m.dt}
+
+
+# ------------------------------------------------------------------------------------------
+# tolerances: declared per family and quantity, each with its reason
+# ------------------------------------------------------------------------------------------
+# Every code integrates with the same leap-frog/velocity-Verlet step; the dashpot force jumps
+# from 0 to c*v at the first contact, so the error is first order in dt (measured: it falls
+# 5x for each 5x smaller step). The bounds are C * dt/t_e with C from that measurement, plus
+# the issue's 1% on e at dt <= t_e/50 for e >= 0.5.
+TOLERANCES = {
+    # (family, quantity): (C, reason)
+    ("normal", "restitution"): (1.0, "first order in dt; measured C = 0.95 for e = 0.3..0.9"),
+    ("normal", "contact_time"): (2.0, "counted in whole steps (+-1 step) plus first-order "
+                                      "error; measured C = 1.7"),
+    ("phase", "restitution"): (1.0, "as normal; the onset phase moves e by up to 0.4 dt/t_e"),
+    ("phase", "contact_time"): (2.0, "as normal"),
+    ("grain", "restitution"): (1.0, "as normal (a heavier body: smaller error, measured 0.11)"),
+    ("grain", "contact_time"): (2.0, "as normal"),
+    ("oblique", "rebound_tangential_velocity"): (0.5, "first order; measured C = 0.39"),
+    ("oblique", "rebound_spin"): (0.5, "first order; measured C = 0.45"),
+    ("oblique_v0", "rebound_tangential_velocity"): (0.5, "against the code's own lever arm; "
+                                                         "measured C = 0.33"),
+    ("oblique_v0", "rebound_spin"): (0.5, "against the code's own lever arm; measured C = 0.28"),
+}
+# same step, same force: two codes can differ only by rounding, unless the physics differs
+# (body-mass damping in a rod, say, moves e by 3%)
+CROSS_CODE_IDENTICAL = 1e-6
+
+
+def tolerance(t: dict) -> float:
+    C, _ = TOLERANCES[(t["family"], t["quantity"])]
+    tol = C * t["dt_over_te"]
+    if t["quantity"] == "restitution" and t["e"] >= 0.5 and t["dt_over_te"] <= 1 / 50 + 1e-12:
+        tol = min(tol, 0.01)
+    return tol
+
+
+def check(doc: dict) -> dict:
+    """add ``tolerance`` and ``passed`` to every test of a ``run_suite`` document."""
+    for t in doc["tests"]:
+        t["tolerance"] = tolerance(t)
+        t["passed"] = bool(t["rel_error"] <= t["tolerance"])
+    return doc
+
+
+def cross_code(docs: List[dict]) -> List[dict]:
+    """pairwise comparison of the same test in different codes.
+
+    Codes with the same lever arm (LEVER) run the same step with the same forces: the same
+    numbers to rounding (CROSS_CODE_IDENTICAL) in every case. Codes with different lever arms
+    agree to rounding on the head-on cases; on the oblique cases at 1% of v0 to the largest
+    overlap over the radius (plus both step errors); on oblique_v0 their difference must be the
+    difference of their analytic values, to the sum of their step errors.
+    """
+    by = {d["code"]: {(t["name"], t["quantity"]): t for t in d["tests"]} for d in docs}
+    out = []
+    names = [c for c in CODES_ORDER if c in by]
+    for i, a in enumerate(names):
+        for b in names[i + 1:]:
+            same_arm = LEVER[a] == LEVER[b]
+            for key, ta in by[a].items():
+                tb = by[b].get(key)
+                if tb is None:
+                    continue
+                diff = ta["measured"] - tb["measured"]
+                expected = 0.0
+                scale = abs(ta["analytic"]) or 1.0
+                fam = ta["family"]
+                if same_arm or fam in ("normal", "grain", "phase"):
+                    tol = CROSS_CODE_IDENTICAL
+                elif fam == "oblique":
+                    tol = ta["max_overlap_over_radius"] + tolerance(ta) + tolerance(tb)
+                else:  # oblique_v0
+                    expected = ta["analytic"] - tb["analytic"]
+                    tol = tolerance(ta) + tolerance(tb)
+                rel = abs(diff - expected) / scale
+                out.append({"name": key[0], "quantity": key[1], "family": fam,
+                            "dt_over_te": ta["dt_over_te"], "code_a": a, "code_b": b,
+                            "measured_a": ta["measured"], "measured_b": tb["measured"],
+                            "difference_over_value": diff / scale,
+                            "expected_difference_over_value": expected / scale,
+                            "rel_error": rel, "tolerance": tol, "passed": bool(rel <= tol)})
+    return out
+
+
+CODES_ORDER = ("yade", "liggghts", "lammps")

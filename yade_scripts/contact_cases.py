@@ -12,7 +12,10 @@ or one line per process with ``yade-batch cases.table yade_scripts/contact_cases
 
   description  case name; the trajectory (CSV) goes to <outdir>/<description>.traj
   packing      code-neutral packing CSV (harness/packing.py): sub-particles with grain ids
-  wall         1: a fixed plane z = 0 (normal +z) is the second body; 0: two grains
+  wall         1: a fixed target in the plane z = 0 is the second body; 0: two grains.
+               The target is one large facet, as the slug targets are facets too: a facet puts
+               the contact point in the middle of the overlap (a utils.wall puts it on the plane,
+               which changes the friction lever arm by half the overlap)
   kn ks cn     grain material values (already doubled for YADE's a*b/(a+b) combination)
   knW ksW cnW  target material values
   muP muT      friction coefficients grain-grain and grain-target (MatchMaker per pair)
@@ -48,7 +51,9 @@ def run_case(p):
                                         frictionAngle=math.atan(p["muT"])))
     other = None
     if p["wall"]:
-        other = O.bodies.append(utils.wall(0.0, axis=2, sense=1, material=wmat))
+        L = 20e-3  # one triangle containing a 20 mm disc around the origin: no edge is touched
+        other = O.bodies.append(utils.facet([(-L, -L, 0), (2 * L, -L, 0), (-L, 2 * L, 0)],
+                                            material=wmat, fixed=True))
     grain_ids = []
     for subs in read_packing(p["packing"]):
         spheres = [utils.sphere((s["x"], s["y"], s["z"]), s["radius"], material=gmat)
@@ -65,9 +70,9 @@ def run_case(p):
     fa, fw = math.atan(p["muP"]), math.atan(p["muT"])
     O.engines = [
         ForceResetter(),
-        InsertionSortCollider([Bo1_Sphere_Aabb(), Bo1_Wall_Aabb()]),
+        InsertionSortCollider([Bo1_Sphere_Aabb(), Bo1_Facet_Aabb()]),
         InteractionLoop(
-            [Ig2_Sphere_Sphere_ScGeom(), Ig2_Wall_Sphere_ScGeom()],
+            [Ig2_Sphere_Sphere_ScGeom(), Ig2_Facet_Sphere_ScGeom()],
             [Ip2_ViscElMat_ViscElMat_ViscElPhys(
                 frictAngle=MatchMaker(matches=((gmat, gmat, fa), (gmat, wmat, fw))))],
             [Law2_ScGeom_ViscElPhys_Basic()]),

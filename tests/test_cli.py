@@ -1,0 +1,70 @@
+"""Refused input: a clear message naming the parameter and its range, a non-zero exit, no
+output; a missing or crashing code: reported with its log, nothing recorded."""
+import os
+import subprocess
+import sys
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from harness import codes, verification
+from harness.params import make_model
+
+REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+def harness(*args, env=None, cwd=None):
+    return subprocess.run([sys.executable, "-m", "harness", *args], cwd=cwd or REPO,
+                          capture_output=True, text=True, env=env)
+
+
+@pytest.mark.parametrize("args,needle", [
+    (["--set", "e=1.5"], "parameter e = 1.5 is outside its allowed range (0.0, 1.0]"),
+    (["--set", "e=0"], "parameter e = 0.0 is outside"),
+    (["--set", "Kn=-1"], "parameter Kn = -1.0 is outside its allowed range (0.0, inf)"),
+    (["--set", "rho_p=0"], "parameter rho_p"),
+    (["--set", "dt_over_te=0.5"], "parameter dt_over_te = 0.5"),
+    (["--set", "grain=ellipsoid"], "unknown name"),
+    (["--set", "normal_force=soft"], "option normal_force = 'soft' is not allowed"),
+    (["--set", "normal_force=unclipped"], "cannot run in YADE"),
+])
+def test_refused_before_any_code_runs(tmp_path, args, needle):
+    out = tmp_path / "out"
+    r = harness("verify-report", "--codes", "yade", "--out", str(out), *args)
+    assert r.returncode == 2, r.stderr
+    assert needle in r.stderr
+    assert not out.exists()          # nothing written
+    assert "verify: running" not in r.stderr  # no code launched
+
+
+def test_unknown_code_refused():
+    r = harness("verify", "--code", "abaqus")
+    assert r.returncode == 2 and "invalid choice: 'abaqus'" in r.stderr
+
+
+def test_missing_code_reported(tmp_path):
+    env = dict(os.environ, PATH=str(tmp_path))  # no liggghts on this PATH
+    r = harness("verify", "--code", "liggghts", env=env)
+    assert r.returncode == 3 and "executable 'liggghts' not found" in r.stderr
+
+
+@pytest.mark.codes
+def test_crash_reported_with_log_tail(tmp_path):
+    deck = tmp_path / "in.bad"
+    deck.write_text("units si\nthis_is_not_a_command 1\n")
+    with pytest.raises(codes.CodeError) as exc:
+        codes.run("liggghts", ["-in", str(deck)], cwd=str(tmp_path),
+                  log_path=str(tmp_path / "log"))
+    assert "Unknown command" in str(exc.value) and "last lines of the liggghts log" in str(exc.value)
+
+
+def test_nan_trajectory_is_not_a_result():
+    c = verification.default_cases((0.01,))[0]
+    t = pd.DataFrame({k: [0.0, 1.0, np.nan, 0.0] for k in
+                      ("t", "fx", "fy", "fz", "vx0", "vz0", "vx1", "vz1")})
+    with pytest.raises(codes.CodeError, match="NaN"):
+        verification.measure(c, t, 1e-9)
+    t = t.fillna(1.0)
+    with pytest.raises(codes.CodeError, match="still in contact"):
+        verification.measure(c, t.assign(fx=[0, 1.0, 1.0, 1.0]), 1e-9)
