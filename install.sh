@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Installs everything the study needs, idempotently (a second run does nothing):
+#   Debian packages  yade (2023.02a), liggghts (3.8.0), python3-venv where missing
+#   .venv/           the harness' Python environment with the pinned PyPI packages of
+#                    pyproject.toml, including lammps[mpi] (LAMMPS 22 Jul 2025 with BPM)
+set -euo pipefail
+cd "$(dirname "$0")"
+
+apt_pkgs=()
+command -v yade >/dev/null 2>&1 || apt_pkgs+=(yade)
+command -v liggghts >/dev/null 2>&1 || apt_pkgs+=(liggghts)
+python3 -c "import venv, ensurepip" >/dev/null 2>&1 || apt_pkgs+=(python3-venv)
+if [ ${#apt_pkgs[@]} -gt 0 ]; then
+    echo "install: apt-get install ${apt_pkgs[*]}"
+    sudo=""
+    [ "$(id -u)" -eq 0 ] || sudo="sudo"
+    $sudo apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq "${apt_pkgs[@]}" >/dev/null
+fi
+
+[ -x .venv/bin/python ] || python3 -m venv .venv
+stamp=".venv/.installed-$(sha1sum pyproject.toml | cut -c1-12)"
+if [ ! -f "$stamp" ]; then
+    echo "install: pip install the pinned packages of pyproject.toml into .venv"
+    .venv/bin/python -m pip install -q --upgrade pip
+    .venv/bin/python -c 'import tomllib; print("\n".join(tomllib.load(open("pyproject.toml", "rb"))["project"]["dependencies"]))' > .venv/requirements.txt
+    .venv/bin/python -m pip install -q -r .venv/requirements.txt
+    rm -f .venv/.installed-*
+    touch "$stamp"
+fi
