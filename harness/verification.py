@@ -290,7 +290,11 @@ def run_suite(code: str, base: Model, cases: Optional[List[Case]] = None,
         tests = []
         for c in cases:
             m = models[c.name]
-            meas = measure(c, trajs[c.name], m.dt)
+            try:
+                meas = measure(c, trajs[c.name], m.dt)
+            except codes.CodeError as exc:  # a NaN or a lost contact: show the code's log
+                log = os.path.join(work, "yade.log" if code == "yade" else c.name + ".log")
+                raise codes.CodeError(code, exc.what, open(log).read()) from None
             ana = analytic(c, m, code)
             extra = {k[1:]: ana.pop(k) for k in list(ana) if k.startswith("_")}
             for q, a in ana.items():
@@ -315,7 +319,8 @@ def _record(c: Case, m: Model, q: str, meas: float, ana: float) -> dict:
         rel, basis = err / scale, "scale"
     return {"name": c.name, "family": c.family, "scene": c.scene, "grain": c.grain,
             "pose": c.pose, "e": m.e, "mu_T": m.mu_T, "angle_deg": c.angle,
-            "impact_speed": m.v0 * c.speed_fraction, "quantity": q, "measured": float(meas),
+            "impact_speed": m.v0 * c.speed_fraction, "normal_force": m.options["normal_force"],
+            "quantity": q, "measured": float(meas),
             "analytic": float(ana), "rel_error": float(rel), "error_basis": basis,
             "dt_over_te": m.dt_over_te, "dt": m.dt}
 
@@ -342,6 +347,9 @@ TOLERANCES = {
                                                          "measured C = 0.33"),
     ("oblique_v0", "rebound_spin"): (0.5, "against the code's own lever arm; measured C = 0.28"),
 }
+# unclipped, the contact also *ends* on a force jump (the tensile dashpot force -c v drops to
+# zero when the overlap does): a second first-order term; measured C = 2.7 at e = 0.3
+UNCLIPPED_FACTOR = 3.0
 # same step, same force: two codes can differ only by rounding, unless the physics differs
 # (body-mass damping in a rod, say, moves e by 3%)
 CROSS_CODE_IDENTICAL = 1e-6
@@ -349,6 +357,8 @@ CROSS_CODE_IDENTICAL = 1e-6
 
 def tolerance(t: dict) -> float:
     C, _ = TOLERANCES[(t["family"], t["quantity"])]
+    if t["normal_force"] == "unclipped":
+        C *= UNCLIPPED_FACTOR
     tol = C * t["dt_over_te"]
     if t["quantity"] == "restitution" and t["e"] >= 0.5 and t["dt_over_te"] <= 1 / 50 + 1e-12:
         tol = min(tol, 0.01)

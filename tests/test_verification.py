@@ -94,3 +94,19 @@ def test_yade_combination_rule(monkeypatch):
     tc = next(t for t in doc["tests"] if t["quantity"] == "contact_time")
     assert not tc["passed"]
     assert tc["measured"] / tc["analytic"] == pytest.approx(2 ** 0.5, rel=0.02)
+
+
+@pytest.mark.parametrize("code,options", [
+    ("liggghts", {"normal_force": "unclipped"}), ("lammps", {"normal_force": "unclipped"}),
+    ("yade", {"target_damping": "same_e"}), ("liggghts", {"target_damping": "same_e"}),
+    ("lammps", {"target_damping": "same_e"}), ("yade", {"damping": "eq2.3"}),
+    ("liggghts", {"damping": "eq2.3", "normal_force": "unclipped"}),
+])
+def test_every_reading_reaches_the_code(code, options):
+    """each interpretation option changes the analytic values, and the code follows."""
+    cases = [c for c in verification.default_cases((1 / 200,)) if c.family in ("normal",
+                                                                                "grain")]
+    doc = verification.run_suite(code, make_model(options=options), cases)
+    bad = [t["name"] + " " + t["quantity"] for t in doc["tests"] if not t["passed"]]
+    assert bad == []
+    assert doc["parameters"]["options"] == {**make_model().options, **options}
