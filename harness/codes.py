@@ -71,8 +71,8 @@ def version(code: str) -> str:
 
 
 def _capture(cmd, code) -> str:
-    p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, errors="replace",
-                       env=env_for(code), stdin=subprocess.DEVNULL, timeout=120)
+    p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                       errors="replace", env=env_for(code), stdin=subprocess.DEVNULL, timeout=120)
     return p.stdout
 
 

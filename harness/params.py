@@ -9,9 +9,8 @@ every output records the options that produced it.
 """
 from __future__ import annotations
 
-import dataclasses
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Any, Dict, Mapping
 
 from . import contact_law as cl

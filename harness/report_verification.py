@@ -10,7 +10,6 @@ Outputs (all written only after every code has run, each file atomically):
 from __future__ import annotations
 
 import datetime
-import math
 import os
 
 import jinja2

@@ -21,14 +21,14 @@ import math
 import os
 import tempfile
 import time
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass
 from typing import Dict, List, Optional
 
 import numpy as np
 import pandas as pd
 
 from . import codes, contact_law as cl, mapping
-from .grains import inertia_tensor, body_offsets, quat_between
+from .grains import body_offsets, quat_between, quat_to_matrix
 from .packing import Packing, concat, single_grain
 from .params import Model, make_model
 
@@ -131,16 +131,11 @@ def build_packing(case: Case, m: Model) -> Packing:
                          (-v / 2, 0, 0))
         return concat([a, b])
     q = quat_between(POSE_AXIS[case.pose], (0, 0, -1))
-    lowest = -(body_offsets(case.grain, m.d_p) @ _rot(q).T)[:, 2].min()
+    lowest = -(body_offsets(case.grain, m.d_p) @ quat_to_matrix(q).T)[:, 2].min()
     th = math.radians(case.angle)
     vel = (v * math.sin(th), 0.0, -v * math.cos(th))
     return single_grain(case.grain, m.d_p, m.rho_p, (0, 0, lowest + r + gap * math.cos(th)), q,
                         vel)
-
-
-def _rot(q):
-    from .grains import quat_to_matrix
-    return quat_to_matrix(q)
 
 
 def n_steps(case: Case, m: Model) -> int:

@@ -9,7 +9,6 @@ import pandas as pd
 import pytest
 
 from harness import codes, verification
-from harness.params import make_model
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
