@@ -76,6 +76,26 @@ def cmd_verify_report(args) -> int:
     return 1 if failed else 0
 
 
+def cmd_pack(args) -> int:
+    from . import slug
+    values, _ = params.parse_sets(args.set)
+    unknown = set(values) - {"slug_D", "slug_L"}
+    if unknown:
+        raise params.ParameterError(f"pack: --set {', '.join(sorted(unknown))} does not shape "
+                                    "a packing; allowed: slug_D, slug_L")
+    spec = slug.spec_for(args.grain, args.scale, args.seed,
+                         float(values["slug_D"]) if "slug_D" in values else None,
+                         float(values["slug_L"]) if "slug_L" in values else None)
+    src = slug.get(spec, progress=lambda s: print(s, file=sys.stderr))
+    slug.export(src, args.out)
+    side = json.load(open(args.out + ".json"))
+    print(f"{args.out}: {side['n_grains']} grains, {side['n_subparticles']} sub-particles, "
+          f"volume fraction {side['volume_fraction']:.4f}, {1e3 * side['slug_diameter']:.3f} x "
+          f"{1e3 * side['slug_length']:.3f} mm (+ .json .grains.csv .liggghts.data "
+          ".lammps.data .vtu)")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(prog="python -m harness", description=__doc__)
     sub = ap.add_subparsers(dest="command", required=True)
@@ -93,6 +113,14 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--out", default="results/verification")
     _model_args(r)
     r.set_defaults(func=cmd_verify_report)
+    pk = sub.add_parser("pack", help="build (or take from the cache) a slug packing")
+    pk.add_argument("--grain", required=True, choices=params.GRAIN_SHAPES)
+    pk.add_argument("--scale", default="smoke", choices=("smoke", "study", "paper"))
+    pk.add_argument("--seed", type=int, default=1)
+    pk.add_argument("--out", required=True, help="packing CSV; sidecars beside it")
+    pk.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
+                    help="slug_D=... slug_L=... for any slug between the scales (D stays 600 um)")
+    pk.set_defaults(func=cmd_pack)
     return ap
 
 

@@ -6,6 +6,9 @@ Files (``FILE`` is what the user names):
                       ``id, grain, x, y, z, radius, vx, vy, vz`` (SI units; ``id`` from 0).
                       A rigid grain's velocity and spin are those of its sub-particles; ``grain``
                       groups them. Readable by pandas and by YADE's own Python (csv module).
+* ``FILE.grains.csv`` CSV ``grain, cx, cy, cz, qw, qx, qy, qz``: centroid and orientation
+                      (unit quaternion rotating harness/grains.py's body frame: rods along x,
+                      cube faces normal to the axes); present for built slugs.
 * ``FILE.bonds.csv``  CSV ``i, j, breakable`` (sub-particle ids); present only with bonds.
 * ``FILE.json``       sidecar: shape, counts, density, provenance (seed, build parameters ...).
 
@@ -18,7 +21,7 @@ import csv
 import json
 import os
 from dataclasses import dataclass, field
-from typing import Any, Dict, List
+from typing import Any, Dict, List, Optional
 
 import numpy as np
 
@@ -38,6 +41,8 @@ class Packing:
     shape: str
     bonds: np.ndarray = field(default_factory=lambda: np.zeros((0, 3), int))  # i, j, breakable
     meta: Dict[str, Any] = field(default_factory=dict)
+    centroids: Optional[np.ndarray] = None   # (n_grains, 3)
+    quats: Optional[np.ndarray] = None       # (n_grains, 4) w, x, y, z
 
     @property
     def n_sub(self) -> int:
@@ -62,6 +67,10 @@ class Packing:
             (i, int(self.grain[i]), *map(_num, self.pos[i]), _num(self.radius[i]),
              *map(_num, self.vel[i])) for i in range(self.n_sub)]
         atomic_write(path, "\n".join(",".join(map(str, r)) for r in rows) + "\n")
+        if self.centroids is not None:
+            atomic_write(path + ".grains.csv", "grain,cx,cy,cz,qw,qx,qy,qz\n" + "".join(
+                f"{g}," + ",".join(map(_num, (*self.centroids[g], *self.quats[g]))) + "\n"
+                for g in range(self.n_grains)))
         if len(self.bonds):
             atomic_write(path + ".bonds.csv", "i,j,breakable\n" + "".join(
                 f"{i},{j},{b}\n" for i, j, b in self.bonds))
@@ -77,8 +86,13 @@ class Packing:
             bonds = np.loadtxt(path + ".bonds.csv", delimiter=",", skiprows=1, ndmin=2).astype(int)
         meta = {k: v for k, v in side.items() if k not in (
             "shape", "n_grains", "n_subparticles", "n_bonds", "density", "mass")}
+        cents = quats = None
+        if os.path.exists(path + ".grains.csv"):
+            g = np.loadtxt(path + ".grains.csv", delimiter=",", skiprows=1, ndmin=2)
+            cents, quats = g[:, 1:4], g[:, 4:8]
         return cls(grain=a[:, 1].astype(int), pos=a[:, 2:5], radius=a[:, 5], vel=a[:, 6:9],
-                   density=side["density"], shape=side["shape"], bonds=bonds, meta=meta)
+                   density=side["density"], shape=side["shape"], bonds=bonds, meta=meta,
+                   centroids=cents, quats=quats)
 
     # ---------------- LIGGGHTS / LAMMPS read_data --------------------------------------------
     def write_lammps_data(self, path: str, box, *, style: str, ntypes: int = 1) -> None:
@@ -93,8 +107,9 @@ class Packing:
         (x0, x1), (y0, y1), (z0, z1) = ((_num(a), _num(b)) for a, b in box)
         d = [_num(2.0 * r) for r in self.radius]
         rho = _num(self.density)
-        lines = ["# packing " + json.dumps({k: v for k, v in self.sidecar().items()
-                                            if isinstance(v, (str, int, float))}), "",
+        # the title line must stay short: LIGGGHTS' read_data aborts on a long one
+        lines = [f"# {self.shape} packing, {self.n_grains} grains, {self.n_sub} sub-particles "
+                 "(harness/packing.py)", "",
                  f"{self.n_sub} atoms", f"{ntypes} atom types", "",
                  f"{x0} {x1} xlo xhi", f"{y0} {y1} ylo yhi", f"{z0} {z1} zlo zhi",
                  "", "Atoms", ""]

@@ -309,6 +309,10 @@ def make_model(grain: str = "sphere", options: Mapping[str, str] | None = None,
         raise ParameterError(f"parameter e = {vals['e']} cannot be reached by a clipped linear "
                              f"dashpot; allowed range with normal_force=clipped and damping=match_e:"
                              f" [{cl.E_MIN_CLIPPED:.4f}, 1]")
+    if m.zeta("target") >= cl.ZETA_MAX:
+        raise ParameterError(f"parameter e = {vals['e']} with target_damping = same_gamma makes the "
+                             "grain-target contact overdamped (zeta >= 1); allowed: a larger e, "
+                             "or target_damping = same_e")
     if not allow_unsafe_dt and m.dt > DT_SAFETY * m.dt_critical:
         lim = DT_SAFETY * m.dt_critical / m.t_e
         raise ParameterError(

@@ -135,6 +135,12 @@ def test_clipped_restitution_floor():
     make_model(e=cl.E_MIN_CLIPPED / 2, options={"normal_force": "unclipped"})
 
 
+def test_overdamped_target_refused():
+    with pytest.raises(ParameterError, match="overdamped"):
+        make_model(e=0.2)
+    make_model(e=0.2, options={"target_damping": "same_e"})
+
+
 def test_parse_sets():
     vals, opts = parse_sets(["e=0.5", "mu_T = 2", "normal_force=unclipped"])
     assert vals == {"e": "0.5", "mu_T": "2"} and opts == {"normal_force": "unclipped"}

@@ -32,14 +32,8 @@ import sys
 
 from yade import utils
 
-
-def read_packing(path):
-    with open(path) as f:
-        rows = [{k: float(v) for k, v in r.items()} for r in csv.DictReader(f)]
-    grains = {}
-    for r in rows:
-        grains.setdefault(int(r["grain"]), []).append(r)
-    return [grains[g] for g in sorted(grains)]
+sys.path.insert(0, os.path.dirname(os.path.abspath(sys.argv[0])))  # yade -x: argv[0] is this script
+from slug_io import load_grains  # noqa: E402
 
 
 def run_case(p):
@@ -54,17 +48,7 @@ def run_case(p):
         L = 20e-3  # one triangle containing a 20 mm disc around the origin: no edge is touched
         other = O.bodies.append(utils.facet([(-L, -L, 0), (2 * L, -L, 0), (-L, 2 * L, 0)],
                                             material=wmat, fixed=True))
-    grain_ids = []
-    for subs in read_packing(p["packing"]):
-        spheres = [utils.sphere((s["x"], s["y"], s["z"]), s["radius"], material=gmat)
-                   for s in subs]
-        vel = Vector3(subs[0]["vx"], subs[0]["vy"], subs[0]["vz"])
-        if len(spheres) == 1:
-            bid = O.bodies.append(spheres[0])
-        else:  # rigid grain: exact mass and inertia from the member spheres
-            bid, _ = O.bodies.appendClumped(spheres)
-        O.bodies[bid].state.vel = vel
-        grain_ids.append(bid)
+    grain_ids = load_grains(p["packing"], gmat)  # rigid grains: clumps, exact mass, inertia
     if other is None:
         other = grain_ids[1]
     fa, fw = math.atan(p["muP"]), math.atan(p["muT"])

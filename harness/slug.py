@@ -1,0 +1,466 @@
+"""The slug: the paper's four-step construction (section 2.3, Fig. 4), built once, cached.
+
+(i)   grains randomly located but aligned (rods along the slug axis, cube faces normal to the
+      axes) in a cylinder narrower than the slug and longer than it      -> here, in numpy
+(ii)  all given 10 m/s towards a capped end, settled under gravity along their motion by
+      near-plastic collisions                                             -> LIGGGHTS
+(iii) compacted by a piston to a length in the slug's aspect ratio        -> LIGGGHTS
+(iv)  hydrostatic affine expansion of the grain centroids, u_i = (H/3) x_i, with H chosen so
+      that the grains' outer surfaces span exactly the slug diameter      -> here
+The compaction diameter is iterated (the paper: "iterations were required"): if the piston
+cannot reach its end position without deep overlaps, the container is widened and the build
+starts again from step (i).
+
+Why LIGGGHTS: the construction is the most expensive run of the study (tens of thousands of
+steps of the whole slug), and LIGGGHTS was 10x faster than YADE on the same slug
+(dem-facts.md); its ``fix rigid`` reads bodies from a data file written by harness/packing.py.
+
+Construction-only settings (``BUILD``) are recorded in the packing's provenance. The contact
+law is the paper's with two changes that only affect how fast the pack forms: a softer spring
+(BUILD["Kn_factor"]), which allows a 10x larger step, and near-plastic collisions
+(BUILD["e"]); the container is frictionless so that it does not hold the pack up.
+"""
+from __future__ import annotations
+
+import hashlib
+import json
+import math
+import os
+import shutil
+import tempfile
+import time
+from dataclasses import dataclass
+from typing import Dict, Optional
+
+import numpy as np
+
+from . import codes, mapping
+from .grains import body_offsets, quat_to_matrix
+from .packing import Packing
+from .params import GRAIN_SHAPES, Model, ParameterError, make_model
+
+REPO = codes.REPO
+CACHE = os.path.join(REPO, "results", "packings", "cache")
+
+# slug sizes at D = 600 um; the aspect ratio stays the paper's 50 / 12.7
+SCALES = {
+    "smoke": (4.0e-3, 4.0e-3 * 50 / 12.7),     # ~440 grains, seconds: CI
+    "study": (6.35e-3, 25e-3),                 # half the paper's size, ~1750 grains
+    "paper": (12.7e-3, 50e-3),                 # ~14,000 grains
+}
+
+BUILD = {
+    "v_settle": 10.0,       # m/s, step (ii) (paper)
+    "orientation": "random",  # step (i): "aligned" as in the paper, or "random" (default, ours):
+                            # aligned grains keep a memory of it (rods: S = 0.31, see report)
+    "g": 1000.0,            # m/s^2 along the motion: the paper settles under gravity; 100 g
+                            # brings a grain bounced off the pile at 2 m/s back in 4 ms, not 0.4 s
+    "Kn_factor": 0.01,      # construction spring / Kn: 10x larger step, overlaps < 2% d_p
+    "e": 0.2,               # near-plastic collisions during the build
+    "mu_p": 0.6,            # grain-grain friction of the paper
+    "mu_wall": 0.0,         # frictionless container
+    "dt_over_te": 0.1,      # of the construction contact's t_e
+    "vf_initial": 0.12,     # step (i) volume fraction
+    "v_piston": 1.0,        # m/s
+    "ke_settle": 1e-4,      # step (ii) over: kinetic energy below this fraction of the initial
+    "ke_stop": 1e-7,        # at rest after step (iii): below this fraction of the initial
+    "max_overlap": 0.02,    # of d_p, at the end of compaction; deeper: the piston jammed
+}
+# step (iii) target volume fraction of the compacted pack, per shape (first try); lowered by
+# VF_STEP on each jam
+VF_COMPACT = {"sphere": 0.53, "rod2": 0.50, "rod3": 0.47, "rod4": 0.44, "cube8": 0.36}
+VF_STEP = 0.03
+MAX_TRIES = 6
+LENGTH_TOL = 0.002   # slug length after expansion, relative; the diameter is exact
+VF_PUSH = 0.005      # the piston compacts this much beyond the density the pack settled at
+
+
+# bump when the construction algorithm in this file changes: cached packings are rebuilt
+BUILD_VERSION = 1
+
+
+class BuildError(RuntimeError):
+    pass
+
+
+@dataclass(frozen=True)
+class SlugSpec:
+    grain: str
+    slug_D: float
+    slug_L: float
+    seed: int
+    volume_fraction: float = 0.25
+
+    @property
+    def model(self) -> Model:
+        return make_model(grain=self.grain, slug_D=self.slug_D, slug_L=self.slug_L,
+                          seed=self.seed, volume_fraction=self.volume_fraction)
+
+    def key(self) -> str:
+        """hash of everything that determines the packing."""
+        decks = "".join(open(os.path.join(codes.LIGGGHTS_DECKS, f)).read() for f in (
+            "in.slug_build", "contact_law.in", "integrate_sphere.in", "integrate_rigid.in"))
+        blob = json.dumps({"spec": self.__dict__, "build": BUILD, "vf": VF_COMPACT,
+                           "version": BUILD_VERSION}, sort_keys=True)
+        return hashlib.sha1((blob + decks).encode()).hexdigest()[:16]
+
+
+def spec_for(grain: str, scale: str = "smoke", seed: int = 1, slug_D: Optional[float] = None,
+             slug_L: Optional[float] = None) -> SlugSpec:
+    if grain not in GRAIN_SHAPES:
+        raise ParameterError(f"grain shape {grain!r} is unknown; allowed: {', '.join(GRAIN_SHAPES)}")
+    if scale not in SCALES:
+        raise ParameterError(f"scale {scale!r} is unknown; allowed: {', '.join(SCALES)}")
+    D, L = SCALES[scale]
+    spec = SlugSpec(grain, slug_D or D, slug_L or L, int(seed))
+    m = spec.model  # validates
+    if m.n_grains < 20:
+        raise ParameterError(f"slug {spec.slug_D} x {spec.slug_L} m holds {m.n_grains} grains; "
+                             "allowed: at least 20 (slug_D of a few grain diameters)")
+    return spec
+
+
+# --------------------------------------------------------------------------------------------
+# step (i): random, aligned, non-overlapping
+# --------------------------------------------------------------------------------------------
+ALIGN = {  # body-frame rotation that aligns the grain with the slug axis (z)
+    "rod": np.array([[0, 0, -1], [0, 1, 0], [1, 0, 0]], float),  # body x -> z
+}
+
+
+def aligned_offsets(grain: str, d_p: float) -> np.ndarray:
+    off = body_offsets(grain, d_p)
+    return off @ ALIGN["rod"].T if grain.startswith("rod") else off
+
+
+def random_quat(rng) -> np.ndarray:
+    """uniform random rotation (Shoemake)."""
+    u1, u2, u3 = rng.random(3)
+    a, b = math.sqrt(1 - u1), math.sqrt(u1)
+    return np.array([a * math.sin(2 * math.pi * u2), a * math.cos(2 * math.pi * u2),
+                     b * math.sin(2 * math.pi * u3), b * math.cos(2 * math.pi * u3)])
+
+
+def random_placed(m: Model, n: int, R_c: float, L_i: float, rng, orientation: str):
+    """n grains placed one by one at random in the cylinder of radius R_c, 0 < z < L_i, no
+    sub-particle overlapping another or the container; all aligned with the slug axis (the
+    paper's step i) or each randomly oriented. Returns the (n, k, 3) sub-particle positions."""
+    base = aligned_offsets(m.grain, m.d_p)
+    r = m.d_p / 2.0
+    reach = float(np.linalg.norm(base, axis=1).max()) + r   # bounding radius of a grain
+    cell = 2.0 * reach                                     # further apart: never touch
+    grid: Dict[tuple, list] = {}
+    pos = np.zeros((n, len(base), 3))
+    placed, attempts = 0, 0
+    while placed < n:
+        attempts += 1
+        if attempts > 200 * n:
+            raise BuildError(f"step (i): only {placed} of {n} grains placed at random")
+        off = base if orientation == "aligned" else base @ quat_to_matrix(random_quat(rng)).T
+        ext = np.abs(off).max(axis=0) + r
+        rho_max = R_c - (np.hypot(off[:, 0], off[:, 1]).max() + r)
+        if rho_max <= 0:
+            raise BuildError("container narrower than a grain")
+        u = rng.random(3)
+        rho, phi = rho_max * math.sqrt(u[0]), 2 * math.pi * u[1]
+        c = np.array([rho * math.cos(phi), rho * math.sin(phi),
+                      ext[2] + u[2] * (L_i - 2 * ext[2])])
+        key = tuple((c // cell).astype(int))
+        near = [j for dx in (-1, 0, 1) for dy in (-1, 0, 1) for dz in (-1, 0, 1)
+                for j in grid.get((key[0] + dx, key[1] + dy, key[2] + dz), ())]
+        mine = c + off
+        if near:
+            d = mine[None, :, None, :] - pos[near][:, None, :, :]
+            if np.min(np.einsum("...k,...k", d, d)) < (2 * r) ** 2:
+                continue
+        pos[placed] = mine
+        grid.setdefault(key, []).append(placed)
+        placed += 1
+    return pos
+
+
+# --------------------------------------------------------------------------------------------
+# steps (ii)-(iii) in LIGGGHTS
+# --------------------------------------------------------------------------------------------
+def build_model(m: Model) -> Model:
+    """the construction contact law (BUILD) for this grain."""
+    return make_model(grain=m.grain, Kn=m.Kn * BUILD["Kn_factor"], e=BUILD["e"],
+                      mu_p=BUILD["mu_p"], mu_T=BUILD["mu_wall"],
+                      dt_over_te=BUILD["dt_over_te"], options={"target_damping": "same_e"})
+
+
+def _piston_stl(path: str, z: float, half: float) -> None:
+    """a square plate at height z, normal +z, in ASCII STL."""
+    a, b, c, d = (-half, -half), (half, -half), (half, half), (-half, half)
+    facets = ""
+    for tri in ((a, b, c), (a, c, d)):
+        facets += "facet normal 0 0 1\nouter loop\n" + "".join(
+            f"vertex {float(x)!r} {float(y)!r} {float(z)!r}\n" for x, y in tri) + "endloop\nendfacet\n"
+    with open(path, "w") as f:
+        f.write("solid piston\n" + facets + "endsolid piston\n")
+
+
+def compaction_container(m: Model, n: int, vf_c: float, D: float, L: float):
+    """radius and length of the step (iii) pack such that, after the hydrostatic expansion by s,
+    the grains' outer surfaces span D x L: a grain touching the wall or the cap has its centre
+    about half a sub-particle in, and that half does not expand, so
+    s (R_c - a) + a = D/2 and s (L_c - 2a) + 2a = L with a = d_p / 2."""
+    a = m.d_p / 2
+    vol = n * math.pi / 6 * m.D**3
+
+    def length(R_c):
+        s = (D / 2 - a) / (R_c - a)
+        return (L - 2 * a) / s + 2 * a
+
+    lo, hi = 2 * a, D / 2
+    for _ in range(100):  # volume fraction falls as R_c grows
+        R_c = 0.5 * (lo + hi)
+        if vol / (math.pi * R_c**2 * length(R_c)) > vf_c:
+            lo = R_c
+        else:
+            hi = R_c
+    return R_c, length(R_c)
+
+
+def run_build(m: Model, subs: np.ndarray, R_c: float, L_c: float, work: str, progress):
+    """settle and compact in LIGGGHTS; returns sub-particle positions (N, 3) and grain ids."""
+    bm = build_model(m)
+    n = len(subs)
+    pos = subs.reshape(-1, 3)
+    grain = np.repeat(np.arange(n), subs.shape[1])
+    vel = np.tile([0.0, 0.0, -BUILD["v_settle"]], (len(pos), 1))
+    p = Packing(grain=grain, pos=pos, radius=np.full(len(pos), m.d_p / 2), vel=vel,
+                density=m.rho_p, shape=m.grain)
+    top = pos[:, 2].max() + m.d_p
+    data = os.path.join(work, "step_i.data")
+    p.write_lammps_data(data, [(-1.5 * R_c, 1.5 * R_c), (-1.5 * R_c, 1.5 * R_c),
+                               (-2 * m.d_p, 2 * top)],   # room above for grains that bounce
+                        style="hybrid granular molecular", ntypes=2)
+    stl = os.path.join(work, "piston.stl")
+    z0 = top
+    _piston_stl(stl, z0, 1.05 * R_c)
+    dt = bm.dt
+    ke0 = n * 0.5 * m.m_grain * BUILD["v_settle"] ** 2
+    steps = int(math.ceil((z0 - L_c) / (BUILD["v_piston"] * dt)))
+    out = os.path.join(work, "built.dump")
+    vars_ = {"deck_dir": codes.LIGGGHTS_DECKS, "data": data,
+             "integrator": "sphere" if m.n_sub == 1 else "rigid", "radius": repr(R_c),
+             "dt": repr(dt), "skin": repr(0.3 * m.d_p), "v_settle": BUILD["v_settle"],
+             "g": BUILD["g"], "piston_stl": stl, "v_piston": BUILD["v_piston"],
+             "piston_steps": steps, "ke_settle": repr(BUILD["ke_settle"] * ke0),
+             "ke_stop": repr(BUILD["ke_stop"] * ke0), "chunk": 2000, "max_chunks": 100,
+             "thermo_every": 2000, "out": out, **mapping.liggghts_vars(bm)}
+    args = ["-in", os.path.join(codes.LIGGGHTS_DECKS, "in.slug_build"), "-echo", "none",
+            "-log", "none"]
+    for k, v in vars_.items():
+        args += ["-var", k, str(v)]
+    t0 = time.perf_counter()
+    res = codes.run("liggghts", args, cwd=work, log_path=os.path.join(work, "build.log"),
+                    timeout=6 * 3600)
+    for flag in ("NOT SETTLED", "NOT AT REST"):
+        if flag in res.log:
+            raise codes.CodeError("liggghts", f"slug build: {flag.lower()} (kinetic energy never "
+                                  "fell below its threshold)", res.log)
+    rows = np.loadtxt(out, skiprows=9, ndmin=2)
+    rows = rows[np.argsort(rows[:, 0])]
+    return rows[:, 2:5], rows[:, 1].astype(int) - 1, time.perf_counter() - t0, res.log
+
+
+# --------------------------------------------------------------------------------------------
+# step (iv) and the checks
+# --------------------------------------------------------------------------------------------
+def kabsch(off: np.ndarray, rel: np.ndarray) -> np.ndarray:
+    """rotation R minimising |rel - off R^T| (rel, off: (k, 3), centred)."""
+    H = off.T @ rel
+    U, _, Vt = np.linalg.svd(H)
+    d = np.sign(np.linalg.det(Vt.T @ U.T))
+    return Vt.T @ np.diag([1.0, 1.0, d]) @ U.T
+
+
+def matrix_to_quat(R: np.ndarray) -> np.ndarray:
+    w = math.sqrt(max(0.0, 1.0 + R[0, 0] + R[1, 1] + R[2, 2])) / 2.0
+    x = math.copysign(math.sqrt(max(0.0, 1 + R[0, 0] - R[1, 1] - R[2, 2])) / 2, R[2, 1] - R[1, 2])
+    y = math.copysign(math.sqrt(max(0.0, 1 - R[0, 0] + R[1, 1] - R[2, 2])) / 2, R[0, 2] - R[2, 0])
+    z = math.copysign(math.sqrt(max(0.0, 1 - R[0, 0] - R[1, 1] + R[2, 2])) / 2, R[1, 0] - R[0, 1])
+    q = np.array([w, x, y, z])
+    return q / np.linalg.norm(q)
+
+
+def rigid_fit(m: Model, pos: np.ndarray, grain: np.ndarray):
+    """centroid and orientation (quaternion) of every grain from its sub-particle positions."""
+    off = body_offsets(m.grain, m.d_p)
+    n = grain.max() + 1
+    k = len(off)
+    P = pos.reshape(n, k, 3) if np.all(grain == np.repeat(np.arange(n), k)) else None
+    if P is None:
+        raise BuildError("sub-particles are not grouped by grain in order")
+    cents = P.mean(axis=1)
+    quats = np.zeros((n, 4))
+    quats[:, 0] = 1.0
+    if k > 1:
+        for i in range(n):
+            quats[i] = matrix_to_quat(kabsch(off, P[i] - cents[i]))
+    return cents, quats
+
+
+def expanded(m: Model, cents, quats, scale: float):
+    """sub-particle positions after the affine expansion of the centroids by ``scale``."""
+    off = body_offsets(m.grain, m.d_p)
+    R = np.stack([quat_to_matrix(q) for q in quats]) if len(off) > 1 else None
+    rel = np.einsum("nij,kj->nki", R, off) if R is not None else np.zeros((len(cents), 1, 3))
+    return (scale * cents[:, None, :] + rel).reshape(-1, 3)
+
+
+def extents(pos: np.ndarray, r: float):
+    """slug diameter and length spanned by the sub-particles' outer surfaces."""
+    return 2.0 * (np.hypot(pos[:, 0], pos[:, 1]).max() + r), np.ptp(pos[:, 2]) + 2.0 * r
+
+
+def scale_for_diameter(m, cents, quats, D):
+    lo, hi = 1.0, 3.0
+    for _ in range(60):
+        mid = 0.5 * (lo + hi)
+        if extents(expanded(m, cents, quats, mid), m.d_p / 2)[0] < D:
+            lo = mid
+        else:
+            hi = mid
+    return 0.5 * (lo + hi)
+
+
+def max_overlap(pos: np.ndarray, grain: np.ndarray, d: float) -> float:
+    """deepest overlap between sub-particles of different grains, as a fraction of d."""
+    cell = d
+    keys = np.floor(pos / cell).astype(int)
+    grid: Dict[tuple, list] = {}
+    for i, k in enumerate(map(tuple, keys)):
+        grid.setdefault(k, []).append(i)
+    worst = 0.0
+    for k, members in grid.items():
+        near = [j for dx in (-1, 0, 1) for dy in (-1, 0, 1) for dz in (-1, 0, 1)
+                for j in grid.get((k[0] + dx, k[1] + dy, k[2] + dz), ())]
+        a = np.array(members)
+        b = np.array(near)
+        dd = np.linalg.norm(pos[a][:, None, :] - pos[b][None, :, :], axis=2)
+        other = grain[a][:, None] != grain[b][None, :]
+        if other.any():
+            worst = max(worst, float((d - dd[other]).max()) / d)
+    return max(worst, 0.0)
+
+
+def order_parameter(m: Model, quats) -> Optional[float]:
+    """S = <P2(cos theta)> of the rod axes against the slug axis: 1 aligned, 0 isotropic,
+    -1/2 all perpendicular. None for spheres and cubes."""
+    if not m.grain.startswith("rod"):
+        return None
+    axes = np.stack([quat_to_matrix(q)[:, 0] for q in quats])
+    c = axes[:, 2]
+    return float(np.mean(1.5 * c * c - 0.5))
+
+
+# --------------------------------------------------------------------------------------------
+def build(spec: SlugSpec, progress=print) -> Packing:
+    """the four steps, iterated on the compaction diameter until the piston reaches its end."""
+    m = spec.model
+    n = m.n_grains
+    rng_seed = spec.seed
+    vf_c = VF_COMPACT[m.grain]
+    t_start = time.perf_counter()
+    history = []
+    L_adj = 0.0
+    for attempt in range(1, MAX_TRIES + 1):
+        R_c, L_c = compaction_container(m, n, vf_c, spec.slug_D, spec.slug_L)
+        L_c += L_adj
+        D_c = 2 * R_c
+        L_i = n * math.pi / 6 * m.D**3 / (BUILD["vf_initial"] * math.pi * R_c**2)
+        progress(f"pack {spec.grain}: try {attempt}, {n} grains, compaction to "
+                 f"{1e3 * D_c:.2f} x {1e3 * L_c:.2f} mm (vf {vf_c:.2f})")
+        rng = np.random.default_rng(rng_seed)
+        subs0 = random_placed(m, n, R_c, L_i, rng, BUILD["orientation"])
+        with tempfile.TemporaryDirectory(prefix="pack-") as work:
+            pos, grain, wall, log = run_build(m, subs0, R_c, L_c, work, progress)
+        ov = max_overlap(pos, grain, m.d_p)
+        top = pos[:, 2].max() + m.d_p / 2
+        vf_pack = n * math.pi / 6 * m.D**3 / (math.pi * R_c**2 * top)
+        history.append({"try": attempt, "vf_compact": vf_c, "D_c": D_c, "L_c": L_c,
+                        "pack_top": top, "vf_pack": vf_pack, "max_overlap_compacted": ov,
+                        "liggghts_wall_s": wall})
+        progress(f"pack {spec.grain}: compacted in {wall:.0f} s, deepest overlap "
+                 f"{100 * ov:.2f}% of d_p")
+        if ov > BUILD["max_overlap"]:   # jammed: a wider container, a looser pack
+            vf_c -= VF_STEP
+            L_adj = 0.0
+            continue
+        cents, quats = rigid_fit(m, pos, grain)
+        s = scale_for_diameter(m, cents, quats, spec.slug_D)
+        final = expanded(m, cents, quats, s)
+        L_e = extents(final, m.d_p / 2)[1]
+        history[-1]["slug_length_expanded"] = L_e
+        if abs(L_e / spec.slug_L - 1) <= LENGTH_TOL:
+            break
+        progress(f"pack {spec.grain}: expanded length {1e3 * L_e:.3f} mm, target "
+                 f"{1e3 * spec.slug_L:.3f} mm")
+        if top < L_c - m.d_p / 20:
+            # the pack settled denser than vf_c, below the piston's end: size the next
+            # container for the density reached, plus a little, so the piston does the rest
+            vf_c = vf_pack * (1.0 + VF_PUSH)
+            L_adj = 0.0
+        else:  # the piston set the length: move its end by the length still missing
+            L_adj += (spec.slug_L - L_e) / s
+    else:
+        raise BuildError(f"no packing in {MAX_TRIES} tries: {history}")
+    shift = np.array([0.0, 0.0, m.d_p / 2 - final[:, 2].min()])  # slug front face at z = 0
+    final += shift
+    cents = s * cents + shift
+    D_e, L_e = extents(final, m.d_p / 2)
+    vf = n * math.pi / 6 * m.D**3 / (math.pi / 4 * D_e**2 * L_e)
+    gidx = np.repeat(np.arange(n), m.n_sub)
+    meta = {
+        "seed": spec.seed, "grain": spec.grain, "scale_D_target": spec.slug_D,
+        "scale_L_target": spec.slug_L, "slug_diameter": D_e, "slug_length": L_e,
+        "volume_fraction": vf, "volume_fraction_target": spec.volume_fraction,
+        "hydrostatic_scale": s, "H": 3 * (s - 1), "d_p": m.d_p,
+        "max_overlap_over_d_p": max_overlap(final, gidx, m.d_p),
+        "order_parameter_S": order_parameter(m, quats),
+        "build": dict(BUILD), "tries": history, "build_wall_s": time.perf_counter() - t_start,
+        "code": "LIGGGHTS", "code_version": codes.version("liggghts"),
+        "key": spec.key(),
+    }
+    return Packing(grain=gidx, pos=final, radius=np.full(len(final), m.d_p / 2),
+                   vel=np.zeros_like(final), density=m.rho_p, shape=spec.grain, meta=meta,
+                   centroids=cents, quats=quats)
+
+
+def export(src: str, out: str) -> None:
+    """copy a cached packing to ``out`` with every code's own file beside it: the LIGGGHTS
+    (hybrid granular molecular) and LAMMPS (hybrid sphere molecular) data files, and a VTU of
+    the sub-particles (radius, grain id) for ParaView."""
+    import meshio
+    pk = Packing.read(src)
+    os.makedirs(os.path.dirname(os.path.abspath(out)), exist_ok=True)
+    pk.write(out)
+    lo, hi = pk.pos.min(axis=0) - 3 * pk.radius.max(), pk.pos.max(axis=0) + 3 * pk.radius.max()
+    box = list(zip(lo, hi))
+    pk.write_lammps_data(out + ".liggghts.data", box, style="hybrid granular molecular",
+                         ntypes=2)
+    pk.write_lammps_data(out + ".lammps.data", box, style="hybrid sphere molecular", ntypes=1)
+    mesh = meshio.Mesh(pk.pos, [("vertex", np.arange(pk.n_sub)[:, None])],
+                       point_data={"radius": pk.radius, "grain": pk.grain.astype(float)})
+    tmp = out + ".part.vtu"
+    mesh.write(tmp)
+    os.replace(tmp, out + ".vtu")
+
+
+def get(spec: SlugSpec, progress=print) -> str:
+    """path of the cached packing for spec, building it if needed."""
+    path = os.path.join(CACHE, spec.key(), "packing.csv")
+    if os.path.exists(path + ".json"):
+        return path
+    pk = build(spec, progress)
+    final_dir = os.path.dirname(path)
+    tmpdir = final_dir + ".building"   # written whole, then renamed: a killed build leaves no
+    shutil.rmtree(tmpdir, ignore_errors=True)   # half-written packing in the cache
+    os.makedirs(tmpdir)
+    pk.write(os.path.join(tmpdir, "packing.csv"))
+    shutil.rmtree(final_dir, ignore_errors=True)
+    os.replace(tmpdir, final_dir)
+    return path
