@@ -2,7 +2,7 @@
 PY := .venv/bin/python
 HARNESS := $(PY) -m harness
 
-.PHONY: install test test-all verify clean
+.PHONY: install test test-all verify packings packing-figures clean
 
 install:
 	@./install.sh
@@ -18,6 +18,16 @@ test-all: install
 ## contact-law verification in YADE, LIGGGHTS and LAMMPS -> results/verification/ (about 1.5 min)
 verify: install
 	$(HARNESS) verify-report --out results/verification
+
+## the slug of every grain shape at paper scale (~14,000 grains), four-step construction;
+## resumable: finished shapes are cached in results/packings/cache (hours in all, see README)
+packings: install
+	$(HARNESS) packings --scale paper
+
+## sections through the slugs and rod orientation statistics -> results/packings/
+packing-figures: install
+	$(PY) -m harness.figures_packing paper
+	$(PY) -m harness.figures_packing smoke
 
 clean:
 	rm -rf .pytest_cache harness/__pycache__ tests/__pycache__

@@ -96,6 +96,29 @@ def cmd_pack(args) -> int:
     return 0
 
 
+def cmd_packings(args) -> int:
+    """every shape at one scale, one after the other; finished ones come from the cache, so a
+    killed run resumes where it stopped."""
+    import os
+    import time
+    from . import slug
+    from .packing import Packing
+    specs = [slug.spec_for(g, args.scale, args.seed) for g in args.grains]
+    for i, spec in enumerate(specs):
+        cached = slug.find(spec) is not None
+        left = ", ".join(s.grain for s in specs[i + 1:]) or "nothing"
+        print(f"packings: {i + 1}/{len(specs)} {spec.grain} at {args.scale} scale "
+              f"({'cached' if cached else 'building'}); left after it: {left}", flush=True)
+        t0 = time.perf_counter()
+        src = slug.get(spec, progress=lambda s: print("  " + s, flush=True))
+        dst = slug.committed_path(spec, args.scale)
+        if os.path.abspath(src) != os.path.abspath(dst):  # the copy that is committed
+            Packing.read(src).write(dst)
+        print(f"packings: {spec.grain} done in {time.perf_counter() - t0:.0f} s -> {dst}",
+              flush=True)
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(prog="python -m harness", description=__doc__)
     sub = ap.add_subparsers(dest="command", required=True)
@@ -121,6 +144,12 @@ def build_parser() -> argparse.ArgumentParser:
     pk.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
                     help="slug_D=... slug_L=... for any slug between the scales (D stays 600 um)")
     pk.set_defaults(func=cmd_pack)
+    ps = sub.add_parser("packings", help="build every shape's packing at one scale (resumable)")
+    ps.add_argument("--scale", default="paper", choices=("smoke", "study", "paper"))
+    ps.add_argument("--seed", type=int, default=1)
+    ps.add_argument("--grains", nargs="+", default=list(params.GRAIN_SHAPES),
+                    choices=params.GRAIN_SHAPES)
+    ps.set_defaults(func=cmd_packings)
     return ap
 
 
@@ -133,5 +162,8 @@ def main(argv=None) -> int:
         print(f"error: {exc}", file=sys.stderr)
         return 2
     except codes.CodeError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 3
+    except RuntimeError as exc:  # slug.BuildError: the construction did not converge
         print(f"error: {exc}", file=sys.stderr)
         return 3

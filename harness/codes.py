@@ -6,6 +6,7 @@ tail of its log; the caller records nothing as a result.
 from __future__ import annotations
 
 import functools
+import numbers
 import os
 import re
 import shutil
@@ -74,6 +75,20 @@ def _capture(cmd, code) -> str:
     p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
                        errors="replace", env=env_for(code), stdin=subprocess.DEVNULL, timeout=120)
     return p.stdout
+
+
+def var_args(values: dict) -> list:
+    """``-var name value`` arguments; numbers (numpy's too) as the shortest exact text."""
+    out = []
+    for k, v in values.items():
+        if isinstance(v, numbers.Integral) and not isinstance(v, bool):
+            text = str(int(v))
+        elif isinstance(v, numbers.Real) and not isinstance(v, bool):
+            text = repr(float(v))
+        else:
+            text = str(v)
+        out += ["-var", k, text]
+    return out
 
 
 @dataclass

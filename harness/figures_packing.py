@@ -46,8 +46,8 @@ def main(scale: str = "paper") -> int:
     found = []
     for g in GRAIN_SHAPES:
         spec = slug.spec_for(g, scale, 1)
-        path = os.path.join(slug.CACHE, spec.key(), "packing.csv")
-        if not os.path.exists(path + ".json"):
+        path = slug.find(spec)
+        if path is None:
             print(f"packing-figures: no {scale} packing of {g} yet (python -m harness pack "
                   f"--grain {g} --scale {scale} ...), skipped", file=sys.stderr)
             continue

@@ -94,6 +94,11 @@ class Packing:
                    density=side["density"], shape=side["shape"], bonds=bonds, meta=meta,
                    centroids=cents, quats=quats)
 
+    def box(self, margin: float):
+        """((xlo, xhi), (ylo, yhi), (zlo, zhi)) around every sub-particle, plus margin."""
+        lo, hi = self.pos.min(axis=0) - margin, self.pos.max(axis=0) + margin
+        return list(zip(lo, hi))
+
     # ---------------- LIGGGHTS / LAMMPS read_data --------------------------------------------
     def write_lammps_data(self, path: str, box, *, style: str, ntypes: int = 1) -> None:
         """A ``read_data`` file. ``style``:

@@ -46,13 +46,16 @@ def seen_by(code: str, path: str, v0: float = 100.0) -> dict:
                       log_path=os.path.join(work, "log"))
             return json.load(open(out))
         deck_dir = codes.LIGGGHTS_DECKS if code == "liggghts" else codes.LAMMPS_DECKS
-        data = path + (".liggghts.data" if code == "liggghts" else ".lammps.data")
+        data = os.path.join(work, "packing.data")   # what `harness pack` writes beside it
+        p.write_lammps_data(data, p.box(margin=3 * p.radius.max()),
+                            style="hybrid granular molecular"
+                            if code == "liggghts" else "hybrid sphere molecular",
+                            ntypes=2 if code == "liggghts" else 1)
         args = ["-in", os.path.join(deck_dir, "in.packing_check"), "-log", "none", "-echo",
                 "none"]
         extra = {"ghost_cut": repr(8 * float(p.radius.max()))} if code == "lammps" else {}
-        for k, v in {"deck_dir": deck_dir, "data": os.path.abspath(data),
-                     "integrator": integrator, "v0": repr(v0), **extra}.items():
-            args += ["-var", k, str(v)]
+        args += codes.var_args({"deck_dir": deck_dir, "data": os.path.abspath(data),
+                                "integrator": integrator, "v0": v0, **extra})
         res = codes.run(code, args, cwd=work, log_path=os.path.join(work, "log"))
     c = _parse_checks(res.log)
     m = re.search(r"(\d+) rigid bodies", res.log)

@@ -40,7 +40,8 @@ from .packing import Packing
 from .params import GRAIN_SHAPES, Model, ParameterError, make_model
 
 REPO = codes.REPO
-CACHE = os.path.join(REPO, "results", "packings", "cache")
+CACHE = os.path.join(REPO, ".cache", "packings")          # every build, by key (not committed)
+COMMITTED = os.path.join(REPO, "results", "packings")     # <scale>/<grain>_seed<N>.csv
 
 # slug sizes at D = 600 um; the aspect ratio stays the paper's 50 / 12.7
 SCALES = {
@@ -61,7 +62,8 @@ BUILD = {
     "mu_wall": 0.0,         # frictionless container
     "dt_over_te": 0.1,      # of the construction contact's t_e
     "vf_initial": 0.12,     # step (i) volume fraction
-    "v_piston": 1.0,        # m/s
+    "v_piston": 1.0,        # m/s, the compaction itself
+    "v_piston_fast": 10.0,  # m/s, down to a sub-particle above the settled pile
     "ke_settle": 1e-4,      # step (ii) over: kinetic energy below this fraction of the initial
     "ke_stop": 1e-7,        # at rest after step (iii): below this fraction of the initial
     "max_overlap": 0.02,    # of d_p, at the end of compaction; deeper: the piston jammed
@@ -71,7 +73,7 @@ BUILD = {
 VF_COMPACT = {"sphere": 0.53, "rod2": 0.50, "rod3": 0.47, "rod4": 0.44, "cube8": 0.36}
 VF_STEP = 0.03
 MAX_TRIES = 6
-LENGTH_TOL = 0.002   # slug length after expansion, relative; the diameter is exact
+LENGTH_TOL = 0.004   # slug length after expansion, relative (the issue: 0.5%); the diameter is exact
 VF_PUSH = 0.005      # the piston compacts this much beyond the density the pack settled at
 
 
@@ -101,6 +103,7 @@ class SlugSpec:
         decks = "".join(open(os.path.join(codes.LIGGGHTS_DECKS, f)).read() for f in (
             "in.slug_build", "contact_law.in", "integrate_sphere.in", "integrate_rigid.in"))
         blob = json.dumps({"spec": self.__dict__, "build": BUILD, "vf": VF_COMPACT,
+                           "iteration": [VF_STEP, MAX_TRIES, LENGTH_TOL, VF_PUSH],
                            "version": BUILD_VERSION}, sort_keys=True)
         return hashlib.sha1((blob + decks).encode()).hexdigest()[:16]
 
@@ -114,9 +117,10 @@ def spec_for(grain: str, scale: str = "smoke", seed: int = 1, slug_D: Optional[f
     D, L = SCALES[scale]
     spec = SlugSpec(grain, slug_D or D, slug_L or L, int(seed))
     m = spec.model  # validates
-    if m.n_grains < 20:
-        raise ParameterError(f"slug {spec.slug_D} x {spec.slug_L} m holds {m.n_grains} grains; "
-                             "allowed: at least 20 (slug_D of a few grain diameters)")
+    for name, v in (("slug_D", spec.slug_D), ("slug_L", spec.slug_L)):
+        if v < 5 * m.D:  # the compaction container must hold several grains across
+            raise ParameterError(f"parameter {name} = {v} m is too small for grains of "
+                                 f"D = {m.D} m; allowed range [{5 * m.D:.4g}, inf) m (5 D)")
     return spec
 
 
@@ -202,10 +206,10 @@ def _piston_stl(path: str, z: float, half: float) -> None:
 
 def compaction_container(m: Model, n: int, vf_c: float, D: float, L: float):
     """radius and length of the step (iii) pack such that, after the hydrostatic expansion by s,
-    the grains' outer surfaces span D x L: a grain touching the wall or the cap has its centre
-    about half a sub-particle in, and that half does not expand, so
-    s (R_c - a) + a = D/2 and s (L_c - 2a) + 2a = L with a = d_p / 2."""
-    a = m.d_p / 2
+    the grains' outer surfaces span D x L: a grain lying flat against the wall or the cap has
+    its centre a = its smallest half-extent in (d_p/2 for spheres and rods, d_p for cubes), and
+    that part does not expand, so s (R_c - a) + a = D/2 and s (L_c - 2a) + 2a = L."""
+    a = float((np.abs(body_offsets(m.grain, m.d_p)).max(axis=0) + m.d_p / 2).min())
     vol = n * math.pi / 6 * m.D**3
 
     def length(R_c):
@@ -241,19 +245,18 @@ def run_build(m: Model, subs: np.ndarray, R_c: float, L_c: float, work: str, pro
     _piston_stl(stl, z0, 1.05 * R_c)
     dt = bm.dt
     ke0 = n * 0.5 * m.m_grain * BUILD["v_settle"] ** 2
-    steps = int(math.ceil((z0 - L_c) / (BUILD["v_piston"] * dt)))
     out = os.path.join(work, "built.dump")
     vars_ = {"deck_dir": codes.LIGGGHTS_DECKS, "data": data,
-             "integrator": "sphere" if m.n_sub == 1 else "rigid", "radius": repr(R_c),
-             "dt": repr(dt), "skin": repr(0.3 * m.d_p), "v_settle": BUILD["v_settle"],
+             "integrator": "sphere" if m.n_sub == 1 else "rigid", "radius": R_c,
+             "dt": dt, "skin": 0.3 * m.d_p, "v_settle": BUILD["v_settle"],
              "g": BUILD["g"], "piston_stl": stl, "v_piston": BUILD["v_piston"],
-             "piston_steps": steps, "ke_settle": repr(BUILD["ke_settle"] * ke0),
-             "ke_stop": repr(BUILD["ke_stop"] * ke0), "chunk": 2000, "max_chunks": 100,
+             "piston_z0": z0, "piston_z1": L_c, "piston_gap": m.d_p,
+             "v_fast": BUILD["v_piston_fast"], "ke_settle": BUILD["ke_settle"] * ke0,
+             "ke_stop": BUILD["ke_stop"] * ke0, "chunk": 2000, "max_chunks": 100,
              "thermo_every": 2000, "out": out, **mapping.liggghts_vars(bm)}
     args = ["-in", os.path.join(codes.LIGGGHTS_DECKS, "in.slug_build"), "-echo", "none",
             "-log", "none"]
-    for k, v in vars_.items():
-        args += ["-var", k, str(v)]
+    args += codes.var_args(vars_)
     t0 = time.perf_counter()
     res = codes.run("liggghts", args, cwd=work, log_path=os.path.join(work, "build.log"),
                     timeout=6 * 3600)
@@ -438,8 +441,7 @@ def export(src: str, out: str) -> None:
     pk = Packing.read(src)
     os.makedirs(os.path.dirname(os.path.abspath(out)), exist_ok=True)
     pk.write(out)
-    lo, hi = pk.pos.min(axis=0) - 3 * pk.radius.max(), pk.pos.max(axis=0) + 3 * pk.radius.max()
-    box = list(zip(lo, hi))
+    box = pk.box(margin=3 * pk.radius.max())
     pk.write_lammps_data(out + ".liggghts.data", box, style="hybrid granular molecular",
                          ntypes=2)
     pk.write_lammps_data(out + ".lammps.data", box, style="hybrid sphere molecular", ntypes=1)
@@ -450,11 +452,30 @@ def export(src: str, out: str) -> None:
     os.replace(tmp, out + ".vtu")
 
 
-def get(spec: SlugSpec, progress=print) -> str:
-    """path of the cached packing for spec, building it if needed."""
+def committed_path(spec: SlugSpec, scale: str) -> str:
+    return os.path.join(COMMITTED, scale, f"{spec.grain}_seed{spec.seed}.csv")
+
+
+def find(spec: SlugSpec) -> Optional[str]:
+    """an existing packing for spec: the cache, or a committed one built with the same key."""
     path = os.path.join(CACHE, spec.key(), "packing.csv")
     if os.path.exists(path + ".json"):
         return path
+    for scale, (D, L) in SCALES.items():
+        c = committed_path(spec, scale)
+        if (D, L) == (spec.slug_D, spec.slug_L) and os.path.exists(c + ".json"):
+            with open(c + ".json") as f:
+                if json.load(f).get("key") == spec.key():
+                    return c
+    return None
+
+
+def get(spec: SlugSpec, progress=print) -> str:
+    """path of the packing for spec, building (and caching) it if needed."""
+    found = find(spec)
+    if found:
+        return found
+    path = os.path.join(CACHE, spec.key(), "packing.csv")
     pk = build(spec, progress)
     final_dir = os.path.dirname(path)
     tmpdir = final_dir + ".building"   # written whole, then renamed: a killed build leaves no

@@ -238,9 +238,8 @@ def _deck_run(code, deck, c, m, work, style, var_map):
     args = ["-in", os.path.join(deck_dir, deck), "-echo", "none", "-log", "none"]
     extra = {"ghost_cut": repr(float(np.ptp(p.pos, axis=0).max() + 4 * m.d_p))} \
         if code == "lammps" and c.family == "grain" else {}
-    for k, v in {"deck_dir": deck_dir, "data": data, "dt": repr(m.dt),
-                 "nsteps": n_steps(c, m), "traj": traj, **var_map, **extra}.items():
-        args += ["-var", k, str(v)]
+    args += codes.var_args({"deck_dir": deck_dir, "data": data, "dt": m.dt,
+                            "nsteps": n_steps(c, m), "traj": traj, **var_map, **extra})
     codes.run(code, args, cwd=work, log_path=os.path.join(work, c.name + ".log"))
     return pd.read_csv(traj, sep=r"\s+")
 

@@ -89,7 +89,7 @@ def test_pack_command(tmp_path):
 
 @pytest.mark.parametrize("args,needle", [
     (["--grain", "ellipsoid"], "invalid choice: 'ellipsoid'"),
-    (["--grain", "rod3", "--set", "slug_D=1e-3"], "allowed: at least 20"),
+    (["--grain", "rod3", "--set", "slug_D=1e-3"], "parameter slug_D = 0.001 m is too small"),
     (["--grain", "rod3", "--set", "e=0.5"], "does not shape a packing"),
 ])
 def test_pack_refuses_bad_input(tmp_path, args, needle):
