@@ -1,7 +1,8 @@
 """The slug: the paper's four-step construction (section 2.3, Fig. 4), built once, cached.
 
-(i)   grains randomly located but aligned (rods along the slug axis, cube faces normal to the
-      axes) in a cylinder narrower than the slug and longer than it      -> here, in numpy
+(i)   grains randomly located (the paper: aligned, rods along the slug axis; here randomly
+      oriented by default, see BUILD["orientation"]) in a cylinder narrower than the slug and
+      longer than it                                                      -> here, in numpy
 (ii)  all given 10 m/s towards a capped end, settled under gravity along their motion by
       near-plastic collisions                                             -> LIGGGHTS
 (iii) compacted by a piston to a length in the slug's aspect ratio        -> LIGGGHTS
@@ -125,16 +126,16 @@ def spec_for(grain: str, scale: str = "smoke", seed: int = 1, slug_D: Optional[f
 
 
 # --------------------------------------------------------------------------------------------
-# step (i): random, aligned, non-overlapping
+# step (i): random, non-overlapping; aligned (the paper) or randomly oriented
 # --------------------------------------------------------------------------------------------
-ALIGN = {  # body-frame rotation that aligns the grain with the slug axis (z)
-    "rod": np.array([[0, 0, -1], [0, 1, 0], [1, 0, 0]], float),  # body x -> z
-}
+ROD_TO_Z = np.array([[0, 0, -1], [0, 1, 0], [1, 0, 0]], float)  # body x (rod axis) -> z
 
 
 def aligned_offsets(grain: str, d_p: float) -> np.ndarray:
+    """sub-particle offsets of a grain aligned with the slug axis: rods along z, cube faces
+    normal to x, y, z."""
     off = body_offsets(grain, d_p)
-    return off @ ALIGN["rod"].T if grain.startswith("rod") else off
+    return off @ ROD_TO_Z.T if grain.startswith("rod") else off
 
 
 def random_quat(rng) -> np.ndarray:
@@ -226,8 +227,9 @@ def compaction_container(m: Model, n: int, vf_c: float, D: float, L: float):
     return R_c, length(R_c)
 
 
-def run_build(m: Model, subs: np.ndarray, R_c: float, L_c: float, work: str, progress):
-    """settle and compact in LIGGGHTS; returns sub-particle positions (N, 3) and grain ids."""
+def run_build(m: Model, subs: np.ndarray, R_c: float, L_c: float, work: str):
+    """steps (ii)-(iii) in LIGGGHTS from the step (i) sub-particle positions ``subs`` (n, k, 3);
+    returns the sub-particle positions (N, 3), their grain ids and the wall time."""
     bm = build_model(m)
     n = len(subs)
     pos = subs.reshape(-1, 3)
@@ -235,13 +237,12 @@ def run_build(m: Model, subs: np.ndarray, R_c: float, L_c: float, work: str, pro
     vel = np.tile([0.0, 0.0, -BUILD["v_settle"]], (len(pos), 1))
     p = Packing(grain=grain, pos=pos, radius=np.full(len(pos), m.d_p / 2), vel=vel,
                 density=m.rho_p, shape=m.grain)
-    top = pos[:, 2].max() + m.d_p
+    z0 = pos[:, 2].max() + m.d_p   # the piston closes the top from the start
     data = os.path.join(work, "step_i.data")
     p.write_lammps_data(data, [(-1.5 * R_c, 1.5 * R_c), (-1.5 * R_c, 1.5 * R_c),
-                               (-2 * m.d_p, 2 * top)],   # room above for grains that bounce
-                        style="hybrid granular molecular", ntypes=2)
+                               (-2 * m.d_p, 2 * z0)], style="hybrid granular molecular",
+                        ntypes=2)
     stl = os.path.join(work, "piston.stl")
-    z0 = top
     _piston_stl(stl, z0, 1.05 * R_c)
     dt = bm.dt
     ke0 = n * 0.5 * m.m_grain * BUILD["v_settle"] ** 2
@@ -266,7 +267,7 @@ def run_build(m: Model, subs: np.ndarray, R_c: float, L_c: float, work: str, pro
                                   "fell below its threshold)", res.log)
     rows = np.loadtxt(out, skiprows=9, ndmin=2)
     rows = rows[np.argsort(rows[:, 0])]
-    return rows[:, 2:5], rows[:, 1].astype(int) - 1, time.perf_counter() - t0, res.log
+    return rows[:, 2:5], rows[:, 1].astype(int) - 1, time.perf_counter() - t0
 
 
 # --------------------------------------------------------------------------------------------
@@ -380,7 +381,7 @@ def build(spec: SlugSpec, progress=print) -> Packing:
         rng = np.random.default_rng(rng_seed)
         subs0 = random_placed(m, n, R_c, L_i, rng, BUILD["orientation"])
         with tempfile.TemporaryDirectory(prefix="pack-") as work:
-            pos, grain, wall, log = run_build(m, subs0, R_c, L_c, work, progress)
+            pos, grain, wall = run_build(m, subs0, R_c, L_c, work)
         ov = max_overlap(pos, grain, m.d_p)
         top = pos[:, 2].max() + m.d_p / 2
         vf_pack = n * math.pi / 6 * m.D**3 / (math.pi * R_c**2 * top)
