@@ -87,8 +87,36 @@ def main(scale: str = "paper") -> int:
         fig.savefig(os.path.join(OUT, f"rod_orientations_{scale}.png"), dpi=150)
         plt.close(fig)
     write_json(os.path.join(OUT, f"summary_{scale}.json"), summary)
+    write_table()
     print(json.dumps(summary, indent=1))
     return 0
+
+
+def write_table() -> None:
+    """results/packings/README.md: one row per packing summarised so far, every scale."""
+    from .io import atomic_write
+    rows = ["# Slug packings", "",
+            "Built by `make packings` / `python -m harness pack` (harness/slug.py, the paper's "
+            "four steps); regenerated table: `make packing-figures`. Targets: volume fraction "
+            "0.25, the scale's diameter and length, all within 0.5%. S: order parameter of the "
+            "rod axes against the slug axis (1 aligned, 0 isotropic, -1/2 perpendicular).", "",
+            "| scale | grain | grains | sub-particles | volume fraction | D (mm) | L (mm) | S "
+            "| deepest overlap / d_p | tries | build wall time (s) |",
+            "|---|---|---|---|---|---|---|---|---|---|---|"]
+    for scale in ("smoke", "study", "paper"):
+        path = os.path.join(OUT, f"summary_{scale}.json")
+        if not os.path.exists(path):
+            continue
+        for g, s in json.load(open(path)).items():
+            S = "-" if s["order_parameter_S"] is None else f"{s['order_parameter_S']:+.3f}"
+            rows.append(f"| {scale} | {g} | {s['n_grains']} | {s['n_subparticles']} | "
+                        f"{s['volume_fraction']:.4f} | {1e3 * s['slug_diameter']:.3f} | "
+                        f"{1e3 * s['slug_length']:.3f} | {S} | {s['max_overlap_over_d_p']:.1e} | "
+                        f"{s['tries']} | {s['build_wall_s']:.0f} |")
+    rows += ["", "Figures: `sections_<scale>.png` (a cut y = 0 through each slug, like the "
+             "paper's Fig. 4d), `rod_orientations_<scale>.png` (|cos| of the rod axes against "
+             "the isotropic distribution)."]
+    atomic_write(os.path.join(OUT, "README.md"), "\n".join(rows) + "\n")
 
 
 if __name__ == "__main__":

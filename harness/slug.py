@@ -79,7 +79,7 @@ VF_PUSH = 0.005      # the piston compacts this much beyond the density the pack
 
 
 # bump when the construction algorithm in this file changes: cached packings are rebuilt
-BUILD_VERSION = 1
+BUILD_VERSION = 2   # 2: overlaps left by the expansion are separated (slug.separate)
 
 
 class BuildError(RuntimeError):
@@ -331,24 +331,55 @@ def scale_for_diameter(m, cents, quats, D):
     return 0.5 * (lo + hi)
 
 
-def max_overlap(pos: np.ndarray, grain: np.ndarray, d: float) -> float:
-    """deepest overlap between sub-particles of different grains, as a fraction of d."""
-    cell = d
-    keys = np.floor(pos / cell).astype(int)
+def overlaps(pos: np.ndarray, grain: np.ndarray, d: float):
+    """every overlapping pair of sub-particles of different grains: (i, j, depth), i < j."""
+    keys = np.floor(pos / d).astype(int)
     grid: Dict[tuple, list] = {}
     for i, k in enumerate(map(tuple, keys)):
         grid.setdefault(k, []).append(i)
-    worst = 0.0
+    out = []
     for k, members in grid.items():
-        near = [j for dx in (-1, 0, 1) for dy in (-1, 0, 1) for dz in (-1, 0, 1)
-                for j in grid.get((k[0] + dx, k[1] + dy, k[2] + dz), ())]
+        near = np.array([j for dx in (-1, 0, 1) for dy in (-1, 0, 1) for dz in (-1, 0, 1)
+                         for j in grid.get((k[0] + dx, k[1] + dy, k[2] + dz), ())])
         a = np.array(members)
-        b = np.array(near)
-        dd = np.linalg.norm(pos[a][:, None, :] - pos[b][None, :, :], axis=2)
-        other = grain[a][:, None] != grain[b][None, :]
-        if other.any():
-            worst = max(worst, float((d - dd[other]).max()) / d)
-    return max(worst, 0.0)
+        dd = np.linalg.norm(pos[a][:, None, :] - pos[near][None, :, :], axis=2)
+        hit = (grain[a][:, None] != grain[near][None, :]) & (dd < d) & \
+            (a[:, None] < near[None, :])
+        for ia, jb in zip(*np.nonzero(hit)):
+            out.append((int(a[ia]), int(near[jb]), float(d - dd[ia, jb])))
+    return out
+
+
+def max_overlap(pos: np.ndarray, grain: np.ndarray, d: float) -> float:
+    """deepest overlap between sub-particles of different grains, as a fraction of d."""
+    return max((depth for _, _, depth in overlaps(pos, grain, d)), default=0.0) / d
+
+
+def separate(m: Model, cents: np.ndarray, quats: np.ndarray, max_iter: int = 200):
+    """translate overlapping grains apart, rigidly, until no two touch.
+
+    The affine expansion moves centroids apart, but two crossed rods (or a rod across a cube
+    edge) can still overlap after it, their centroids being far apart while two of their
+    sub-particles are not. Each overlapping pair is pushed apart along its sub-particles' line
+    of centres, half the depth (plus a hair) each; a few sweeps remove every overlap. Spheres
+    never need it. Returns the new centroids, the sweeps taken and the largest shift."""
+    cents = cents.copy()
+    start = cents.copy()
+    d = m.d_p
+    gidx = np.repeat(np.arange(len(cents)), m.n_sub)
+    for sweep in range(max_iter):
+        pos = expanded(m, cents, quats, 1.0)
+        pairs = overlaps(pos, gidx, d)
+        if not pairs:
+            return cents, sweep, float(np.linalg.norm(cents - start, axis=1).max())
+        push = np.zeros_like(cents)
+        for i, j, depth in pairs:
+            n = (pos[j] - pos[i]) / np.linalg.norm(pos[j] - pos[i])
+            step = 0.5 * (depth + 1e-6 * d) * n
+            push[gidx[i]] -= step
+            push[gidx[j]] += step
+        cents += push
+    raise BuildError(f"overlaps left after {max_iter} separation sweeps")
 
 
 def order_parameter(m: Model, quats) -> Optional[float]:
@@ -412,9 +443,18 @@ def build(spec: SlugSpec, progress=print) -> Packing:
             L_adj += (spec.slug_L - L_e) / s
     else:
         raise BuildError(f"no packing in {MAX_TRIES} tries: {history}")
+    return finish(spec, m, s * cents, quats, s, history, time.perf_counter() - t_start)
+
+
+def finish(spec: SlugSpec, m: Model, cents, quats, s, history, build_wall_s) -> Packing:
+    """after the expansion: separate what still overlaps, put the slug's front face at z = 0,
+    measure it and record how it was made."""
+    cents, sweeps, moved = separate(m, cents, quats)
+    final = expanded(m, cents, quats, 1.0)
     shift = np.array([0.0, 0.0, m.d_p / 2 - final[:, 2].min()])  # slug front face at z = 0
     final += shift
-    cents = s * cents + shift
+    cents = cents + shift
+    n = len(cents)
     D_e, L_e = extents(final, m.d_p / 2)
     vf = n * math.pi / 6 * m.D**3 / (math.pi / 4 * D_e**2 * L_e)
     gidx = np.repeat(np.arange(n), m.n_sub)
@@ -424,8 +464,9 @@ def build(spec: SlugSpec, progress=print) -> Packing:
         "volume_fraction": vf, "volume_fraction_target": spec.volume_fraction,
         "hydrostatic_scale": s, "H": 3 * (s - 1), "d_p": m.d_p,
         "max_overlap_over_d_p": max_overlap(final, gidx, m.d_p),
+        "separation_sweeps": sweeps, "separation_max_shift_over_d_p": moved / m.d_p,
         "order_parameter_S": order_parameter(m, quats),
-        "build": dict(BUILD), "tries": history, "build_wall_s": time.perf_counter() - t_start,
+        "build": dict(BUILD), "tries": history, "build_wall_s": build_wall_s,
         "code": "LIGGGHTS", "code_version": codes.version("liggghts"),
         "key": spec.key(),
     }

@@ -10,13 +10,14 @@ import pytest
 
 from harness import readers, slug
 from harness.packing import Packing
+from harness.params import GRAIN_SHAPES
 
 pytestmark = pytest.mark.codes
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 TOL = 0.005  # the issue: volume fraction and dimensions within 0.5%
 
 
-@pytest.fixture(scope="module", params=["sphere", "rod3", "cube8"])
+@pytest.fixture(scope="module", params=list(GRAIN_SHAPES))
 def packing(request):
     return slug.get(slug.spec_for(request.param, "smoke", 1), progress=lambda s: None)
 
