@@ -119,6 +119,21 @@ def cmd_packings(args) -> int:
     return 0
 
 
+def cmd_run(args) -> int:
+    import os
+    from . import impact, slug
+    model = _model(args, grain=args.grain).with_values(alpha=args.alpha)  # validates alpha too
+    if args.code == "yade":
+        from . import mapping
+        mapping.yade_values(model)
+    slug.spec_for(args.grain, args.scale, model.seed)      # validates before anything runs
+    s = impact.run_case(args.code, args.grain, args.alpha, args.scale, model, args.out)
+    print(f"{os.path.join(args.out, 'summary.json')}: {s['status']} {s['reason']} "
+          f"I_T/I0 = {s['IT_over_I0']:.4f} (z {s['IT_z_over_I0']:.4f}, y {s['IT_y_over_I0']:.4f}),"
+          f" J_T^y/I0 = {s['JT_y_over_I0']:.4f}, {s['steps']} steps, {s['wall_s']:.1f} s")
+    return 0 if s["status"] == "ok" else 4
+
+
 def build_parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(prog="python -m harness", description=__doc__)
     sub = ap.add_subparsers(dest="command", required=True)
@@ -150,6 +165,14 @@ def build_parser() -> argparse.ArgumentParser:
     ps.add_argument("--grains", nargs="+", default=list(params.GRAIN_SHAPES),
                     choices=params.GRAIN_SHAPES)
     ps.set_defaults(func=cmd_packings)
+    rn = sub.add_parser("run", help="one slug impact (section 3 of the paper)")
+    rn.add_argument("--code", required=True, choices=("yade", "liggghts"))
+    rn.add_argument("--grain", required=True, choices=params.GRAIN_SHAPES)
+    rn.add_argument("--alpha", type=float, default=90.0, help="target angle, deg (90: normal)")
+    rn.add_argument("--scale", default="smoke", choices=("smoke", "study", "paper"))
+    rn.add_argument("--out", required=True, help="folder for summary.json and forces.csv")
+    _model_args(rn)
+    rn.set_defaults(func=cmd_run)
     return ap
 
 

@@ -1,0 +1,231 @@
+"""Slug impact on a rigid target (the paper's section 3): scene geometry, runs, momenta.
+
+Frame: the slug moves along -z at v0; the target plane passes through the origin with normal
+n = (0, cos a, sin a) (a = alpha: 90 deg normal impact, 45 deg inclined). In-plane axes:
+x (width) and t = (0, sin a, -cos a), along which the grains flow downhill ("positive y" in the
+paper). The target is split at t = 0 into a bottom half (t < 0, "b") and an upper half
+(t > 0, "u") for J_T^y (eq. 3.1).
+
+Momenta, normalised by I0 = m_slug v0 and signed as in the paper (I_T^z > 0 along the slug's
+travel, I_T^y > 0 in the frictionless inclined case of eq. 3.4):
+    I_T^z = -int F_z dt,  I_T^y = -int F_y dt  (F: force of the grains on the target),
+    I_T = sqrt(I_T^z^2 + I_T^y^2),  J_T^y = int |F_y^b| + |F_y^u| dt.
+"""
+from __future__ import annotations
+
+import math
+import os
+import re
+
+import numpy as np
+import pandas as pd
+
+# target sizes of the paper: width x length along the slope
+TARGET = {"normal": (50e-3, 50e-3), "inclined": (50e-3, 100e-3)}
+
+
+def frame(alpha_deg: float):
+    a = math.radians(alpha_deg)
+    n = np.array([0.0, math.cos(a), math.sin(a)])
+    t = np.array([0.0, math.sin(a), -math.cos(a)])
+    return n, t
+
+
+def target_size(alpha_deg: float):
+    return TARGET["normal"] if abs(alpha_deg - 90.0) < 1e-9 else TARGET["inclined"]
+
+
+def half_triangles(alpha_deg: float):
+    """two triangles per half: {"b": [...], "u": [...]} of 3 vertices each."""
+    n, t = frame(alpha_deg)
+    W, Lt = target_size(alpha_deg)
+    ex = np.array([1.0, 0.0, 0.0])
+    out = {}
+    for name, (w0, w1) in {"b": (-Lt / 2, 0.0), "u": (0.0, Lt / 2)}.items():
+        c = [ex * -W / 2 + t * w0, ex * W / 2 + t * w0, ex * W / 2 + t * w1, ex * -W / 2 + t * w1]
+        out[name] = [(c[0], c[1], c[2]), (c[0], c[2], c[3])]
+    return out
+
+
+def write_stl(path: str, tris, normal) -> None:
+    lines = ["solid half"]
+    for tri in tris:
+        lines += [f"facet normal {normal[0]!r} {normal[1]!r} {normal[2]!r}", "outer loop"]
+        lines += [f"vertex {float(v[0])!r} {float(v[1])!r} {float(v[2])!r}" for v in tri]
+        lines += ["endloop", "endfacet"]
+    lines.append("endsolid half")
+    with open(path, "w") as f:
+        f.write("\n".join(lines) + "\n")
+
+
+def place_slug(pos: np.ndarray, radius: float, alpha_deg: float, gap: float) -> np.ndarray:
+    """translate the slug along z so that its closest sub-particle is ``gap`` from the plane."""
+    n, _ = frame(alpha_deg)
+    dist = pos @ n - radius        # signed distance of each surface to the plane
+    shift = gap - dist.min()
+    return pos + np.array([0.0, 0.0, shift / n[2]])
+
+
+def momenta(forces: pd.DataFrame, dt: float, I0: float) -> dict:
+    """transmitted momenta from the per-step forces on the two halves."""
+    fy = forces.fby + forces.fuy
+    fz = forces.fbz + forces.fuz
+    Iz = -fz.sum() * dt
+    Iy = -fy.sum() * dt
+    J = (forces.fby.abs() + forces.fuy.abs()).sum() * dt
+    Ix = -(forces.fbx + forces.fux).sum() * dt
+    return {"IT_z_over_I0": Iz / I0, "IT_y_over_I0": Iy / I0,
+            "IT_over_I0": math.hypot(Iz, Iy) / I0, "JT_y_over_I0": J / I0,
+            "IT_x_over_I0": Ix / I0}
+
+
+def time_series(forces: pd.DataFrame, dt: float, I0: float) -> pd.DataFrame:
+    """i_T^z(t), i_T^y(t) normalised, per step."""
+    t = forces.step * dt
+    return pd.DataFrame({"t": t, "iTz_over_I0": -(forces.fbz + forces.fuz).cumsum() * dt / I0,
+                         "iTy_over_I0": -(forces.fby + forces.fuy).cumsum() * dt / I0,
+                         "Fz": forces.fbz + forces.fuz, "Fy": forces.fby + forces.fuy})
+
+
+# ------------------------------------------------------------------------------------------
+# running one case
+# ------------------------------------------------------------------------------------------
+GAP_OVER_DP = 0.5       # slug starts this far (in d_p) from the target
+V_TOL = 0.01            # impact over when no grain approaches faster than V_TOL v0 ...
+CHUNK_STEPS = 500       # ... checked every CHUNK_STEPS steps
+
+
+def prepare(code: str, grain: str, alpha: float, scale: str, model, work: str):
+    """the packing of the case, moving at v0, placed above the target; files for the code."""
+    from . import slug
+    from .packing import Packing
+    spec = slug.spec_for(grain, scale, model.seed)
+    src = slug.get(spec, progress=lambda s: None)
+    p = Packing.read(src)
+    r = p.radius[0]
+    p.pos = place_slug(p.pos, r, alpha, GAP_OVER_DP * 2 * r)
+    p.vel = np.tile([0.0, 0.0, -model.v0], (p.n_sub, 1))
+    n, _ = frame(alpha)
+    halves = half_triangles(alpha)
+    files = {}
+    for h, tris in halves.items():
+        files[h] = os.path.join(work, f"half_{h}.stl")
+        write_stl(files[h], tris, n)
+    allv = np.vstack([p.pos] + [np.array(t).reshape(-1, 3) for t in halves.values()])
+    margin = 4 * 2 * r
+    box = list(zip(allv.min(axis=0) - margin, allv.max(axis=0) + margin))
+    return spec, src, p, files, box
+
+
+def run_case(code: str, grain: str, alpha: float, scale: str, model, out_dir: str,
+             max_time_over_L: float = 4.0) -> dict:
+    """run one impact; write out_dir/summary.json and out_dir/forces.csv; return the summary."""
+    import json
+    import tempfile
+    import time
+    from . import codes, mapping
+    from .io import atomic_write, write_json
+    m = model
+    with tempfile.TemporaryDirectory(prefix=f"impact-{code}-") as work:
+        spec, src, p, stl, box = prepare(code, grain, alpha, scale, m, work)
+        n, _ = frame(alpha)
+        I0 = float(p.masses.sum()) * m.v0
+        dt = m.dt
+        W, Lt = target_size(alpha)
+        # a bound, not the end (the codes end the run when nothing approaches the target)
+        t_max = max_time_over_L * (spec.slug_L + Lt / 2) / m.v0
+        max_chunks = int(math.ceil(t_max / (dt * CHUNK_STEPS)))
+        # the slug's tail reaches the target plane by then (its far end, at v0)
+        t_tail = float((p.pos @ n).max() / n[2] / m.v0 + 2 * spec.slug_D / m.v0)
+        t0 = time.perf_counter()
+        if code == "liggghts":
+            data = os.path.join(work, "slug.data")
+            p.write_lammps_data(data, box, style="hybrid granular molecular", ntypes=2)
+            forces_path = os.path.join(work, "forces.txt")
+            final = os.path.join(work, "final.dump")
+            args = ["-in", os.path.join(codes.LIGGGHTS_DECKS, "in.slug_impact"), "-echo", "none",
+                    "-log", "none"] + codes.var_args({
+                        "deck_dir": codes.LIGGGHTS_DECKS, "data": data,
+                        "integrator": "sphere" if p.n_sub == p.n_grains else "rigid",
+                        "half_b": stl["b"], "half_u": stl["u"], "dt": dt,
+                        "skin": 0.3 * 2 * p.radius[0], "binsize": 2 * 2 * p.radius[0] * 1.3,
+                        "chunk": CHUNK_STEPS, "max_chunks": max_chunks, "nx": n[0], "ny": n[1],
+                        "nz": n[2], "v_tol": V_TOL * m.v0, "hw": W / 2, "hl": Lt / 2,
+                        "t_tail": t_tail,
+                        "forces": forces_path, "final": final,
+                        **mapping.liggghts_vars(m)})
+            res = codes.run("liggghts", args, cwd=work, log_path=os.path.join(work, "log"),
+                            timeout=6 * 3600)
+            forces = pd.read_csv(forces_path, sep=r"\s+")
+            fin = np.loadtxt(final, skiprows=9, ndmin=2)
+            n_final = len(fin)
+            # the balance closes at the last chunk with every grain still in the box
+            chunks = [tuple(map(float, r.split())) for r in re.findall(
+                r"^\s*(\d+\s+\d+\s+\S+\s+\S+\s+\S+\s+\S+\s+\S+)\s*$", res.log, re.M)]
+            whole = [c for c in chunks if int(c[1]) == p.n_sub]
+            step_b, p_final = (int(whole[-1][0]), np.array(whole[-1][4:7])) if whole else (0, None)
+            finished = "IMPACT OVER" in res.log
+            version = codes.version("liggghts")
+        elif code == "yade":
+            pk = os.path.join(work, "slug.csv")
+            p.write(pk)
+            halves = os.path.join(work, "halves.txt")
+            with open(halves, "w") as f:
+                for h, tris in half_triangles(alpha).items():
+                    for tri in tris:
+                        f.write(h + " " + " ".join(repr(float(c)) for v in tri for c in v) + "\n")
+            v = mapping.yade_values(m)
+            row = {"description": "case", "packing": pk, "halves": halves, **v, "vz": -m.v0,
+                   "nx": n[0], "ny": n[1], "nz": n[2], "vTol": V_TOL * m.v0, "hw": W / 2,
+                   "hl": Lt / 2, "tTail": t_tail, "dt": dt,
+                   "chunk": CHUNK_STEPS, "maxChunks": max_chunks, "outdir": work}
+            table = os.path.join(work, "case.table")
+            with open(table, "w") as f:
+                f.write(" ".join(row) + "\n" + " ".join(
+                    str(x) if isinstance(x, str) else repr(float(x)) for x in row.values()) + "\n")
+            res = codes.run("yade", ["-n", "-x", os.path.join(codes.YADE_SCRIPTS, "slug_impact.py"),
+                                     table], cwd=work, log_path=os.path.join(work, "log"),
+                            timeout=6 * 3600)
+            forces = pd.read_csv(os.path.join(work, "case.forces.csv"))
+            fin = pd.read_csv(os.path.join(work, "case.final.csv"))
+            p_final = (fin[["vx", "vy", "vz"]].to_numpy() * fin[["mass"]].to_numpy()).sum(axis=0)
+            n_final = p.n_sub  # YADE loses nothing: there is no box
+            step_b = int(forces.step.max())
+            finished = "IMPACT OVER" in res.log
+            version = codes.version("yade")
+        else:
+            raise ValueError(f"code {code!r}: allowed yade, liggghts")
+        wall = time.perf_counter() - t0
+        log_tail = "\n".join(res.log.strip().splitlines()[-15:])
+    mom = momenta(forces, dt, I0)
+    p_initial = np.array([0.0, 0.0, -I0])
+    # momentum balance: the target's impulse up to step_b is minus the slug's momentum change
+    # (step_b: the end, or the last check with every grain in the box)
+    upto = forces[forces.step <= step_b]
+    impulse = np.array([(upto.fbx + upto.fux).sum(), (upto.fby + upto.fuy).sum(),
+                        (upto.fbz + upto.fuz).sum()]) * dt
+    balance = float(np.linalg.norm(impulse + (p_final - p_initial))) / I0 \
+        if p_final is not None else float("nan")
+    status, reason = "ok", ""
+    if not finished:
+        status, reason = "failed", "the impact did not end within the time bound"
+    elif not np.all(np.isfinite(forces.to_numpy())):
+        status, reason = "unstable", "NaN in the target force"
+    elif not balance <= 1e-3:
+        status, reason = "unstable", f"target impulse and slug momentum change differ by {balance:.2e} I0"
+    summary = {
+        "code": code, "code_version": version, "grain": grain, "alpha_deg": alpha,
+        "scale": scale, "parameters": m.record(), "seed": spec.seed, "packing": src,
+        "packing_key": spec.key(), "dt": dt, "dt_over_te": m.dt_over_te,
+        "steps": int(forces.step.max()), "n_grains": p.n_grains, "n_subparticles": p.n_sub,
+        "I0": I0, "wall_s": wall, "status": status, "reason": reason,
+        "momentum_balance_error": balance, "momentum_balance_step": step_b,
+        "subparticles_left_box": p.n_sub - n_final, **mom,
+    }
+    if status != "ok":
+        summary["log_tail"] = log_tail
+    os.makedirs(out_dir, exist_ok=True)
+    atomic_write(os.path.join(out_dir, "forces.csv"),
+                 time_series(forces, dt, I0).to_csv(index=False))
+    write_json(os.path.join(out_dir, "summary.json"), summary)
+    return summary

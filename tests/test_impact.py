@@ -1,0 +1,92 @@
+"""Slug impacts at smoke scale in YADE and LIGGGHTS (the rigid-grain issue, first part): the
+frictionless momentum split of eq. (3.4), the normal-impact momentum, the momentum balance, and
+the two codes on the same packing."""
+import json
+import math
+import os
+import subprocess
+import sys
+
+import pytest
+
+from harness import impact
+from harness.params import make_model
+
+pytestmark = pytest.mark.codes
+REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+_runs = {}
+
+
+def run(code, grain, alpha, mu_T, tmp_path_factory):
+    key = (code, grain, alpha, mu_T)
+    if key not in _runs:
+        out = tmp_path_factory.mktemp("impact")
+        _runs[key] = impact.run_case(code, grain, alpha, "smoke", make_model(mu_T=mu_T), str(out))
+    return _runs[key]
+
+
+@pytest.mark.parametrize("code", ["yade", "liggghts"])
+@pytest.mark.parametrize("alpha", [45.0, 30.0])
+def test_frictionless_split(code, alpha, tmp_path_factory):
+    """mu_T = 0: the target force is along its normal, so I_T^z / I_T^y = tan(alpha) exactly
+    (eq. 3.4); grains touching the target's edges are the only exception (tolerance 1%). The
+    magnitude is I0 sin(alpha) with no rebound, and more with some: at least that, at most
+    (1 + e_target) I0 sin(alpha)."""
+    s = run(code, "sphere", alpha, 0.0, tmp_path_factory)
+    assert s["status"] == "ok", s
+    a = math.radians(alpha)
+    assert s["IT_z_over_I0"] / s["IT_y_over_I0"] == pytest.approx(math.tan(a), rel=0.01)
+    e_t = make_model().restitution("target")
+    assert math.sin(a) <= s["IT_over_I0"] <= (1 + e_t) * math.sin(a)
+
+
+@pytest.mark.parametrize("code", ["yade", "liggghts"])
+def test_normal_impact(code, tmp_path_factory):
+    """alpha = 90: I_T/I0 between 1 (no rebound) and 1 + e_target; with mu_T = 0 no momentum
+    goes along the target (J_T^y/I0 below 1%, edge contacts only) and I_T^y ~ 0."""
+    s = run(code, "sphere", 90.0, 0.0, tmp_path_factory)
+    assert s["status"] == "ok", s
+    assert 1.0 <= s["IT_over_I0"] <= 1 + make_model().restitution("target")
+    assert s["JT_y_over_I0"] < 0.01 and abs(s["IT_y_over_I0"]) < 0.01
+    assert s["momentum_balance_error"] < 1e-3
+
+
+@pytest.mark.parametrize("grain", ["sphere", "rod3", "cube8"])
+def test_codes_agree_on_the_same_packing(grain, tmp_path_factory):
+    """45 deg, mu_T = 1, the same smoke packing: YADE and LIGGGHTS integrate the same law
+    (tests/test_verification.py), so their momenta differ only by chaos. Measured on 437 grains:
+    I_T within 0.4-0.8%, its components within 1-3%. Tolerances 2% and 5% until the seed-to-seed
+    spread (the rigid-grain report) gives a measured noise band."""
+    y = run("yade", grain, 45.0, 1.0, tmp_path_factory)
+    g = run("liggghts", grain, 45.0, 1.0, tmp_path_factory)
+    assert y["status"] == g["status"] == "ok"
+    assert y["packing_key"] == g["packing_key"] and y["n_subparticles"] == g["n_subparticles"]
+    assert y["IT_over_I0"] == pytest.approx(g["IT_over_I0"], rel=0.02)
+    for q in ("IT_z_over_I0", "IT_y_over_I0"):
+        assert y[q] == pytest.approx(g[q], rel=0.05), q
+
+
+def test_summary_has_provenance(tmp_path):
+    out = tmp_path / "case"
+    r = subprocess.run([sys.executable, "-m", "harness", "run", "--code", "liggghts", "--grain",
+                        "sphere", "--alpha", "45", "--set", "mu_T=0.5", "--out", str(out)],
+                       cwd=REPO, capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    s = json.load(open(out / "summary.json"))
+    for k in ("code", "code_version", "parameters", "seed", "dt", "steps", "n_grains",
+              "n_subparticles", "wall_s", "status", "IT_z_over_I0", "IT_y_over_I0",
+              "IT_over_I0", "JT_y_over_I0"):
+        assert k in s
+    assert s["parameters"]["values"]["mu_T"] == 0.5 and s["parameters"]["values"]["alpha"] == 45
+    assert os.path.exists(out / "forces.csv")
+
+
+@pytest.mark.parametrize("args", [["--alpha", "120"], ["--set", "Kn=-1"],
+                                  ["--set", "normal_force=unclipped", "--code", "yade"]])
+def test_refused_run_writes_no_summary(tmp_path, args):
+    out = tmp_path / "case"
+    base = ["--code", "liggghts"] if "--code" not in args else []
+    r = subprocess.run([sys.executable, "-m", "harness", "run", *base, "--grain", "sphere",
+                        *args, "--out", str(out)], cwd=REPO, capture_output=True, text=True)
+    assert r.returncode == 2, r.stderr
+    assert not out.exists()

@@ -1,0 +1,98 @@
+# -*- coding: utf-8 -*-
+"""A slug of grains (spheres or clumps) hits a rigid target made of two halves of facets; the
+force on each half is summed every step, so the transmitted momenta and J_T^y (eq. 3.1)
+integrate exactly. No gravity.
+
+Parameters come as a YADE parameter table, one case per line (yade-batch style):
+
+    yade -n -x yade_scripts/slug_impact.py case.table
+
+  description  case name; outputs go to <outdir>/<description>.forces.csv and .final.csv
+  packing      code-neutral packing CSV (harness/packing.py), already placed above the target
+  halves       file with 4 triangles, one per line: half x1 y1 z1 x2 y2 z2 x3 y3 z3
+  kn ks cn knW ksW cnW muP muT density    contact law, as harness/mapping.yade_values gives it
+  vz           slug velocity along z (negative: towards the target)
+  nx ny nz     target normal; vTol: the impact is over when no grain above the target (within
+               its half-width hw along x and half-length hl along the slope) approaches faster,
+               or (once t > tTail, the slug's tail arrived) when the target is unloaded
+  dt chunk maxChunks outdir
+"""
+import csv
+import math
+import os
+import sys
+
+from yade import utils
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(sys.argv[0])))  # yade -x: argv[0] is this
+from slug_io import load_grains  # noqa: E402
+
+
+def run_case(p):
+    O.reset()
+    gmat = O.materials.append(ViscElMat(kn=p["kn"], ks=p["ks"], cn=p["cn"], cs=0.0,
+                                        frictionAngle=math.atan(p["muP"]), density=p["density"]))
+    wmat = O.materials.append(ViscElMat(kn=p["knW"], ks=p["ksW"], cn=p["cnW"], cs=0.0,
+                                        frictionAngle=math.atan(p["muT"])))
+    halves = {"b": [], "u": []}
+    with open(p["halves"]) as f:
+        for line in f:
+            h, *v = line.split()
+            v = [float(x) for x in v]
+            halves[h].append(O.bodies.append(utils.facet(
+                [v[0:3], v[3:6], v[6:9]], material=wmat, fixed=True)))
+    grains = load_grains(p["packing"], gmat, Vector3(0, 0, p["vz"]))
+    fa, fw = math.atan(p["muP"]), math.atan(p["muT"])
+    O.engines = [
+        ForceResetter(),
+        InsertionSortCollider([Bo1_Sphere_Aabb(), Bo1_Facet_Aabb()]),
+        InteractionLoop(
+            [Ig2_Sphere_Sphere_ScGeom(), Ig2_Facet_Sphere_ScGeom()],
+            [Ip2_ViscElMat_ViscElMat_ViscElPhys(
+                frictAngle=MatchMaker(matches=((gmat, gmat, fa), (gmat, wmat, fw))))],
+            [Law2_ScGeom_ViscElPhys_Basic()]),
+        NewtonIntegrator(damping=0.0, gravity=(0, 0, 0)),
+    ]
+    O.dt = p["dt"]
+    n = Vector3(p["nx"], p["ny"], p["nz"])
+    rows = []
+    finished = False
+    for chunk in range(int(p["maxChunks"])):
+        for _ in range(int(p["chunk"])):
+            O.step()
+            fb = sum((O.forces.f(i) for i in halves["b"]), Vector3.Zero)
+            fu = sum((O.forces.f(i) for i in halves["u"]), Vector3.Zero)
+            rows.append((O.iter, fb[0], fb[1], fb[2], fu[0], fu[1], fu[2]))
+        t = Vector3(0, p["nz"], -p["ny"])
+        approach = max([-(O.bodies[b].state.vel.dot(n)) for b in grains
+                        if abs(O.bodies[b].state.pos[0]) < p["hw"]
+                        and abs(O.bodies[b].state.pos.dot(t)) < p["hl"]
+                        and O.bodies[b].state.pos.dot(n) > 0] or [0.0])
+        unloaded = all(v == 0 for r in rows[-int(p["chunk"]):] for v in r[1:])  # whole chunk
+        if unloaded and (approach < p["vTol"] or O.time > p["tTail"]):
+            finished = True
+            break
+    out = os.path.join(p["outdir"], p["description"])
+    with open(out + ".forces.csv", "w") as f:
+        w = csv.writer(f)
+        w.writerow(["step", "fbx", "fby", "fbz", "fux", "fuy", "fuz"])
+        w.writerows(rows)
+    with open(out + ".final.csv", "w") as f:
+        w = csv.writer(f)
+        w.writerow(["mass", "vx", "vy", "vz"])
+        w.writerows((O.bodies[b].state.mass, *O.bodies[b].state.vel) for b in grains)
+    print("IMPACT OVER" if finished else "NOT FINISHED", p["description"], flush=True)
+
+
+def main():
+    strings = ("description", "packing", "halves", "outdir")
+    if os.environ.get("PARAM_TABLE"):  # yade-batch: one line
+        fname, line = os.environ["PARAM_TABLE"].rsplit(":", 1)
+        lines = {int(line): utils.TableParamReader(fname).paramDict()[int(line)]}
+    else:
+        lines = utils.TableParamReader(sys.argv[1]).paramDict()
+    for k in sorted(lines):
+        run_case({kk: (v if kk in strings else float(v)) for kk, v in lines[k].items()})
+
+
+main()
