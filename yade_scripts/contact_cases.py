@@ -26,23 +26,18 @@ Each trajectory row: time, force on grain 0 (minus that on the wall, or on grain
 position, velocity and angular velocity of grain 0 (and of grain 1 in a pair).
 """
 import csv
-import math
 import os
 import sys
 
 from yade import utils
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(sys.argv[0])))  # yade -x: argv[0] is this script
-from slug_io import load_grains  # noqa: E402
+from common import contact_law, load_grains, table_cases  # noqa: E402
 
 
 def run_case(p):
     O.reset()
-    # ViscElMat holds absolute kn, ks, cn (N/m, N s/m); cs = 0: no tangential dashpot in eq. (2.2)
-    gmat = O.materials.append(ViscElMat(kn=p["kn"], ks=p["ks"], cn=p["cn"], cs=0.0,
-                                        frictionAngle=math.atan(p["muP"]), density=p["density"]))
-    wmat = O.materials.append(ViscElMat(kn=p["knW"], ks=p["ksW"], cn=p["cnW"], cs=0.0,
-                                        frictionAngle=math.atan(p["muT"])))
+    gmat, wmat = contact_law(p)
     other = None
     if p["wall"]:
         L = 20e-3  # one triangle containing a 20 mm disc around the origin: no edge is touched
@@ -51,18 +46,6 @@ def run_case(p):
     grain_ids = load_grains(p["packing"], gmat)  # rigid grains: clumps, exact mass, inertia
     if other is None:
         other = grain_ids[1]
-    fa, fw = math.atan(p["muP"]), math.atan(p["muT"])
-    O.engines = [
-        ForceResetter(),
-        InsertionSortCollider([Bo1_Sphere_Aabb(), Bo1_Facet_Aabb()]),
-        InteractionLoop(
-            [Ig2_Sphere_Sphere_ScGeom(), Ig2_Facet_Sphere_ScGeom()],
-            [Ip2_ViscElMat_ViscElMat_ViscElPhys(
-                frictAngle=MatchMaker(matches=((gmat, gmat, fa), (gmat, wmat, fw))))],
-            [Law2_ScGeom_ViscElPhys_Basic()]),
-        NewtonIntegrator(damping=0.0, gravity=(0, 0, 0)),
-    ]
-    O.dt = p["dt"]
     tracked = grain_ids[:2]
     rows = []
     for step in range(int(p["nSteps"])):
@@ -85,15 +68,7 @@ def run_case(p):
 
 
 def main():
-    strings = ("description", "packing", "outdir")
-    if os.environ.get("PARAM_TABLE"):  # yade-batch: one line
-        fname, line = os.environ["PARAM_TABLE"].rsplit(":", 1)
-        lines = {int(line): utils.TableParamReader(fname).paramDict()[int(line)]}
-    else:
-        lines = utils.TableParamReader(sys.argv[1]).paramDict()
-    for n in sorted(lines):
-        raw = lines[n]
-        p = {k: (v if k in strings else float(v)) for k, v in raw.items()}
+    for p in table_cases(sys.argv, ("description", "packing", "outdir")):
         run_case(p)
         print("case done:", p["description"], flush=True)
 

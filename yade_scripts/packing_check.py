@@ -13,7 +13,7 @@ import sys
 
 import os  # noqa: E402
 sys.path.insert(0, os.path.dirname(os.path.abspath(sys.argv[0])))  # yade -x: argv[0] is this script
-from slug_io import load_grains  # noqa: E402
+from common import load_grains  # noqa: E402
 
 packing, vz, out = sys.argv[1], float(sys.argv[2]), sys.argv[3]
 mat = O.materials.append(ViscElMat(density=float(json.load(open(packing + ".json"))["density"])))

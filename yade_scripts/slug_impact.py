@@ -18,22 +18,18 @@ Parameters come as a YADE parameter table, one case per line (yade-batch style):
   dt chunk maxChunks outdir
 """
 import csv
-import math
 import os
 import sys
 
 from yade import utils
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(sys.argv[0])))  # yade -x: argv[0] is this
-from slug_io import load_grains  # noqa: E402
+from common import contact_law, load_grains, table_cases  # noqa: E402
 
 
 def run_case(p):
     O.reset()
-    gmat = O.materials.append(ViscElMat(kn=p["kn"], ks=p["ks"], cn=p["cn"], cs=0.0,
-                                        frictionAngle=math.atan(p["muP"]), density=p["density"]))
-    wmat = O.materials.append(ViscElMat(kn=p["knW"], ks=p["ksW"], cn=p["cnW"], cs=0.0,
-                                        frictionAngle=math.atan(p["muT"])))
+    gmat, wmat = contact_law(p)
     halves = {"b": [], "u": []}
     with open(p["halves"]) as f:
         for line in f:
@@ -42,18 +38,6 @@ def run_case(p):
             halves[h].append(O.bodies.append(utils.facet(
                 [v[0:3], v[3:6], v[6:9]], material=wmat, fixed=True)))
     grains = load_grains(p["packing"], gmat, Vector3(0, 0, p["vz"]))
-    fa, fw = math.atan(p["muP"]), math.atan(p["muT"])
-    O.engines = [
-        ForceResetter(),
-        InsertionSortCollider([Bo1_Sphere_Aabb(), Bo1_Facet_Aabb()]),
-        InteractionLoop(
-            [Ig2_Sphere_Sphere_ScGeom(), Ig2_Facet_Sphere_ScGeom()],
-            [Ip2_ViscElMat_ViscElMat_ViscElPhys(
-                frictAngle=MatchMaker(matches=((gmat, gmat, fa), (gmat, wmat, fw))))],
-            [Law2_ScGeom_ViscElPhys_Basic()]),
-        NewtonIntegrator(damping=0.0, gravity=(0, 0, 0)),
-    ]
-    O.dt = p["dt"]
     n = Vector3(p["nx"], p["ny"], p["nz"])
     rows = []
     finished = False
@@ -85,14 +69,8 @@ def run_case(p):
 
 
 def main():
-    strings = ("description", "packing", "halves", "outdir")
-    if os.environ.get("PARAM_TABLE"):  # yade-batch: one line
-        fname, line = os.environ["PARAM_TABLE"].rsplit(":", 1)
-        lines = {int(line): utils.TableParamReader(fname).paramDict()[int(line)]}
-    else:
-        lines = utils.TableParamReader(sys.argv[1]).paramDict()
-    for k in sorted(lines):
-        run_case({kk: (v if kk in strings else float(v)) for kk, v in lines[k].items()})
+    for p in table_cases(sys.argv, ("description", "packing", "halves", "outdir")):
+        run_case(p)
 
 
 main()
