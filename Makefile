@@ -7,7 +7,7 @@ HARNESS := $(PY) -m harness
 install:
 	@./install.sh
 
-## the tests CI runs (everything but the `slow` marker; about 2 minutes)
+## the tests CI runs (everything but the `slow` marker; about 4 minutes)
 test: install
 	$(PY) -m pytest -q -m "not slow"
 
