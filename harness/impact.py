@@ -202,8 +202,12 @@ def run_case(code: str, grain: str, alpha: float, scale: str, model, out_dir: st
     # momentum balance: the target's impulse up to step_b is minus the slug's momentum change
     # (step_b: the end, or the last check with every grain in the box)
     upto = forces[forces.step <= step_b]
-    impulse = np.array([(upto.fbx + upto.fux).sum(), (upto.fby + upto.fuy).sum(),
-                        (upto.fbz + upto.fuz).sum()]) * dt
+    F = np.column_stack([upto.fbx + upto.fux, upto.fby + upto.fuy, upto.fbz + upto.fuz])
+    impulse = F.sum(axis=0) * dt
+    if code == "liggghts" and len(F):
+        # velocity Verlet: full-step velocities carry only half of the last step's force
+        # (YADE's leap-frog velocities are half-step ones and carry all of it)
+        impulse -= 0.5 * F[-1] * dt
     balance = float(np.linalg.norm(impulse + (p_final - p_initial))) / I0 \
         if p_final is not None else float("nan")
     status, reason = "ok", ""
