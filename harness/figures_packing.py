@@ -78,7 +78,7 @@ def main(scale: str = "paper") -> int:
         for g, p in rods:
             c = np.abs(np.stack([quat_to_matrix(q)[:, 0] for q in p.quats])[:, 2])
             h, _ = np.histogram(c, bins=bins, density=True)
-            ax.step(bins[:-1], h, where="post", label=f"{g}: S = {p.meta['order_parameter_S']:.3f}")
+            ax.stairs(h, bins, label=f"{g}: S = {p.meta['order_parameter_S']:.3f}")
         ax.axhline(1.0, color="k", ls="--", lw=0.8, label="isotropic (S = 0)")
         ax.set_xlabel("|cos| of the rod axis with the slug axis")
         ax.set_ylabel("probability density")
