@@ -95,7 +95,7 @@ V_TOL = 0.01            # impact over when no grain approaches faster than V_TOL
 CHUNK_STEPS = 500       # ... checked every CHUNK_STEPS steps
 
 
-def prepare(code: str, grain: str, alpha: float, scale: str, model, work: str):
+def prepare(grain: str, alpha: float, scale: str, model, work: str):
     """the packing of the case, moving at v0, placed above the target; files for the code."""
     from . import slug
     from .packing import Packing
@@ -112,8 +112,7 @@ def prepare(code: str, grain: str, alpha: float, scale: str, model, work: str):
         files[h] = os.path.join(work, f"half_{h}.stl")
         write_stl(files[h], tris, n)
     allv = np.vstack([p.pos] + [np.array(t).reshape(-1, 3) for t in halves.values()])
-    margin = 4 * 2 * r
-    box = list(zip(allv.min(axis=0) - margin, allv.max(axis=0) + margin))
+    box = list(zip(allv.min(axis=0) - 8 * r, allv.max(axis=0) + 8 * r))  # slug and target
     return spec, src, p, files, box
 
 
@@ -127,7 +126,7 @@ def run_case(code: str, grain: str, alpha: float, scale: str, model, out_dir: st
     from .io import atomic_write, write_json
     m = model
     with tempfile.TemporaryDirectory(prefix=f"impact-{code}-") as work:
-        spec, src, p, stl, box = prepare(code, grain, alpha, scale, m, work)
+        spec, src, p, stl, box = prepare(grain, alpha, scale, m, work)
         n, _ = frame(alpha)
         I0 = float(p.masses.sum()) * m.v0
         dt = m.dt

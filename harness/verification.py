@@ -201,10 +201,10 @@ def measure(case: Case, traj: pd.DataFrame, dt: float) -> Dict[str, float]:
 # running the codes
 # ------------------------------------------------------------------------------------------
 def _case_box(p: Packing):
-    lo = p.pos.min(axis=0) - 4 * p.radius.max()
-    hi = p.pos.max(axis=0) + 4 * p.radius.max()
-    lo[2] = min(lo[2], -4 * p.radius.max())
-    return list(zip(lo, hi))
+    """around the bodies, reaching below the target plane z = 0."""
+    box = p.box(margin=4 * p.radius.max())
+    box[2] = (min(box[2][0], -4 * p.radius.max()), box[2][1])
+    return box
 
 
 def _run_yade(cases, models, work) -> Dict[str, pd.DataFrame]:
