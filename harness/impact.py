@@ -119,7 +119,6 @@ def prepare(grain: str, alpha: float, scale: str, model, work: str):
 def run_case(code: str, grain: str, alpha: float, scale: str, model, out_dir: str,
              max_time_over_L: float = 4.0) -> dict:
     """run one impact; write out_dir/summary.json and out_dir/forces.csv; return the summary."""
-    import json
     import tempfile
     import time
     from . import codes, mapping
