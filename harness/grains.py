@@ -49,6 +49,16 @@ def quat_to_matrix(q) -> np.ndarray:
     ])
 
 
+def matrix_to_quat(R: np.ndarray) -> np.ndarray:
+    """unit quaternion (w, x, y, z) of a rotation matrix (inverse of quat_to_matrix)."""
+    w = math.sqrt(max(0.0, 1.0 + R[0, 0] + R[1, 1] + R[2, 2])) / 2.0
+    x = math.copysign(math.sqrt(max(0.0, 1 + R[0, 0] - R[1, 1] - R[2, 2])) / 2, R[2, 1] - R[1, 2])
+    y = math.copysign(math.sqrt(max(0.0, 1 - R[0, 0] + R[1, 1] - R[2, 2])) / 2, R[0, 2] - R[2, 0])
+    z = math.copysign(math.sqrt(max(0.0, 1 - R[0, 0] - R[1, 1] + R[2, 2])) / 2, R[1, 0] - R[0, 1])
+    q = np.array([w, x, y, z])
+    return q / np.linalg.norm(q)
+
+
 def quat_between(a, b) -> np.ndarray:
     """unit quaternion (w, x, y, z) rotating direction a onto direction b."""
     a = np.asarray(a, float) / np.linalg.norm(a)

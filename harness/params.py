@@ -144,6 +144,11 @@ class Model:
     def m_grain(self) -> float:
         return self.n_sub * self.m_p
 
+    @property
+    def grain_volume(self) -> float:
+        """every grain has the volume of the reference sphere of diameter D (section 2.1)."""
+        return math.pi / 6.0 * self.D**3
+
     # ---------------- contact law ------------------------------------------------------
     @property
     def Ks(self) -> float:
@@ -230,7 +235,7 @@ class Model:
     @property
     def n_grains(self) -> int:
         """grain count of the slug from its volume fraction (14,000 at the paper's values)."""
-        return int(round(self.volume_fraction * self.slug_volume / (math.pi / 6.0 * self.D**3)))
+        return int(round(self.volume_fraction * self.slug_volume / self.grain_volume))
 
     @property
     def m_slug(self) -> float:

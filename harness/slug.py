@@ -36,7 +36,7 @@ from typing import Dict, Optional
 import numpy as np
 
 from . import codes, mapping
-from .grains import body_offsets, quat_to_matrix
+from .grains import body_offsets, matrix_to_quat, quat_to_matrix
 from .packing import Packing
 from .params import GRAIN_SHAPES, Model, ParameterError, make_model
 
@@ -211,7 +211,7 @@ def compaction_container(m: Model, n: int, vf_c: float, D: float, L: float):
     its centre a = its smallest half-extent in (d_p/2 for spheres and rods, d_p for cubes), and
     that part does not expand, so s (R_c - a) + a = D/2 and s (L_c - 2a) + 2a = L."""
     a = float((np.abs(body_offsets(m.grain, m.d_p)).max(axis=0) + m.d_p / 2).min())
-    vol = n * math.pi / 6 * m.D**3
+    vol = n * m.grain_volume
 
     def length(R_c):
         s = (D / 2 - a) / (R_c - a)
@@ -279,15 +279,6 @@ def kabsch(off: np.ndarray, rel: np.ndarray) -> np.ndarray:
     U, _, Vt = np.linalg.svd(H)
     d = np.sign(np.linalg.det(Vt.T @ U.T))
     return Vt.T @ np.diag([1.0, 1.0, d]) @ U.T
-
-
-def matrix_to_quat(R: np.ndarray) -> np.ndarray:
-    w = math.sqrt(max(0.0, 1.0 + R[0, 0] + R[1, 1] + R[2, 2])) / 2.0
-    x = math.copysign(math.sqrt(max(0.0, 1 + R[0, 0] - R[1, 1] - R[2, 2])) / 2, R[2, 1] - R[1, 2])
-    y = math.copysign(math.sqrt(max(0.0, 1 - R[0, 0] + R[1, 1] - R[2, 2])) / 2, R[0, 2] - R[2, 0])
-    z = math.copysign(math.sqrt(max(0.0, 1 - R[0, 0] - R[1, 1] + R[2, 2])) / 2, R[1, 0] - R[0, 1])
-    q = np.array([w, x, y, z])
-    return q / np.linalg.norm(q)
 
 
 def rigid_fit(m: Model, pos: np.ndarray, grain: np.ndarray):
@@ -406,7 +397,7 @@ def build(spec: SlugSpec, progress=print) -> Packing:
         R_c, L_c = compaction_container(m, n, vf_c, spec.slug_D, spec.slug_L)
         L_c += L_adj
         D_c = 2 * R_c
-        L_i = n * math.pi / 6 * m.D**3 / (BUILD["vf_initial"] * math.pi * R_c**2)
+        L_i = n * m.grain_volume / (BUILD["vf_initial"] * math.pi * R_c**2)
         progress(f"pack {spec.grain}: try {attempt}, {n} grains, compaction to "
                  f"{1e3 * D_c:.2f} x {1e3 * L_c:.2f} mm (vf {vf_c:.2f})")
         rng = np.random.default_rng(rng_seed)
@@ -415,7 +406,7 @@ def build(spec: SlugSpec, progress=print) -> Packing:
             pos, grain, wall = run_build(m, subs0, R_c, L_c, work)
         ov = max_overlap(pos, grain, m.d_p)
         top = pos[:, 2].max() + m.d_p / 2
-        vf_pack = n * math.pi / 6 * m.D**3 / (math.pi * R_c**2 * top)
+        vf_pack = n * m.grain_volume / (math.pi * R_c**2 * top)
         history.append({"try": attempt, "vf_compact": vf_c, "D_c": D_c, "L_c": L_c,
                         "pack_top": top, "vf_pack": vf_pack, "max_overlap_compacted": ov,
                         "liggghts_wall_s": wall})
@@ -456,7 +447,7 @@ def finish(spec: SlugSpec, m: Model, cents, quats, s, history, build_wall_s) -> 
     cents = cents + shift
     n = len(cents)
     D_e, L_e = extents(final, m.d_p / 2)
-    vf = n * math.pi / 6 * m.D**3 / (math.pi / 4 * D_e**2 * L_e)
+    vf = n * m.grain_volume / (math.pi / 4 * D_e**2 * L_e)
     gidx = np.repeat(np.arange(n), m.n_sub)
     meta = {
         "seed": spec.seed, "grain": spec.grain, "scale_D_target": spec.slug_D,
