@@ -123,9 +123,17 @@ SCENE_VERSION = 2   # 2: the end test is an impulse threshold, not an exactly un
 GAP_OVER_DP = 0.5       # slug starts this far (in d_p) from the target
 V_TOL = 0.01            # impact over when no grain approaches faster than V_TOL v0 ...
 IMP_TOL = 1e-6          # ... and the target took less than IMP_TOL I0 in a chunk ...
-CHUNK_STEPS = 500       # ... of CHUNK_STEPS steps
+CHUNK_TE = 50.0         # ... of CHUNK_TE contact times (500 steps at the paper's t_e/10): a
+                        # physical time, so that the end test, and the tail window below, are
+                        # the same at every time step (a fixed step count made them 16x longer
+                        # at t_e/5 than at t_e/80)
 TAIL_CHUNKS = 10        # cut by the time bound: still a result if the last TAIL_CHUNKS chunks
 TAIL_TOL = 1e-3         # took below TAIL_TOL I0 together
+
+
+def chunk_steps(m) -> int:
+    """steps per end-test chunk for the model's time step (CHUNK_TE contact times)"""
+    return max(1, int(round(CHUNK_TE / m.dt_over_te)))
 
 
 # the run watch (every step): a stable run of this dissipative scene never gains kinetic
@@ -295,7 +303,8 @@ def _run_case(code, grain, alpha, scale, model, out_dir, max_time_over_L, snap_t
         W, Lt = target_size(alpha)
         # a bound, not the end (the codes end the run when nothing approaches the target)
         t_max = max_time_over_L * (spec.slug_L + Lt / 2) / m.v0
-        max_chunks = int(math.ceil(t_max / (dt * CHUNK_STEPS)))
+        chunk = chunk_steps(m)
+        max_chunks = int(math.ceil(t_max / (dt * chunk)))
         # the slug's tail reaches the target plane by then (its far end, at v0)
         t_tail = float((p.pos @ n).max() / n[2] / m.v0 + 2 * spec.slug_D / m.v0)
         t_c = contact_time(alpha, m.v0, 2 * p.radius[0])
@@ -322,7 +331,7 @@ def _run_case(code, grain, alpha, scale, model, out_dir, max_time_over_L, snap_t
                         "deck_dir": codes.LIGGGHTS_DECKS, "integrator": integrator,
                         "half_b": stl["b"], "half_u": stl["u"], "dt": dt,
                         "skin": 0.3 * 2 * p.radius[0], "binsize": 2 * 2 * p.radius[0] * 1.3,
-                        "chunk": CHUNK_STEPS, "max_chunks": max_chunks, "nx": n[0], "ny": n[1],
+                        "chunk": chunk, "max_chunks": max_chunks, "nx": n[0], "ny": n[1],
                         "nz": n[2], "v_tol": V_TOL * m.v0, "hw": W / 2, "hl": Lt / 2,
                         "imp_tol": IMP_TOL * I0, "snap_every": snap_every, "snap_dir": work,
                         "forces": forces_path, "final": final, **scene,
@@ -368,7 +377,7 @@ def _run_case(code, grain, alpha, scale, model, out_dir, max_time_over_L, snap_t
             row = {"description": "case", "packing": pk, "halves": halves, **v, "vz": -m.v0,
                    "nx": n[0], "ny": n[1], "nz": n[2], "vTol": V_TOL * m.v0, "hw": W / 2,
                    "hl": Lt / 2, "tTail": t_tail, "impTol": IMP_TOL * I0, "dt": dt,
-                   "chunk": CHUNK_STEPS, "maxChunks": max_chunks, "outdir": work,
+                   "chunk": chunk, "maxChunks": max_chunks, "outdir": work,
                    "snapSteps": ":".join(map(str, snap_steps)) or "none"}
             table = os.path.join(work, "case.table")
             with open(table, "w") as f:
@@ -406,7 +415,7 @@ def _run_case(code, grain, alpha, scale, model, out_dir, max_time_over_L, snap_t
     # a run cut by the time bound still counts when the transmitted momentum has stopped
     # changing: grains rebounding into the incoming slug keep touching the target with small
     # impulses for a long time at study scale and beyond (measured: 0.3% of I0 over 1.2 ms)
-    last = forces.step.to_numpy() > forces.step.max() - TAIL_CHUNKS * CHUNK_STEPS
+    last = forces.step.to_numpy() > forces.step.max() - TAIL_CHUNKS * chunk
     tail_I = float(np.linalg.norm(F_all[last].sum(axis=0))) * dt / I0
     tail = {"converged": bool(tail_I <= TAIL_TOL), "impulse_over_I0": tail_I}
     status, reason = "ok", ""
@@ -435,7 +444,7 @@ def _run_case(code, grain, alpha, scale, model, out_dir, max_time_over_L, snap_t
         "I0": I0, "t_contact": t_c, "wall_s": wall, "cpu_s": res.cpu_s,
         "max_rss_mb": res.max_rss_mb, "scene_version": SCENE_VERSION,
         "end_test": {"v_tol_over_v0": V_TOL, "impulse_tol_over_I0": IMP_TOL,
-                     "chunk_steps": CHUNK_STEPS, "t_tail": t_tail,
+                     "chunk_steps": chunk, "t_tail": t_tail,
                      "ended_by": "the end test" if finished else
                      "the time bound, momentum converged" if tail["converged"] else
                      "the time bound", "last_chunks_impulse_over_I0": tail_I}, "status": status, "reason": reason,

@@ -69,6 +69,9 @@ class Case:
         case = [self.code, self.grain, self.alpha, self.scale, self.seed, list(self.snapshots)]
         if self.overrides:
             case.append([list(o) for o in self.overrides])
+        chunk = impact.chunk_steps(self.model)
+        if chunk != 500:   # the end-test chunk became a physical time (50 t_e); the runs at
+            case.append(["end_test_chunk_steps", chunk])   # t_e/10 kept 500 steps and their keys
         blob = json.dumps({"case": case,
                            "model": self.model.record(), "packing": self.spec.key(),
                            "scene_version": impact.SCENE_VERSION}, sort_keys=True, default=str)

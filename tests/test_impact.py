@@ -143,3 +143,13 @@ def test_paper_spring_stays_within_the_watch(tmp_path_factory):
         lone = m.v0 * (m.m_p / m.Kn) ** 0.5 / m.d_p
         assert s["max_target_overlap_over_dp"] == pytest.approx(lone, rel=0.25), code
         assert s["ke_max_over_ke0"] <= 1.0 + 1e-9, code
+
+
+@pytest.mark.parametrize("dt_over_te", [0.2, 0.05, 0.0125])
+def test_end_test_chunk_is_a_physical_time(dt_over_te):
+    # the end test and the tail window are judged over the same physical time at every step:
+    # 500 steps at the paper's t_e/10
+    ref = make_model(grain="sphere")
+    m = make_model(grain="sphere", dt_over_te=dt_over_te, allow_unsafe_dt=True)
+    assert impact.chunk_steps(ref) == 500
+    assert impact.chunk_steps(m) * m.dt == pytest.approx(500 * ref.dt, rel=1e-9)
