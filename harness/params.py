@@ -92,19 +92,64 @@ OPTIONS: Dict[str, Dict[str, str]] = {
 }
 
 GRAIN_SHAPES = ("sphere", "rod2", "rod3", "rod4", "cube8")
+# grains that fracture (section 4): the same sub-particles, joined by beam connectors
+BONDED_GRAINS = ("rod2-bonded", "rod3-bonded", "rod4-bonded", "cube8-bonded")
+ALL_GRAINS = GRAIN_SHAPES + BONDED_GRAINS
+
+# the connector (section 4, eq. 4.1, appendix); these values and options exist only in the
+# model of a bonded grain, so a rigid grain's record (and every cached rigid run) is unchanged
+BOND_SPECS: Dict[str, Spec] = {
+    "Kb_bar": Spec(10.0, "-", 0.0, None, True, True, "eq. 4.1: E_b A_b / (d_p K_n) = 10"),
+    "dp_over_db": Spec(1.0, "-", 0.0, None, True, True, "4: d_p / d_b = 1"),
+    "nu_b": Spec(0.17, "-", -1.0, 0.5, True, True, "4: connector Poisson ratio 0.17"),
+    "eps_y": Spec(1e-3, "-", 0.0, None, True, True, "4: yield strain Y_b / E_b = 0.1%"),
+    "eps_f": Spec(0.1, "-", 0.0, None, True, True, "4: plastic failure strain, varied (Figs 9-12)"),
+}
+BOND_OPTIONS: Dict[str, Dict[str, str]] = {
+    "bond_shear": {
+        "b31": "shear stiffness of one Abaqus B31 element (linear, one-point shear, slenderness "
+        "factor 0.25): the paper's single Timoshenko element per connector",
+        "timoshenko": "shear stiffness of the exact shear-flexible (Timoshenko) beam",
+        "euler_bernoulli": "12 E I / L^3: no shear flexibility (2.7x stiffer in shear)",
+    },
+    "bond_failure": {
+        "plastic": "elastic-perfectly plastic in tension (N_y), bending (M_p) and twist (T_p); "
+        "fails at plastic strain eps_f (YADE only)",
+        "brittle": "elastic to failure, fails at the yield levels when F_r/N_y + |F_s|/V_p + "
+        "|M_b|/M_p + |M_t|/T_p >= 1 (LAMMPS bpm/rotational's criterion; both codes): the "
+        "eps_f -> 0 limit of the paper's connector",
+        "elastic": "elastic, never fails (the appendix's calibration, Fig. A1)",
+    },
+    "bond_contact": {
+        "replace": "while a connector lives it is the only force between its two sub-particles "
+        "(YADE keeps one interaction per pair; LAMMPS overlay/pair no)",
+        "sum": "connector and contact law act together (the paper, section 2.1; LAMMPS "
+        "overlay/pair yes only)",
+    },
+}
+# the paper's step bound t_e/10 sits above half the bond's critical step (rods: 0.61 of it):
+# bonded grains default to t_e/20
+BONDED_DT_OVER_TE = 0.05
 
 # a time step is refused above this fraction of the critical step (see dt_critical)
 DT_SAFETY = 0.5
 
 
+def base_shape(grain: str) -> str:
+    """the sub-particle layout of a grain: a bonded grain has its rigid twin's"""
+    return grain[:-len("-bonded")] if grain in BONDED_GRAINS else grain
+
+
 def _grain_n(shape: str) -> int:
+    if shape in BONDED_GRAINS:
+        return _grain_n(base_shape(shape))
     if shape == "sphere":
         return 1
     if shape.startswith("rod") and shape[3:].isdigit():
         return int(shape[3:])
     if shape == "cube8":
         return 8
-    raise ParameterError(f"grain shape {shape!r} is unknown; allowed: {', '.join(GRAIN_SHAPES)}")
+    raise ParameterError(f"grain shape {shape!r} is unknown; allowed: {', '.join(ALL_GRAINS)}")
 
 
 @dataclass(frozen=True)
@@ -135,6 +180,15 @@ class Model:
     def d_p(self) -> float:
         """sub-particle diameter: equal grain volume, d_p = D / n^(1/3) (section 2.1)."""
         return self.D / self.n_sub ** (1.0 / 3.0)
+
+    @property
+    def shape(self) -> str:
+        """sub-particle layout (and packing) of the grain: rod3-bonded -> rod3"""
+        return base_shape(self.grain)
+
+    @property
+    def bonded(self) -> bool:
+        return self.grain in BONDED_GRAINS
 
     @property
     def m_p(self) -> float:
@@ -203,6 +257,36 @@ class Model:
     def mu(self, kind: str) -> float:
         return {"grain": self.mu_p, "target": self.mu_T}[kind]
 
+    # ---------------- connectors (bonded grains) ----------------------------------------
+    @property
+    def beam(self):
+        """the connector of eq. (4.1): E_b from Kb_bar = E_b A_b / (d_p K_n), L = d_p"""
+        from .bonds import Beam
+        if not self.bonded:
+            raise AttributeError(f"grain {self.grain} has no connectors")
+        d_b = self.d_p / self.dp_over_db
+        E = self.Kb_bar * self.Kn * self.d_p / (math.pi * d_b ** 2 / 4.0)
+        return Beam(L=self.d_p, d=d_b, E=E, nu=self.nu_b, eps_y=self.eps_y, eps_f=self.eps_f,
+                    shear=self.options["bond_shear"])
+
+    @property
+    def v_yield(self) -> float:
+        """sqrt(Y_b / rho_p), the velocity unit of section 4 (vbar0 = v0 / v_yield)"""
+        return math.sqrt(self.beam.Y / self.rho_p)
+
+    @property
+    def vbar0(self) -> float:
+        return self.v0 / self.v_yield
+
+    @property
+    def bond_omega_max(self) -> float:
+        """highest natural frequency of a free bonded grain (all its connectors)"""
+        from . import bonds, grains
+        off = grains.body_offsets(self.shape, self.d_p)
+        k_c = self.Kn if self.options["bond_contact"] == "sum" else 0.0
+        return bonds.omega_max(off, bonds.topology(self.shape), self.beam, self.m_p, self.d_p,
+                               k_compression=k_c)
+
     # ---------------- time step ---------------------------------------------------------
     @property
     def dt(self) -> float:
@@ -220,7 +304,15 @@ class Model:
             m = self.m_eff(kind)
             modes.append((f"normal {kind}", self.Kn, m, self.zeta(kind)))
             modes.append((f"tangential {kind}", self.Ks, m * 2.0 / 7.0, 0.0))
+        if self.bonded:  # the stiffest eigenmode of a free bonded grain, undamped
+            modes.append(("connectors (grain eigenmode)", self.bond_omega_max ** 2 * self.m_p,
+                          self.m_p, 0.0))
         return modes
+
+    @property
+    def critical_mode(self) -> str:
+        """the mode that sets dt_critical"""
+        return min(self.stability_modes(), key=lambda x: cl.dt_critical(x[1], x[2], x[3]))[0]
 
     @property
     def dt_critical(self) -> float:
@@ -261,6 +353,10 @@ class Model:
             out[f"c_n_{kind}"] = self.damping_coefficient(kind)
             out[f"restitution_{kind}"] = self.restitution(kind)
             out[f"contact_time_{kind}"] = self.contact_time(kind)
+        if self.bonded:
+            out["critical_mode"] = self.critical_mode
+            out.update({f"bond_{k}": v for k, v in self.beam.record().items()})
+            out["v_yield"], out["vbar0"] = self.v_yield, self.vbar0
         return out
 
     def record(self) -> Dict[str, Any]:
@@ -273,7 +369,7 @@ class Model:
 
 
 def _coerce(name: str, raw: Any) -> Any:
-    spec = SPECS[name]
+    spec = {**SPECS, **BOND_SPECS}[name]
     try:
         if spec.kind is int:
             f = float(raw)
@@ -289,27 +385,54 @@ def _coerce(name: str, raw: Any) -> Any:
 def make_model(grain: str = "sphere", options: Mapping[str, str] | None = None,
                allow_unsafe_dt: bool = False, **values: Any) -> Model:
     """Validated model. Unknown names, out-of-range values, unknown options and a time step
-    above ``DT_SAFETY`` times the critical step raise :class:`ParameterError`."""
+    above ``DT_SAFETY`` times the critical step raise :class:`ParameterError`.
+
+    Bonded grains also take the connector's values and options (BOND_SPECS, BOND_OPTIONS)
+    and ``vbar0`` (section 4's v0 / sqrt(Y_b / rho_p)) in place of ``v0``; their default step
+    is BONDED_DT_OVER_TE."""
     _grain_n(grain)
-    vals = {k: s.default for k, s in SPECS.items()}
+    bonded = grain in BONDED_GRAINS
+    specs = {**SPECS, **BOND_SPECS} if bonded else SPECS
+    options_known = {**OPTIONS, **BOND_OPTIONS} if bonded else OPTIONS
+    values = dict(values)
+    vbar0 = values.pop("vbar0", None)
+    vals = {k: s.default for k, s in specs.items()}
+    if bonded:
+        vals["dt_over_te"] = BONDED_DT_OVER_TE
     for k, v in values.items():
-        if k not in SPECS:
-            raise ParameterError(f"unknown parameter {k!r}; known: {', '.join(SPECS)}")
+        if k not in specs:
+            if k in BOND_SPECS:
+                raise ParameterError(f"parameter {k} belongs to the connectors of bonded grains "
+                                     f"({', '.join(BONDED_GRAINS)}); grain {grain} has none")
+            raise ParameterError(f"unknown parameter {k!r}; known: {', '.join(specs)}")
         vals[k] = _coerce(k, v)
     for k, v in vals.items():
-        if not SPECS[k].admits(v):
-            s = SPECS[k]
+        if not specs[k].admits(v):
+            s = specs[k]
             raise ParameterError(f"parameter {k} = {v!r} is outside its allowed range "
                                  f"{s.range_text()} {s.unit} ({s.source})")
-    opts = {k: next(iter(v)) for k, v in OPTIONS.items()}
+    opts = {k: next(iter(v)) for k, v in options_known.items()}
     for k, v in (options or {}).items():
-        if k not in OPTIONS:
-            raise ParameterError(f"unknown option {k!r}; known: {', '.join(OPTIONS)}")
-        if v not in OPTIONS[k]:
+        if k not in options_known:
+            if k in BOND_OPTIONS:
+                raise ParameterError(f"option {k} belongs to the connectors of bonded grains "
+                                     f"({', '.join(BONDED_GRAINS)}); grain {grain} has none")
+            raise ParameterError(f"unknown option {k!r}; known: {', '.join(options_known)}")
+        if v not in options_known[k]:
             raise ParameterError(f"option {k} = {v!r} is not allowed; allowed: "
-                                 f"{', '.join(OPTIONS[k])}")
+                                 f"{', '.join(options_known[k])}")
         opts[k] = v
     m = Model(values=vals, options=opts, grain=grain, allow_unsafe_dt=allow_unsafe_dt)
+    if vbar0 is not None:
+        if not bonded:
+            raise ParameterError(f"parameter vbar0 (v0 / sqrt(Y_b / rho_p)) needs connectors; "
+                                 f"grain {grain} has none: give v0")
+        if "v0" in values:
+            raise ParameterError("parameters v0 and vbar0 both given: give one")
+        vb = _coerce("v0", vbar0)
+        if not vb > 0:
+            raise ParameterError(f"parameter vbar0 = {vb!r} is outside its allowed range (0, inf)")
+        return make_model(grain, opts, allow_unsafe_dt, **{**vals, "v0": vb * m.v_yield})
     if opts["damping"] == "match_e" and m.clipped and vals["e"] < cl.E_MIN_CLIPPED:
         raise ParameterError(f"parameter e = {vals['e']} cannot be reached by a clipped linear "
                              f"dashpot; allowed range with normal_force=clipped and damping=match_e:"
@@ -322,7 +445,8 @@ def make_model(grain: str = "sphere", options: Mapping[str, str] | None = None,
         lim = DT_SAFETY * m.dt_critical / m.t_e
         raise ParameterError(
             f"parameter dt_over_te = {vals['dt_over_te']} gives dt = {m.dt:.4g} s, above "
-            f"{DT_SAFETY} x the critical step {m.dt_critical:.4g} s; allowed range (0, {lim:.4g}]"
+            f"{DT_SAFETY} x the critical step {m.dt_critical:.4g} s (set by the "
+            f"{m.critical_mode} mode); allowed range (0, {lim:.4g}]"
             " (pass the explicit unsafe-step override to run it anyway)")
     return m
 
@@ -334,11 +458,12 @@ def parse_sets(items) -> tuple[Dict[str, str], Dict[str, str]]:
         if "=" not in item:
             raise ParameterError(f"--set {item!r}: expected name=value")
         k, v = (s.strip() for s in item.split("=", 1))
-        if k in OPTIONS:
+        if k in OPTIONS or k in BOND_OPTIONS:
             options[k] = v
-        elif k in SPECS:
+        elif k in SPECS or k in BOND_SPECS or k == "vbar0":
             values[k] = v
         else:
             raise ParameterError(f"--set {k}: unknown name; parameters: {', '.join(SPECS)}; "
-                                 f"options: {', '.join(OPTIONS)}")
+                                 f"bonded grains also: {', '.join(BOND_SPECS)}, vbar0; "
+                                 f"options: {', '.join(OPTIONS)}, {', '.join(BOND_OPTIONS)}")
     return values, options

@@ -1,0 +1,97 @@
+"""The connector model (harness/bonds.py, params bonded grains): beam stiffnesses against beam
+theory, grain eigenmodes against closed forms, the cube's breakable edges and flakes."""
+import math
+
+import numpy as np
+import pytest
+
+from harness import bonds
+from harness.grains import body_offsets
+from harness.params import ParameterError, make_model
+
+
+def _beam(shear="b31"):
+    return bonds.Beam(L=1e-3, d=1e-3, E=20e9, nu=0.17, eps_y=1e-3, eps_f=0.1, shear=shear)
+
+
+def test_eq_4_1_sets_the_axial_stiffness():
+    # Kb_bar = E_b A_b / (d_p K_n): the axial spring is Kb_bar K_n whatever d_p/d_b
+    for ratio in (1.0, 3.0, 10.0):
+        m = make_model(grain="rod3-bonded", Kb_bar=7.0, dp_over_db=ratio)
+        assert m.beam.k_axial == pytest.approx(7.0 * m.Kn, rel=1e-12)
+        assert m.beam.d == pytest.approx(m.d_p / ratio)
+
+
+def test_shear_theories_order():
+    # Timoshenko and B31 soften the Euler-Bernoulli chord stiffness 12EI/L^3 of a stubby beam
+    # (L = d): exact Timoshenko 1/(1 + 12EI/(kappa G A L^2)) of it
+    eb, ti, b31 = (_beam(s).k_shear for s in ("euler_bernoulli", "timoshenko", "b31"))
+    b = _beam()
+    assert eb == pytest.approx(12 * b.E * b.I / b.L ** 3)
+    assert eb / ti == pytest.approx(1 + 12 * b.E * b.I / (b.kappa * b.G * b.A * b.L ** 2))
+    assert ti < b31 < eb
+
+
+def test_pair_eigenmodes_are_the_springs():
+    # two bonded spheres: axial omega^2 = 2 k_a/m, bending 2 k_b/I_p, twist 2 k_t/I_p, and six
+    # rigid-body modes at zero
+    b, m, d = _beam(), 1e-6, 1e-3
+    off = np.array([[-d / 2, 0, 0], [d / 2, 0, 0]])
+    K = bonds.stiffness_matrix(off, [(0, 1, 1)], b)
+    Ip = m * d * d / 10
+    minv = np.tile([1 / m] * 3 + [1 / Ip] * 3, 2)
+    w2 = np.sort(np.linalg.eigvals(minv[:, None] * K).real)
+    assert np.allclose(w2[:6], 0, atol=1e-9 * w2[-1])
+    for expect in (2 * b.k_axial / m, 2 * b.k_bend / Ip, 2 * b.k_twist / Ip):
+        assert np.min(np.abs(w2 - expect)) < 1e-9 * expect
+
+
+@pytest.mark.parametrize("grain", ["rod3", "cube8"])
+def test_grains_have_six_free_modes(grain):
+    m = make_model(grain=grain + "-bonded")
+    off = body_offsets(grain, m.d_p)
+    K = bonds.stiffness_matrix(off, bonds.topology(grain), m.beam)
+    w = np.linalg.eigvalsh(K)
+    assert (np.abs(w) < 1e-9 * w.max()).sum() == 6
+
+
+def test_rod_axial_chain_sets_the_step():
+    # three masses on two springs: omega^2 = 3 k/m, sqrt(3/2) above the pair's; it is the
+    # rod's highest mode with B31 shear, so it sets dt_critical = 2 / omega
+    m = make_model(grain="rod3-bonded")
+    assert m.bond_omega_max == pytest.approx(math.sqrt(3 * m.beam.k_axial / m.m_p), rel=1e-9)
+    assert m.dt_critical == pytest.approx(2 / m.bond_omega_max, rel=1e-12)
+    assert m.critical_mode.startswith("connectors")
+
+
+def test_paper_step_refused_for_bonded_grains():
+    with pytest.raises(ParameterError, match="connectors"):
+        make_model(grain="rod3-bonded", dt_over_te=0.1)
+    assert make_model(grain="rod3-bonded").dt_over_te == 0.05
+
+
+def test_cube_breaks_into_two_flakes():
+    top = bonds.topology("cube8")
+    assert len(top) == 12 and sum(b for *_, b in top) == 4
+    intact = [(i, j) for i, j, b in top if not b]
+    flakes = bonds.fragments(8, intact)
+    assert [len(f) for f in flakes] == [4, 4]
+    # best-fit (equal second moment) ellipsoid of a 2x2 flake: sqrt(6) = 2.449; the paper 2.41
+    off = body_offsets("cube8", 1.0)
+    ar = bonds.ellipsoid_aspect_ratio(off[flakes[0]], 1.0)
+    assert ar == pytest.approx(math.sqrt(6), rel=1e-12)
+    assert ar == pytest.approx(2.41, rel=0.02)
+
+
+def test_vbar0_gives_v0():
+    m = make_model(grain="rod3-bonded", vbar0=0.226)
+    assert m.v0 == pytest.approx(0.226 * math.sqrt(m.beam.Y / m.rho_p))
+    with pytest.raises(ParameterError, match="vbar0"):
+        make_model(grain="rod3", vbar0=0.1)
+
+
+def test_bond_values_stay_out_of_rigid_models():
+    # the rigid record (and every cached rigid run's key) does not see the connector
+    assert "Kb_bar" not in make_model(grain="rod3").values
+    with pytest.raises(ParameterError, match="connectors"):
+        make_model(grain="rod3", eps_f=0.5)
