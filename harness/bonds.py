@@ -232,3 +232,50 @@ def omega_max(offsets: np.ndarray, bonds, beam: Beam, m_p: float, d_p: float,
     s = np.sqrt(minv)
     w2 = np.linalg.eigvalsh(s[:, None] * K * s[None, :])
     return float(math.sqrt(max(w2.max(), 0.0)))
+
+
+# ------------------------------------------------------------------------------------------
+# a packing's connectors and, after a run, its fragments
+# ------------------------------------------------------------------------------------------
+def connect(p):
+    """the packing with every grain's connectors (packing.bonds: sub-particle ids i, j,
+    breakable). Each sub-particle is matched to its place in the grain's body frame
+    (grains.body_offsets) through the grain's orientation, so the cube's breakable edges are
+    the ones along each grain's own body x."""
+    from dataclasses import replace
+    if p.centroids is None or p.quats is None:
+        raise ValueError("the packing has no grain orientations (FILE.grains.csv): bonds need them")
+    d_p = 2.0 * float(p.radius[0])
+    off = body_offsets(p.shape, d_p)
+    top = topology(p.shape)
+    order = np.argsort(p.grain, kind="stable")
+    starts = np.searchsorted(p.grain[order], np.arange(p.n_grains + 1))
+    rows = []
+    from .grains import quat_to_matrix
+    for g in range(p.n_grains):
+        ids = order[starts[g]:starts[g + 1]]
+        local = (p.pos[ids] - p.centroids[g]) @ quat_to_matrix(p.quats[g])
+        dist = np.linalg.norm(local[:, None, :] - off[None, :, :], axis=2)
+        slot = dist.argmin(axis=1)
+        if len(set(slot)) != len(off) or dist[np.arange(len(ids)), slot].max() > 1e-6 * d_p:
+            raise ValueError(f"grain {g}: its sub-particles do not match a {p.shape} "
+                             "in its recorded orientation")
+        at = {int(s): int(i) for s, i in zip(slot, ids)}
+        rows += [(at[a], at[b], brk) for a, b, brk in top]
+    return replace(p, bonds=np.array(rows, int).reshape(-1, 3))
+
+
+def fragment_counts(p, intact_mask) -> np.ndarray:
+    """pieces each grain is in, given which of p.bonds are intact"""
+    intact = p.bonds[np.asarray(intact_mask, bool)]
+    per = {}
+    for i, j, _ in intact:
+        per.setdefault(int(p.grain[i]), []).append((int(i), int(j)))
+    out = np.zeros(p.n_grains, int)
+    order = np.argsort(p.grain, kind="stable")
+    starts = np.searchsorted(p.grain[order], np.arange(p.n_grains + 1))
+    for g in range(p.n_grains):
+        ids = [int(k) for k in order[starts[g]:starts[g + 1]]]
+        loc = {k: n for n, k in enumerate(ids)}
+        out[g] = len(fragments(len(ids), [(loc[i], loc[j]) for i, j in per.get(g, [])]))
+    return out

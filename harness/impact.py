@@ -14,6 +14,7 @@ travel, I_T^y > 0 in the frictionless inclined case of eq. 3.4):
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 import os
 import re
 
@@ -158,13 +159,24 @@ def watch_run(code: str, forces: pd.DataFrame, d_p: float) -> dict:
             "max_target_overlap_over_dp": overlap / d_p}
 
 
-def prepare(grain: str, alpha: float, scale: str, model, work: str):
-    """the packing of the case, moving at v0, placed above the target; files for the code."""
-    from . import slug
+def prepare(grain: str, alpha: float, scale: str, model, work: str, packing=None):
+    """the packing of the case, moving at v0, placed above the target; files for the code.
+
+    packing: a given packing (e.g. one grain, harness/packing.single_grain) instead of the
+    slug of the scale; bonded grains get their connectors (harness/bonds.connect)."""
+    from . import bonds, slug
     from .packing import Packing
-    spec = slug.spec_for(grain, scale, model.seed)
-    src = slug.get(spec, progress=lambda s: None)
-    p = Packing.read(src)
+    if packing is None:
+        spec = slug.spec_for(model.shape, scale, model.seed)
+        src = slug.get(spec, progress=lambda s: None)
+        p = Packing.read(src)
+    else:
+        p, src = packing, "given"
+        ext = np.ptp(p.pos, axis=0) + 2 * p.radius.max()
+        spec = GivenSpec(slug_D=float(max(ext[0], ext[1])), slug_L=float(ext[2]),
+                         seed=model.seed)
+    if model.bonded:
+        p = bonds.connect(p)
     r = p.radius[0]
     p.pos = place_slug(p.pos, r, alpha, GAP_OVER_DP * 2 * r)
     p.vel = np.tile([0.0, 0.0, -model.v0], (p.n_sub, 1))
@@ -177,6 +189,17 @@ def prepare(grain: str, alpha: float, scale: str, model, work: str):
     allv = np.vstack([p.pos] + [np.array(t).reshape(-1, 3) for t in halves.values()])
     box = list(zip(allv.min(axis=0) - 8 * r, allv.max(axis=0) + 8 * r))  # slug and target
     return spec, src, p, files, box
+
+
+@dataclass(frozen=True)
+class GivenSpec:
+    """the size of a given packing, where a slug's spec would be"""
+    slug_D: float
+    slug_L: float
+    seed: int
+
+    def key(self):
+        return None
 
 
 MS_STRETCH = 0.25 / 0.16  # multisphere slugs: inserted at volume fraction 0.16, not 0.25
@@ -257,8 +280,30 @@ def read_snapshots(code: str, work: str):
     return out
 
 
+def fracture_summary(p, bond_state: pd.DataFrame) -> dict:
+    """psi, the fraction of fragmented grains (section 4.2: a rod with at least one connector
+    failed, a cube with all four beams failed; both are 'the grain is in more than one piece'),
+    from the connectors' state at the end of the run (rows in packing.bonds order)."""
+    from . import bonds
+    if len(bond_state) != len(p.bonds) or not (
+            (bond_state[["i", "j"]].to_numpy() == p.bonds[:, :2]).all()):
+        raise ValueError("the code's bond state does not list the packing's connectors in order")
+    intact = bond_state.intact.to_numpy().astype(bool)
+    pieces = bonds.fragment_counts(p, intact)
+    out = {"n_bonds_initial": int(len(p.bonds)),
+           "n_bonds_breakable": int(p.bonds[:, 2].sum()),
+           "n_bonds_broken": int((~intact).sum()),
+           "psi": float((pieces > 1).mean()),
+           "fragments_per_grain": {str(k): int(v) for k, v in
+                                   zip(*np.unique(pieces, return_counts=True))}}
+    if "u_p_over_L" in bond_state:
+        live = bond_state[intact & (bond_state.breakable == 1)]
+        out["max_plastic_rotation"] = float(live.theta_p.max()) if len(live) else 0.0
+    return out
+
+
 def run_case(code: str, grain: str, alpha: float, scale: str, model, out_dir: str,
-             max_time_over_L: float = 4.0, snap_tbar=(), extra=None) -> dict:
+             max_time_over_L: float = 4.0, snap_tbar=(), extra=None, packing=None) -> dict:
     """run one impact; write out_dir/summary.json and out_dir/forces.csv (and, for each
     normalised time in snap_tbar, out_dir/snap_<tbar>.csv); return the summary. A code that
     crashes gives a summary with status 'failed', the reason and the tail of its log."""
@@ -266,7 +311,7 @@ def run_case(code: str, grain: str, alpha: float, scale: str, model, out_dir: st
     from .io import write_json
     try:
         return _run_case(code, grain, alpha, scale, model, out_dir, max_time_over_L,
-                         snap_tbar, extra)
+                         snap_tbar, extra, packing)
     except codes.CodeError as exc:
         s = {"code": code, "grain": grain, "alpha_deg": alpha, "scale": scale,
              "seed": model.seed, "parameters": model.record(), "status": "failed",
@@ -276,7 +321,8 @@ def run_case(code: str, grain: str, alpha: float, scale: str, model, out_dir: st
         return s
 
 
-def _run_case(code, grain, alpha, scale, model, out_dir, max_time_over_L, snap_tbar, extra):
+def _run_case(code, grain, alpha, scale, model, out_dir, max_time_over_L, snap_tbar, extra,
+              packing=None):
     import tempfile
     import time
     from . import codes, mapping
@@ -292,11 +338,17 @@ def _run_case(code, grain, alpha, scale, model, out_dir, max_time_over_L, snap_t
         raise ParameterError("parameter grain: sphere is not allowed with code liggghts-ms "
                              "(multisphere bodies are for rods and cubes; allowed: rod2, rod3, "
                              "rod4, cube8)")
+    if m.bonded and code not in ("yade", "lammps"):
+        raise ParameterError(f"parameter grain: {grain} (connectors) runs with code yade or "
+                             f"lammps, not {code} (LIGGGHTS-PUBLIC has no breakable bond)")
+    if code == "lammps" and not m.bonded:
+        raise ParameterError(f"code lammps runs the bonded grains (rod3-bonded, cube8-bonded ...),"
+                             f" not {grain}: the rigid grains' second code is liggghts")
     if abs(m.alpha - alpha) > 1e-12:   # the summary's parameters must describe the scene
         raise ParameterError(f"parameter alpha: the model has {m.alpha:g} deg, the case "
                              f"{alpha:g} deg (make_model(alpha=...))")
     with tempfile.TemporaryDirectory(prefix=f"impact-{code}-") as work:
-        spec, src, p, stl, box = prepare(grain, alpha, scale, m, work)
+        spec, src, p, stl, box = prepare(grain, alpha, scale, m, work, packing)
         n, _ = frame(alpha)
         I0 = float(p.masses.sum()) * m.v0
         dt = m.dt
@@ -374,6 +426,11 @@ def _run_case(code, grain, alpha, scale, model, out_dir, max_time_over_L, snap_t
                     for tri in tris:
                         f.write(h + " " + " ".join(repr(float(c)) for v in tri for c in v) + "\n")
             v = mapping.yade_values(m)
+            script = "slug_impact.py"
+            if m.bonded:   # every sub-particle a sphere, connectors between them
+                script = "bonded_impact.py"
+                p.write(pk)  # with FILE.bonds.csv
+                v.update(mapping.yade_bond_values(m), bonds=pk + ".bonds.csv")
             row = {"description": "case", "packing": pk, "halves": halves, **v, "vz": -m.v0,
                    "nx": n[0], "ny": n[1], "nz": n[2], "vTol": V_TOL * m.v0, "hw": W / 2,
                    "hl": Lt / 2, "tTail": t_tail, "impTol": IMP_TOL * I0, "dt": dt,
@@ -383,9 +440,11 @@ def _run_case(code, grain, alpha, scale, model, out_dir, max_time_over_L, snap_t
             with open(table, "w") as f:
                 f.write(" ".join(row) + "\n" + " ".join(
                     str(x) if isinstance(x, str) else repr(float(x)) for x in row.values()) + "\n")
-            res = codes.run("yade", ["-n", "-x", os.path.join(codes.YADE_SCRIPTS, "slug_impact.py"),
+            res = codes.run("yade", ["-n", "-x", os.path.join(codes.YADE_SCRIPTS, script),
                                      table], cwd=work, log_path=os.path.join(work, "log"),
                             timeout=6 * 3600)
+            if m.bonded:
+                bond_state = pd.read_csv(os.path.join(work, "case.bonds.csv"))
             forces = pd.read_csv(os.path.join(work, "case.forces.csv"))
             fin = pd.read_csv(os.path.join(work, "case.final.csv"))
             p_final = (fin[["vx", "vy", "vz"]].to_numpy() * fin[["mass"]].to_numpy()).sum(axis=0)
@@ -452,6 +511,8 @@ def _run_case(code, grain, alpha, scale, model, out_dir, max_time_over_L, snap_t
         "IT_error_if_logged_every_k_steps": sampling_errors(forces, dt),
         "subparticles_left_box": n_atoms - n_final, **mom, **(extra or {}),
     }
+    if m.bonded:
+        summary.update(fracture_summary(p, bond_state))
     if code == "liggghts-ms":
         summary.update(packing=f"LIGGGHTS fix insert/pack, seed {scene['seed']}",
                        packing_key=None, multisphere=ms_info)

@@ -68,3 +68,16 @@ def lammps_vars(m: Model) -> dict:
 
 def for_code(code: str, m: Model) -> dict:
     return {"yade": yade_values, "liggghts": liggghts_vars, "lammps": lammps_vars}[code](m)
+
+
+def yade_bond_values(m: Model) -> dict:
+    """columns of yade_scripts/bonded_impact.py: the connector (params.Model.beam) as a
+    CohFrictPhys, and what BondWatch needs for yield and failure"""
+    if m.options["bond_contact"] != "replace":
+        raise ParameterError("option bond_contact = sum cannot run in YADE: one interaction per "
+                             "pair, so a connector replaces the contact of its two spheres while "
+                             "it lives; allowed for yade: replace")
+    b = m.beam
+    return {"bondFailure": m.options["bond_failure"], "kaB": b.k_axial, "ksB": b.k_shear,
+            "krB": b.k_bend, "ktB": b.k_twist, "Ny": b.N_y, "Mp": b.M_p, "Tp": b.T_p,
+            "Vp": b.V_p, "epsF": b.eps_f, "Lb": b.L, "db": b.d}

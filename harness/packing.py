@@ -146,7 +146,9 @@ def single_grain(shape: str, d_p: float, density: float, centroid, quat, velocit
     n = len(pos)
     return Packing(grain=np.zeros(n, int), pos=pos, radius=np.full(n, d_p / 2.0),
                    vel=np.tile(np.asarray(velocity, float), (n, 1)), density=density,
-                   shape=shape, meta=dict(meta or {}))
+                   shape=shape, meta=dict(meta or {}),
+                   centroids=np.asarray(centroid, float).reshape(1, 3),
+                   quats=np.asarray(quat, float).reshape(1, 4) / np.linalg.norm(quat))
 
 
 def concat(parts: List[Packing]) -> Packing:

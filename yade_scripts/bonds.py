@@ -1,0 +1,107 @@
+# -*- coding: utf-8 -*-
+"""The paper's beam connectors in YADE 2023.02a (docs/bond-mapping.md says how and what
+cannot be represented).
+
+Every sub-particle is its own ViscElMat sphere, so every ordinary contact, and the contact of
+two sub-particles whose connector broke, follows the paper's law. Each connector is an
+interaction made with createInteraction whose physics is replaced by a CohFrictPhys, run by
+Law2_ScGeom6D_CohFrictPhys_CohesionMoment (incremental form) beside the ViscEl law:
+
+  kn, ks, kr, ktw     the beam's axial, chord-shear, bending and twisting springs
+  normalAdhesion      N_y (plastic mode: perfectly plastic in tension, in C++; unp is the
+                      plastic stretch), shearAdhesion: none (Abaqus treats shear elastically)
+
+Bending and twisting yield are not in 2023.02a's law: BondWatch (a PyRunner between the
+interaction loop and the integrator) caps |M_b| at M_p and |M_t| at T_p, adds the excess back
+as torque so the capped moment is what acts this step, and accumulates the plastic rotations.
+It also breaks connectors: plastic mode when u_p/L + theta_p d/(2L) + phi_p d/(2 sqrt3 L)
+reaches eps_f; brittle mode (LAMMPS bpm/rotational's rule, for the cross-check) when
+F_r/N_y + |F_s|/V_p + |M_b|/M_p + |M_t|/T_p >= 1. A broken connector's interaction is erased;
+the collider makes a ViscEl contact of the pair when the spheres next touch.
+"""
+import csv
+import math
+
+from yade.wrapper import O, CohFrictPhys, PyRunner
+from yade import utils
+from yade.minieigenHP import Vector3
+
+HUGE = 1e30
+
+
+def read_bonds(path):
+    """(i, j, breakable) rows of a packing's FILE.bonds.csv (sub-particle ids)"""
+    with open(path) as f:
+        return [(int(r["i"]), int(r["j"]), int(r["breakable"])) for r in csv.DictReader(f)]
+
+
+class BondWatch:
+    """creates the connectors and applies the plasticity and failure YADE's law lacks"""
+
+    def __init__(self, p, rows, body_of):
+        self.p = p
+        self.mode = p["bondFailure"]
+        self.bonds = []     # [id1, id2, i, j, breakable, interaction, theta_p, phi_p, alive]
+        for i, j, brk in rows:
+            a, b = body_of[i], body_of[j]
+            inter = utils.createInteraction(a, b)
+            tension = p["Ny"] if (self.mode == "plastic" and brk) else HUGE
+            inter.phys = CohFrictPhys(
+                kn=p["kaB"], ks=p["ksB"], kr=p["krB"], ktw=p["ktB"], momentRotationLaw=True,
+                cohesionBroken=False, fragile=False, normalAdhesion=tension,
+                shearAdhesion=HUGE, unpMax=-1.0, tangensOfFrictionAngle=0.0,
+                cohesionDisablesFriction=True, maxRollPl=-1.0, maxTwistPl=-1.0)
+            self.bonds.append([a, b, i, j, brk, inter, 0.0, 0.0, True])
+        self.watched = [bd for bd in self.bonds if bd[4] and self.mode != "elastic"]
+        self.n_broken = 0
+
+    def engine(self):
+        return PyRunner(command="bond_watch.step()", iterPeriod=1, label="bondWatchRunner")
+
+    def step(self):
+        p = self.p
+        Mp, Tp, L, d = p["Mp"], p["Tp"], p["Lb"], p["db"]
+        for bd in self.watched:
+            if not bd[8]:
+                continue
+            ph = bd[5].phys
+            Mb, Mt = ph.moment_bending, ph.moment_twist
+            if self.mode == "plastic":
+                mb, mt = Mb.norm(), Mt.norm()
+                excess = Vector3.Zero
+                if mb > Mp:
+                    bd[6] += (mb - Mp) / ph.kr
+                    excess = Mb * (1.0 - Mp / mb)
+                    ph.moment_bending = Mb * (Mp / mb)
+                if mt > Tp:
+                    bd[7] += (mt - Tp) / ph.ktw
+                    excess = excess + Mt * (1.0 - Tp / mt)
+                    ph.moment_twist = Mt * (Tp / mt)
+                if excess != Vector3.Zero:   # the law applied -M to id1, +M to id2
+                    O.forces.addT(bd[0], excess)
+                    O.forces.addT(bd[1], -excess)
+                eps = (-ph.unp / L + bd[6] * d / (2 * L)
+                       + bd[7] * d / (2 * math.sqrt(3.0) * L))
+                if eps >= p["epsF"]:
+                    self.breaks(bd)
+            else:   # brittle
+                n = bd[5].geom.normal
+                B = (-ph.normalForce.dot(n) / p["Ny"] + ph.shearForce.norm() / p["Vp"]
+                     + Mb.norm() / Mp + Mt.norm() / Tp)
+                if B >= 1.0:
+                    self.breaks(bd)
+
+    def breaks(self, bd):
+        bd[8] = False
+        self.n_broken += 1
+        O.interactions.erase(bd[0], bd[1])
+
+    def write(self, path):
+        """final bond state: i, j (packing ids), breakable, intact, plastic strain parts"""
+        L, d = self.p["Lb"], self.p["db"]
+        with open(path, "w") as f:
+            w = csv.writer(f)
+            w.writerow(["i", "j", "breakable", "intact", "u_p_over_L", "theta_p", "phi_p"])
+            for a, b, i, j, brk, inter, th, phi, alive in self.bonds:
+                up = -inter.phys.unp / L if alive and inter.isReal else float("nan")
+                w.writerow((i, j, brk, int(alive), up, th, phi))
