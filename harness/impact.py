@@ -150,7 +150,7 @@ def watch_run(code: str, forces: pd.DataFrame, d_p: float) -> dict:
     energy over the first step's (the atoms' for LIGGGHTS: the same ratio for rigid bodies),
     and the deepest sub-particle overlap with the target over d_p."""
     ke = forces.ke.to_numpy()
-    if code.startswith("liggghts"):
+    if code != "yade":
         overlap = max(0.0, -float(forces.gapmin.min()))
     else:
         overlap = float(forces.overlap.max())
@@ -278,6 +278,56 @@ def read_snapshots(code: str, work: str):
             df = pd.read_csv(path)
         out[int(m.group(1))] = df
     return out
+
+
+def _run_lammps(p, m, alpha, work, dt, chunk, max_chunks, t_tail, I0):
+    """bonded grains in LAMMPS (lammps_decks/in.bonded_impact), in the target's frame (rows of
+    R: x, t, n), forces and momenta rotated back"""
+    from dataclasses import replace
+    from . import codes, mapping
+    n, t = frame(alpha)
+    R = np.vstack([[1.0, 0.0, 0.0], t, n])
+    q = replace(p, pos=p.pos @ R.T, vel=p.vel @ R.T)
+    W, Lt = target_size(alpha)
+    r = float(p.radius.max())
+    lo = np.minimum(q.pos.min(axis=0), [-W / 2, -Lt / 2, 0.0]) - 8 * r
+    hi = np.maximum(q.pos.max(axis=0), [W / 2, Lt / 2, 0.0]) + 8 * r
+    data = os.path.join(work, "slug.data")
+    q.write_lammps_data(data, list(zip(lo, hi)), style="bpm/sphere")
+    files = {k: os.path.join(work, k) for k in ("forces.txt", "final.dump", "bonds.dump")}
+    args = ["-in", os.path.join(codes.LAMMPS_DECKS, "in.bonded_impact"), "-echo", "none",
+            "-log", "none"] + codes.var_args({
+                "deck_dir": codes.LAMMPS_DECKS, "data": data, "dt": dt, "skin": 0.3 * 2 * r,
+                "ghost_cut": 2 * 2 * r, "hw": W / 2, "hl": Lt / 2, "chunk": chunk,
+                "max_chunks": max_chunks, "v_tol": V_TOL * m.v0, "imp_tol": IMP_TOL * I0,
+                "t_tail": t_tail, "forces": files["forces.txt"], "final": files["final.dump"],
+                "bonds_out": files["bonds.dump"], **mapping.lammps_bond_vars(m),
+                **mapping.lammps_vars(m)})
+    res = codes.run("lammps", args, cwd=work, log_path=os.path.join(work, "log"),
+                    timeout=6 * 3600)
+    forces = pd.read_csv(files["forces.txt"], sep=r"\s+", engine="c")
+    for h in ("b", "u"):   # to the lab frame
+        cols = [f"f{h}{c}" for c in "xyz"]
+        forces[cols] = forces[cols].to_numpy() @ R
+    fin = np.loadtxt(files["final.dump"], skiprows=9, ndmin=2)
+    chunks = [tuple(map(float, x.split())) for x in re.findall(
+        r"^\s*(\d+\s+\d+\s+\S+\s+\S+\s+\S+\s+\S+\s+\S+)\s*$", res.log, re.M)]
+    whole = [c for c in chunks if int(c[1]) == p.n_sub]
+    step_b, p_final = ((int(whole[-1][0]), np.array(whole[-1][4:7]) @ R) if whole
+                       else (0, None))
+    got_v = re.search(r"LAMMPS \(([^)]+)\)", res.log)
+    version = "LAMMPS " + (got_v.group(1) if got_v else codes.version("lammps"))
+    # the connectors left at the end (a broken one is gone or has type 0)
+    with open(files["bonds.dump"]) as f:
+        lines = f.read().split("ITEM: ENTRIES")[-1].splitlines()[1:]
+    left = {(min(int(a), int(b)) - 1, max(int(a), int(b)) - 1)
+            for a, b, ty in (x.split() for x in lines if x.strip()) if int(float(ty)) > 0}
+    bond_state = pd.DataFrame({"i": p.bonds[:, 0], "j": p.bonds[:, 1],
+                               "breakable": p.bonds[:, 2],
+                               "intact": [int((min(i, j), max(i, j)) in left)
+                                          for i, j, _ in p.bonds]})
+    return (forces, fin, p_final, p.n_sub, step_b, "IMPACT OVER" in res.log, version,
+            bond_state, res)
 
 
 def fracture_summary(p, bond_state: pd.DataFrame) -> dict:
@@ -452,8 +502,12 @@ def _run_case(code, grain, alpha, scale, model, out_dir, max_time_over_L, snap_t
             step_b = int(forces.step.max())
             finished = "IMPACT OVER" in res.log
             version = codes.version("yade")
+        elif code == "lammps":
+            forces, fin, p_final, n_atoms, step_b, finished, version, bond_state, res = \
+                _run_lammps(p, m, alpha, work, dt, chunk, max_chunks, t_tail, I0)
+            n_final = len(fin)
         else:
-            raise ValueError(f"code {code!r}: allowed yade, liggghts, liggghts-ms")
+            raise ValueError(f"code {code!r}: allowed yade, liggghts, liggghts-ms, lammps")
         wall = time.perf_counter() - t0
         snaps = read_snapshots(code, work) if snap_every else {}
         log_tail = "\n".join(res.log.strip().splitlines()[-15:])
@@ -464,7 +518,7 @@ def _run_case(code, grain, alpha, scale, model, out_dir, max_time_over_L, snap_t
     F_all = target_force(forces)
     F = F_all[forces.step.to_numpy() <= step_b]
     impulse = F.sum(axis=0) * dt
-    if code.startswith("liggghts") and len(F):
+    if code != "yade" and len(F):
         # velocity Verlet: full-step velocities carry only half of the last step's force
         # (YADE's leap-frog velocities are half-step ones and carry all of it)
         impulse -= 0.5 * F[-1] * dt

@@ -81,3 +81,25 @@ def yade_bond_values(m: Model) -> dict:
     return {"bondFailure": m.options["bond_failure"], "kaB": b.k_axial, "ksB": b.k_shear,
             "krB": b.k_bend, "ktB": b.k_twist, "Ny": b.N_y, "Mp": b.M_p, "Tp": b.T_p,
             "Vp": b.V_p, "epsF": b.eps_f, "Lb": b.L, "db": b.d}
+
+
+# the cube's intact edges break only this many times above the beams' thresholds: finite,
+# because bpm/rotational sizes its ghost cutoff from the largest threshold / stiffness
+LAMMPS_INTACT_FACTOR = 100.0
+
+
+def lammps_bond_vars(m: Model) -> dict:
+    """-var overrides of lammps_decks/in.bonded_impact: bpm/rotational's springs (K_r axial,
+    K_s shear, K_t twist, K_b bending: that order) and breaking thresholds (F_r, F_s, tau_t,
+    tau_b: the yield levels, the eps_f -> 0 limit of the paper's connector)"""
+    fail = m.options["bond_failure"]
+    if fail == "plastic":
+        raise ParameterError("option bond_failure = plastic cannot run in LAMMPS: bpm/rotational "
+                             "is elastic up to a force/torque threshold, with no plastic strain;"
+                             " allowed for lammps: brittle, elastic")
+    b = m.beam
+    overlay = m.options["bond_contact"] == "sum"
+    return {"b_kr": b.k_axial, "b_ks": b.k_shear, "b_kt": b.k_twist, "b_kb": b.k_bend,
+            "b_fr": b.N_y, "b_fs": b.V_p, "b_tt": b.T_p, "b_tb": b.M_p,
+            "intact_factor": LAMMPS_INTACT_FACTOR, "break": "no" if fail == "elastic" else "yes",
+            "overlay": "yes" if overlay else "no", "lj12": 1.0 if overlay else 0.0}
