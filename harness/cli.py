@@ -16,8 +16,10 @@ from . import codes, params
 def _model_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
                    help="override a parameter of the model (" + ", ".join(params.SPECS) +
-                   ") or an interpretation option (" + ", ".join(
-                       f"{k}={'|'.join(v)}" for k, v in params.OPTIONS.items()) + ")")
+                   "; bonded grains also " + ", ".join(params.BOND_SPECS) + ", vbar0) or an "
+                   "interpretation option (" + ", ".join(
+                       f"{k}={'|'.join(v)}" for k, v in {**params.OPTIONS,
+                                                         **params.BOND_OPTIONS}.items()) + ")")
     p.add_argument("--allow-unsafe-dt", action="store_true",
                    help=f"run a time step above {params.DT_SAFETY} x the critical step "
                    "(stability studies only)")
@@ -124,10 +126,8 @@ def cmd_run(args) -> int:
     import os
     from . import impact, slug
     model = _model(args, grain=args.grain).with_values(alpha=args.alpha)  # validates alpha too
-    if args.code == "yade":
-        from . import mapping
-        mapping.yade_values(model)
-    slug.spec_for(args.grain, args.scale, model.seed)      # validates before anything runs
+    impact.validate_case(args.code, args.grain, args.alpha, model)
+    slug.spec_for(model.shape, args.scale, model.seed)      # validates before anything runs
     for tb in args.snapshots:
         if not 0.0 <= tb <= 4.0:
             raise params.ParameterError(f"parameter --snapshots: {tb} is outside the allowed "
@@ -138,9 +138,11 @@ def cmd_run(args) -> int:
     if "IT_over_I0" not in s:   # the code crashed: the reason and its log's tail
         print(f"{where}: {s['status']} {s['reason']}\n{s.get('log_tail', '')}", file=sys.stderr)
         return 4
+    frac = (f", psi = {s['psi']:.3f} ({s['n_bonds_broken']} of {s['n_bonds_initial']} "
+            "connectors broken)") if "psi" in s else ""
     print(f"{where}: {s['status']} {s['reason']} "
           f"I_T/I0 = {s['IT_over_I0']:.4f} (z {s['IT_z_over_I0']:.4f}, y {s['IT_y_over_I0']:.4f}),"
-          f" J_T^y/I0 = {s['JT_y_over_I0']:.4f}, {s['steps']} steps, {s['wall_s']:.1f} s")
+          f" J_T^y/I0 = {s['JT_y_over_I0']:.4f}{frac}, {s['steps']} steps, {s['wall_s']:.1f} s")
     return 0 if s["status"] == "ok" else 4
 
 
@@ -206,10 +208,14 @@ def build_parser() -> argparse.ArgumentParser:
                     help="cases run at once (default: the number of cores)")
     sw.set_defaults(func=cmd_sweep)
     rn = sub.add_parser("run", help="one slug impact (section 3 of the paper)")
-    rn.add_argument("--code", required=True, choices=("yade", "liggghts", "liggghts-ms"),
+    rn.add_argument("--code", required=True, choices=("yade", "liggghts", "liggghts-ms", "lammps"),
                     help="liggghts-ms: LIGGGHTS fix multisphere bodies from its own insertion "
-                         "(rods and cubes), not the shared packing")
-    rn.add_argument("--grain", required=True, choices=params.GRAIN_SHAPES)
+                         "(rods and cubes), not the shared packing; lammps: bonded grains "
+                         "(bpm/rotational)")
+    rn.add_argument("--grain", required=True, choices=params.ALL_GRAINS,
+                    help="*-bonded: sub-particles joined by the paper's beam connectors "
+                         "(section 4); their values and options (Kb_bar, eps_f, vbar0, "
+                         "bond_failure ...) go through --set")
     rn.add_argument("--alpha", type=float, default=90.0, help="target angle, deg (90: normal)")
     rn.add_argument("--scale", default="smoke", choices=("smoke", "study", "paper"))
     rn.add_argument("--out", required=True, help="folder for summary.json and forces.csv")

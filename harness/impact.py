@@ -290,15 +290,20 @@ def _run_lammps(p, m, alpha, work, dt, chunk, max_chunks, t_tail, I0):
     q = replace(p, pos=p.pos @ R.T, vel=p.vel @ R.T)
     W, Lt = target_size(alpha)
     r = float(p.radius.max())
-    lo = np.minimum(q.pos.min(axis=0), [-W / 2, -Lt / 2, 0.0]) - 8 * r
-    hi = np.maximum(q.pos.max(axis=0), [W / 2, Lt / 2, 0.0]) + 8 * r
+    # LAMMPS aborts when one sphere of a live bond leaves the box: grains (molecules) outside
+    # the keep block are deleted after every chunk, and the box has room for a chunk's flight
+    fly = 2.0 * m.v0 * chunk * dt
+    keep_lo = np.minimum(q.pos.min(axis=0), [-W / 2, -Lt / 2, 0.0]) - 8 * r
+    keep_hi = np.maximum(q.pos.max(axis=0), [W / 2, Lt / 2, 0.0]) + 8 * r
     data = os.path.join(work, "slug.data")
-    q.write_lammps_data(data, list(zip(lo, hi)), style="bpm/sphere")
+    q.write_lammps_data(data, list(zip(keep_lo - fly, keep_hi + fly)), style="bpm/sphere")
     files = {k: os.path.join(work, k) for k in ("forces.txt", "final.dump", "bonds.dump")}
     args = ["-in", os.path.join(codes.LAMMPS_DECKS, "in.bonded_impact"), "-echo", "none",
             "-log", "none"] + codes.var_args({
                 "deck_dir": codes.LAMMPS_DECKS, "data": data, "dt": dt, "skin": 0.3 * 2 * r,
                 "ghost_cut": 2 * 2 * r, "hw": W / 2, "hl": Lt / 2, "chunk": chunk,
+                **{f"keep_{a}{e}": v[k] for e, v in (("lo", keep_lo), ("hi", keep_hi))
+                   for k, a in enumerate("xyz")},
                 "max_chunks": max_chunks, "v_tol": V_TOL * m.v0, "imp_tol": IMP_TOL * I0,
                 "t_tail": t_tail, "forces": files["forces.txt"], "final": files["final.dump"],
                 "bonds_out": files["bonds.dump"], **mapping.lammps_bond_vars(m),
@@ -317,17 +322,51 @@ def _run_lammps(p, m, alpha, work, dt, chunk, max_chunks, t_tail, I0):
                        else (0, None))
     got_v = re.search(r"LAMMPS \(([^)]+)\)", res.log)
     version = "LAMMPS " + (got_v.group(1) if got_v else codes.version("lammps"))
-    # the connectors left at the end (a broken one is gone or has type 0)
-    with open(files["bonds.dump"]) as f:
-        lines = f.read().split("ITEM: ENTRIES")[-1].splitlines()[1:]
-    left = {(min(int(a), int(b)) - 1, max(int(a), int(b)) - 1)
-            for a, b, ty in (x.split() for x in lines if x.strip()) if int(float(ty)) > 0}
+    # the connectors broken during the run (bond_style store/local), as atom-id pairs
+    broken = set()
+    if os.path.exists(files["bonds.dump"]):
+        with open(files["bonds.dump"]) as f:
+            for block in f.read().split("ITEM: ENTRIES")[1:]:
+                for x in block.splitlines()[1:]:
+                    if x.startswith("ITEM"):
+                        break
+                    a, b = (int(float(v)) - 1 for v in x.split()[:2])
+                    broken.add((min(a, b), max(a, b)))
     bond_state = pd.DataFrame({"i": p.bonds[:, 0], "j": p.bonds[:, 1],
                                "breakable": p.bonds[:, 2],
-                               "intact": [int((min(i, j), max(i, j)) in left)
+                               "intact": [int((min(i, j), max(i, j)) not in broken)
                                           for i, j, _ in p.bonds]})
     return (forces, fin, p_final, p.n_sub, step_b, "IMPACT OVER" in res.log, version,
             bond_state, res)
+
+
+def validate_case(code: str, grain: str, alpha: float, m) -> None:
+    """every check a case passes before any code runs (ParameterError names what is wrong)"""
+    from . import mapping
+    from .params import ParameterError
+    if m.grain != grain:
+        # the model's sub-particle size, mass and time step are the grain's (section 2.1)
+        raise ParameterError(f"parameter grain: the model is for {m.grain!r}, the case for "
+                             f"{grain!r} (make_model(grain=...))")
+    if code == "liggghts-ms" and grain == "sphere":
+        raise ParameterError("parameter grain: sphere is not allowed with code liggghts-ms "
+                             "(multisphere bodies are for rods and cubes; allowed: rod2, rod3, "
+                             "rod4, cube8)")
+    if m.bonded and code not in ("yade", "lammps"):
+        raise ParameterError(f"parameter grain: {grain} (connectors) runs with code yade or "
+                             f"lammps, not {code} (LIGGGHTS-PUBLIC has no breakable bond)")
+    if code == "lammps" and not m.bonded:
+        raise ParameterError(f"code lammps runs the bonded grains (rod3-bonded, cube8-bonded ...),"
+                             f" not {grain}: the rigid grains' second code is liggghts")
+    if abs(m.alpha - alpha) > 1e-12:   # the summary's parameters must describe the scene
+        raise ParameterError(f"parameter alpha: the model has {m.alpha:g} deg, the case "
+                             f"{alpha:g} deg (make_model(alpha=...))")
+    if code == "yade":
+        mapping.yade_values(m)
+        if m.bonded:
+            mapping.yade_bond_values(m)
+    elif code == "lammps":
+        mapping.lammps_bond_vars(m)
 
 
 def fracture_summary(p, bond_state: pd.DataFrame) -> dict:
@@ -379,24 +418,7 @@ def _run_case(code, grain, alpha, scale, model, out_dir, max_time_over_L, snap_t
     from .io import atomic_write, write_json
     t_case = time.perf_counter()
     m = model
-    from .params import ParameterError
-    if m.grain != grain:
-        # the model's sub-particle size, mass and time step are the grain's (section 2.1)
-        raise ParameterError(f"parameter grain: the model is for {m.grain!r}, the case for "
-                             f"{grain!r} (make_model(grain=...))")
-    if code == "liggghts-ms" and grain == "sphere":
-        raise ParameterError("parameter grain: sphere is not allowed with code liggghts-ms "
-                             "(multisphere bodies are for rods and cubes; allowed: rod2, rod3, "
-                             "rod4, cube8)")
-    if m.bonded and code not in ("yade", "lammps"):
-        raise ParameterError(f"parameter grain: {grain} (connectors) runs with code yade or "
-                             f"lammps, not {code} (LIGGGHTS-PUBLIC has no breakable bond)")
-    if code == "lammps" and not m.bonded:
-        raise ParameterError(f"code lammps runs the bonded grains (rod3-bonded, cube8-bonded ...),"
-                             f" not {grain}: the rigid grains' second code is liggghts")
-    if abs(m.alpha - alpha) > 1e-12:   # the summary's parameters must describe the scene
-        raise ParameterError(f"parameter alpha: the model has {m.alpha:g} deg, the case "
-                             f"{alpha:g} deg (make_model(alpha=...))")
+    validate_case(code, grain, alpha, m)
     with tempfile.TemporaryDirectory(prefix=f"impact-{code}-") as work:
         spec, src, p, stl, box = prepare(grain, alpha, scale, m, work, packing)
         n, _ = frame(alpha)

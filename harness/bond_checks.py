@@ -1,0 +1,102 @@
+"""Checks of the connector on its own, in each code: the stiffness of an intact connector read
+back from the vibration of a free bonded pair (axial omega^2 = 2 k_a/m, bending 2 k_b/I_p,
+twist 2 k_t/I_p, chord shear k_s (2/m + L^2/(2 I_p)), I_p = m d_p^2/10) against the beam
+formulas of harness/bonds.py.
+
+    python -m harness.bond_checks [--grain rod3-bonded]
+"""
+from __future__ import annotations
+
+import argparse
+import math
+import os
+import sys
+import tempfile
+
+import numpy as np
+import pandas as pd
+
+from . import codes, mapping
+from .params import make_model
+
+MODES = ("axial", "bending", "twist", "shear")
+STEPS_PER_PERIOD = 400
+PERIODS = 4
+
+
+def _expected_omega(m, mode: str) -> float:
+    b = m.beam
+    I_p = m.m_p * m.d_p ** 2 / 10.0
+    if mode == "shear":
+        return math.sqrt(b.k_shear * (2.0 / m.m_p + b.L ** 2 / (2.0 * I_p)))
+    k, mass = {"axial": (b.k_axial, m.m_p), "bending": (b.k_bend, I_p),
+               "twist": (b.k_twist, I_p)}[mode]
+    return math.sqrt(2.0 * k / mass)
+
+
+def _period(t: np.ndarray, y: np.ndarray) -> float:
+    """mean period from the upward zero crossings of y - mean(y), linearly interpolated"""
+    y = y - y.mean()
+    k = np.where((y[:-1] < 0) & (y[1:] >= 0))[0]
+    tc = t[k] - y[k] * (t[k + 1] - t[k]) / (y[k + 1] - y[k])
+    if len(tc) < 2:
+        raise RuntimeError("fewer than two periods in the record")
+    return float((tc[-1] - tc[0]) / (len(tc) - 1))
+
+
+def pair_stiffness(code: str, m, mode: str) -> dict:
+    """the spring of one mode measured in one code, and the beam formula's value"""
+    w0 = _expected_omega(m, mode)
+    dt = 2 * math.pi / w0 / STEPS_PER_PERIOD
+    nsteps = STEPS_PER_PERIOD * PERIODS + 10
+    b = m.beam
+    # amplitudes 1e-4 L and 1e-3 rad: linear, and resolved by LAMMPS, whose bending and twist
+    # angles come from acos of a quaternion product (below ~1e-7 rad they round to zero)
+    amp = (1e-4 * m.d_p if mode in ("axial", "shear") else 1e-3) * w0
+    with tempfile.TemporaryDirectory(prefix=f"bondpair-{code}-") as work:
+        out = os.path.join(work, "pair.csv")
+        if code == "yade":
+            row = {"description": "pair", "outdir": work, "d_p": m.d_p, "density": m.rho_p,
+                   "kaB": b.k_axial, "ksB": b.k_shear, "krB": b.k_bend, "ktB": b.k_twist,
+                   "dt": dt, "nsteps": nsteps, "mode": mode, "amp": amp}
+            table = os.path.join(work, "pair.table")
+            with open(table, "w") as f:
+                f.write(" ".join(row) + "\n" + " ".join(
+                    x if isinstance(x, str) else repr(float(x)) for x in row.values()) + "\n")
+            codes.run("yade", ["-n", "-x", os.path.join(codes.YADE_SCRIPTS, "bond_pair.py"),
+                               table], cwd=work, log_path=os.path.join(work, "log"))
+        elif code == "lammps":
+            lv = mapping.lammps_bond_vars(m)
+            codes.run("lammps", ["-in", os.path.join(codes.LAMMPS_DECKS, "in.bond_pair"),
+                                 "-echo", "none", "-log", "none"] + codes.var_args({
+                                     "d_p": m.d_p, "density": m.rho_p, "dt": dt,
+                                     "nsteps": nsteps, "mode": mode, "amp": amp, "out": out,
+                                     **{k: v for k, v in lv.items() if k.startswith("b_k")}}),
+                      cwd=work, log_path=os.path.join(work, "log"))
+        else:
+            raise ValueError(f"code {code!r}: allowed yade, lammps")
+        d = pd.read_csv(out, sep=r"[,\s]+", engine="python")
+    y = {"axial": d.separation, "bending": d.spin_y, "twist": d.spin_x,
+         "shear": d.vrel_y}[mode].to_numpy()
+    w = 2 * math.pi / _period(d.step.to_numpy() * dt, y)
+    # central differences oscillate at W with sin(W dt/2) = w dt/2 (W above w by (w dt)^2/24)
+    w_exact = 2 / dt * math.sin(w * dt / 2)
+    k_beam = {"axial": b.k_axial, "bending": b.k_bend, "twist": b.k_twist,
+              "shear": b.k_shear}[mode]
+    return {"code": code, "mode": mode, "k_beam": k_beam,
+            "k_measured": k_beam * (w_exact / w0) ** 2,
+            "rel_error": (w_exact / w0) ** 2 - 1}
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--grain", default="rod3-bonded")
+    a = ap.parse_args(argv)
+    m = make_model(grain=a.grain, options={"bond_failure": "elastic"})
+    rows = [pair_stiffness(c, m, mode) for c in ("yade", "lammps") for mode in MODES]
+    print(pd.DataFrame(rows).to_string(index=False))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
