@@ -314,7 +314,9 @@ def _run_lammps(p, m, alpha, work, dt, chunk, max_chunks, t_tail, I0):
     for h in ("b", "u"):   # to the lab frame
         cols = [f"f{h}{c}" for c in "xyz"]
         forces[cols] = forces[cols].to_numpy() @ R
-    fin = np.loadtxt(files["final.dump"], skiprows=9, ndmin=2)
+    with open(files["final.dump"]) as f:   # every grain may have left the box
+        rows = f.read().splitlines()[9:]
+    fin = np.array([[float(v) for v in x.split()] for x in rows if x.strip()]).reshape(-1, 5)
     chunks = [tuple(map(float, x.split())) for x in re.findall(
         r"^\s*(\d+\s+\d+\s+\S+\s+\S+\s+\S+\s+\S+\s+\S+)\s*$", res.log, re.M)]
     whole = [c for c in chunks if int(c[1]) == p.n_sub]

@@ -1,0 +1,101 @@
+"""Bonded grains in both codes (the fracture issue): the connector's springs against the beam,
+single grains against the target (intact slow, broken fast, the two codes agreeing, stiff
+connectors giving the rigid clump), refusals before any code runs."""
+import math
+
+import numpy as np
+import pytest
+
+from harness import bond_checks, impact
+from harness.grains import quat_between
+from harness.packing import single_grain
+from harness.params import ParameterError, make_model
+
+# orientations that load the connectors in bending and tension: the rod's axis in the target's
+# slope plane at 45 deg, the cube turned 35 deg about (1, 1, 0.3)
+_AX = np.array([1.0, 1.0, 0.3]) / np.linalg.norm([1.0, 1.0, 0.3])
+ORIENT = {"rod3": quat_between([1, 0, 0], [0, 1, 1]),
+          "cube8": np.r_[math.cos(math.radians(17.5)), math.sin(math.radians(17.5)) * _AX]}
+
+
+def one_grain(code, grain, tmp_path, v0, failure="brittle", **values):
+    opts = {"bond_failure": failure} if grain.endswith("bonded") else {}
+    m = make_model(grain=grain, v0=v0, alpha=45.0, options=opts, **values)
+    p = single_grain(m.shape, m.d_p, m.rho_p, [0, 0, 0], ORIENT[m.shape], [0, 0, -v0])
+    s = impact.run_case(code, grain, 45.0, "single", m, str(tmp_path / f"{code}_{grain}"),
+                        packing=p, max_time_over_L=40)
+    assert s["status"] == "ok", s.get("reason")
+    return s
+
+
+@pytest.mark.parametrize("code", ["yade", "lammps"])
+@pytest.mark.parametrize("mode", bond_checks.MODES)
+def test_connector_springs_are_the_beams(code, mode):
+    # a free bonded pair vibrating in one mode: the spring read back from its frequency
+    # (integrator dispersion removed) is the beam's; the measurement is exact to ~1e-9, the
+    # 1e-5 allows for the amplitude's nonlinearity (1e-4 L, 1e-3 rad)
+    m = make_model(grain="rod3-bonded", options={"bond_failure": "elastic"})
+    r = bond_checks.pair_stiffness(code, m, mode)
+    assert abs(r["rel_error"]) < 1e-5, r
+
+
+@pytest.mark.parametrize("code", ["yade", "lammps"])
+@pytest.mark.parametrize("grain", ["rod3", "cube8"])
+def test_intact_slow_broken_fast(code, grain, tmp_path):
+    # brittle connectors at the yield levels: 5 m/s leaves the grain whole; at 100 m/s a rod
+    # loses both connectors and a cube exactly its four beams (two flakes; the 8 others stay)
+    slow = one_grain(code, grain + "-bonded", tmp_path / "slow", 5.0)
+    assert slow["n_bonds_broken"] == 0 and slow["psi"] == 0.0
+    fast = one_grain(code, grain + "-bonded", tmp_path / "fast", 100.0)
+    assert fast["psi"] == 1.0
+    if grain == "rod3":
+        assert fast["n_bonds_initial"] == 2 and fast["n_bonds_broken"] == 2
+    else:
+        assert (fast["n_bonds_initial"], fast["n_bonds_breakable"]) == (12, 4)
+        assert fast["n_bonds_broken"] == 4 and fast["fragments_per_grain"] == {"2": 1}
+
+
+@pytest.mark.parametrize("grain, failure, v0, tol", [
+    # elastic connectors: the same linear model in both; measured 1.4e-4 (rod), 7e-4 (cube):
+    # leap-frog against velocity Verlet and facets against a block region
+    ("rod3", "elastic", 5.0, 2e-3), ("cube8", "elastic", 5.0, 2e-3),
+    # brittle, well above the breaking speed: measured 4e-4 (rod), 2.3e-3 (cube); near the
+    # breaking speed (50 m/s rods) the moment of failure decides and the codes differ by 1%
+    ("rod3", "brittle", 100.0, 5e-3), ("cube8", "brittle", 100.0, 1e-2)])
+def test_codes_agree_on_one_bonded_grain(grain, failure, v0, tol, tmp_path):
+    y = one_grain("yade", grain + "-bonded", tmp_path, v0, failure)
+    lm = one_grain("lammps", grain + "-bonded", tmp_path, v0, failure)
+    assert y["n_bonds_broken"] == lm["n_bonds_broken"]
+    assert lm["IT_over_I0"] == pytest.approx(y["IT_over_I0"], rel=tol)
+
+
+@pytest.mark.parametrize("grain", ["rod3", "cube8"])
+def test_stiff_connectors_give_the_rigid_grain(grain, tmp_path):
+    # Kb_bar = 1000 at the step it needs (t_e/200) against the rigid clump at the same step:
+    # measured 1e-4; the paper's Kb_bar = 10 is 0.8% (rod) and 1.2% (cube) softer than rigid
+    dt = 0.05 * math.sqrt(10 / 1000)
+    rigid = one_grain("yade", grain, tmp_path / "rigid", 5.0, dt_over_te=dt)
+    stiff = one_grain("yade", grain + "-bonded", tmp_path / "stiff", 5.0, "elastic",
+                      Kb_bar=1000.0, dt_over_te=dt)
+    assert stiff["IT_over_I0"] == pytest.approx(rigid["IT_over_I0"], rel=1e-3)
+
+
+def test_plastic_connectors_yield_then_fail(tmp_path):
+    # YADE's elastic-perfectly plastic connector: at 50 m/s a rod's connectors yield in
+    # bending; a ductile one (eps_f = 100%) survives with plastic rotation, a nearly brittle
+    # one (eps_f = 0.1%) fails
+    ductile = one_grain("yade", "rod3-bonded", tmp_path / "d", 50.0, "plastic", eps_f=1.0)
+    assert ductile["n_bonds_broken"] == 0 and ductile["max_plastic_rotation"] > 1e-3
+    brittle = one_grain("yade", "rod3-bonded", tmp_path / "b", 50.0, "plastic", eps_f=1e-3)
+    assert brittle["n_bonds_broken"] >= 1
+
+
+@pytest.mark.parametrize("code, grain, opts, match", [
+    ("liggghts", "rod3-bonded", {}, "no breakable bond"),
+    ("lammps", "rod3-bonded", {"bond_failure": "plastic"}, "plastic"),
+    ("yade", "rod3-bonded", {"bond_contact": "sum"}, "one interaction per pair"),
+    ("lammps", "rod3", {}, "bonded grains")])
+def test_refused_before_any_code_runs(code, grain, opts, match):
+    m = make_model(grain=grain, alpha=45.0, options=opts)
+    with pytest.raises(ParameterError, match=match):
+        impact.validate_case(code, grain, 45.0, m)
