@@ -11,7 +11,12 @@ SWEEP = $(HARNESS) sweep --scale $(SCALE) --seeds $(SEEDS) --jobs $(JOBS) --keep
 FIGS = $(PY) -m harness.figures_impact --scale $(SCALE) --seeds $(SEEDS)
 
 .PHONY: install test test-all verify packings packing-figures fig5 fig6 fig7 fig8 report \
-        scale-check stability error-vs-runtime bench clean
+        scale-check fig9 fig11 fig12 figA1 bond-checks stability error-vs-runtime bench clean
+
+# fracture figures: FSCALE=smoke (default, committed: a bonded slug at vbar0 = 0.113 lasts
+# 4x longer than a rigid one at 100 m/s, at half the step, with YADE's connector watch in Python)
+FSCALE ?= smoke
+FRACTURE = $(PY) -m harness.fracture --scale $(FSCALE) --jobs $(JOBS)
 
 install:
 	@./install.sh
@@ -66,6 +71,25 @@ report: install
 ## both codes; the report's "Scale" section reads them (paper scale: about 30 min here)
 scale-check: install
 	$(HARNESS) sweep scale --jobs $(JOBS) --keep-going
+
+## grains that fracture (section 4): I_T/I0 and psi against eps_f, rods (fig9) and cubes
+## (fig11), (I_T^z - I_T^y)/I0 of both (fig12), elastic connectors against d_p/d_b (figA1)
+## -> results/fig9/ ... (YADE plastic; YADE and LAMMPS brittle/elastic limits; rigid marked)
+fig9: install
+	$(FRACTURE) fig9
+
+fig11: install
+	$(FRACTURE) fig11
+
+fig12: install
+	$(FRACTURE) fig12
+
+figA1: install
+	$(FRACTURE) figA1
+
+## the connector's four springs read back from a vibrating bonded pair, YADE and LAMMPS
+bond-checks: install
+	$(PY) -m harness.bond_checks
 
 ## stiff and extreme variants at dt from 0.1 to 2 x the critical step, both codes
 ## -> results/stability/ (smoke-scale spheres; about 20 min)

@@ -51,3 +51,23 @@ def frictionless_split(alpha_deg: float) -> dict:
 
 def stated(figure: str):
     return [s for s in STATED if s["figure"] == figure]
+
+
+# section 4.2, what the text says of Figs. 9, 11 and 12 (no number is read off the plots);
+# keyed by (grain shape, quantity) as the fracture figures draw them
+FRACTURE_STATEMENTS = {
+    ("rod3", "IT_over_I0"): (
+        "paper: I_T/I0 ~ independent of eps_f below 10%, about 10% below rigid grains;",
+        "rises to the rigid value at large eps_f for the two lower vbar0, only ~1.5% at 0.226"),
+    ("rod3", "psi"): (
+        "paper: psi sigmoidal, ~100% at low eps_f; ~0 above 100% for the two lower vbar0;",
+        "still ~30% at eps_f = 200% for vbar0 = 0.226"),
+    ("cube8", "IT_over_I0"): ("paper: I_T/I0 decreases slightly as eps_f grows",),
+    ("cube8", "psi"): ("paper: psi decreases strongly as eps_f grows",),
+    ("rod3", "IT_z_minus_y_over_I0"): (
+        "paper: responds to fragmentation more strongly than I_T/I0; decreases with it (rods)",),
+    ("cube8", "IT_z_minus_y_over_I0"): (
+        "paper: responds to fragmentation more strongly than I_T/I0; increases with it (cubes)",),
+}
+RIGID_LIMIT_A1 = ("appendix: the rigid asymptote is reached for d_p/d_b = 1 and Kb_bar = 10; "
+                  "(I_T^z - I_T^y)/I0 rises with Kb_bar and falls with d_p/d_b")

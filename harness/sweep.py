@@ -30,7 +30,12 @@ SCENE_FILES = {"liggghts": [os.path.join(codes.LIGGGHTS_DECKS, f) for f in (
                    "in.slug_impact_multisphere", "target_halves.in", "impact_run.in",
                    "contact_law.in")],
                "yade": [os.path.join(codes.YADE_SCRIPTS, f) for f in (
-                   "slug_impact.py", "common.py")]}
+                   "slug_impact.py", "common.py")],
+               # bonded grains (the fracture figures): their own scene in each code
+               "yade-bonded": [os.path.join(codes.YADE_SCRIPTS, f) for f in (
+                   "bonded_impact.py", "bonds.py", "common.py")],
+               "lammps": [os.path.join(codes.LAMMPS_DECKS, f) for f in (
+                   "in.bonded_impact", "impact_run.in", "contact_law.in")]}
 
 
 @dataclass(frozen=True)
@@ -42,33 +47,45 @@ class Case:
     scale: str
     seed: int = 1
     snapshots: Tuple[float, ...] = field(default=())
-    # other parameters of the model, as (name, value) pairs (the stability study); a step
-    # above the safe bound is then run on purpose (the explicit override)
+    # other parameters of the model, as (name, value) pairs (the stability study, the
+    # fracture figures); a time step given here above the safe bound is run on purpose (the
+    # explicit override)
     overrides: Tuple[Tuple[str, float], ...] = field(default=())
+    # interpretation options, as (name, value) pairs (the connectors' failure model ...)
+    options: Tuple[Tuple[str, str], ...] = field(default=())
 
     @property
     def name(self) -> str:
         extra = "".join(f"_{k}{v:g}" for k, v in self.overrides)
+        extra += "".join(f"_{v}" for _, v in self.options)
         return f"{self.code}_{self.grain}_a{self.alpha:g}_mu{self.mu_T:g}_seed{self.seed}{extra}"
 
     @property
     def model(self):
+        ov = dict(self.overrides)
         return make_model(grain=self.grain, mu_T=self.mu_T, alpha=self.alpha, seed=self.seed,
-                          allow_unsafe_dt=bool(self.overrides), **dict(self.overrides))
+                          options=dict(self.options), allow_unsafe_dt="dt_over_te" in ov, **ov)
 
     @property
     def spec(self):
-        return slug.spec_for(self.grain, self.scale, self.seed)
+        return slug.spec_for(self.model.shape, self.scale, self.seed)
+
+    @property
+    def scene_files(self):
+        return SCENE_FILES["yade-bonded" if self.code == "yade" and self.model.bonded
+                           else self.code]
 
     @property
     def out_dir(self) -> str:
         return os.path.join(RUNS, self.scale, self.name)
 
     def key(self) -> str:
-        scene = "".join(open(f).read() for f in SCENE_FILES[self.code])
+        scene = "".join(open(f).read() for f in self.scene_files)
         case = [self.code, self.grain, self.alpha, self.scale, self.seed, list(self.snapshots)]
         if self.overrides:
             case.append([list(o) for o in self.overrides])
+        if self.options:
+            case.append([list(o) for o in self.options])
         chunk = impact.chunk_steps(self.model)
         if chunk != 500:   # the end-test chunk became a physical time (50 t_e); the runs at
             case.append(["end_test_chunk_steps", chunk])   # t_e/10 kept 500 steps and their keys

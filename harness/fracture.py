@@ -1,0 +1,227 @@
+"""Grains that fracture (section 4 and the appendix): the cases of Figs. 9, 11, 12 and A1, their
+tables and figures -> results/fig9, fig11, fig12, figA1.
+
+    python -m harness.fracture fig9 fig11 fig12 figA1 [--scale smoke] [--jobs N]
+
+Figs. 9 and 11 (rods Phi = 3, cubes n = 8; 45 deg target, mu_T = 1): I_T/I0 and psi against the
+plastic failure strain eps_f, at three impact velocities vbar0 = v0 / sqrt(Y_b/rho_p). The paper
+names only the highest, 0.226; the two lower ones are ours (VBAR0), chosen at 1/2 and 3/4 of it:
+a run lasts about L/v0 of physical time, so lower ones cost proportionally more. YADE runs the
+paper's elastic-perfectly plastic connector at every eps_f; both codes run its two limits, brittle
+connectors at the yield levels (eps_f -> 0) and elastic ones that never fail (eps_f -> infinity),
+and the rigid grain at the same v0 (YADE and LIGGGHTS) is marked.
+Fig. 12: (I_T^z - I_T^y)/I0 of the same runs.
+Fig. A1 (appendix): elastic connectors, rods, v0 / sqrt(K_n/(d_p rho_p)) = 0.13; (I_T^z - I_T^y)/I0
+against d_p/d_b for three Kb_bar (the paper names only Kb_bar = 10: 1 and 100 are ours), both
+codes, with the rigid grain as the asymptote.
+"""
+from __future__ import annotations
+
+import argparse
+import math
+import os
+import sys
+from typing import Dict, List
+
+import numpy as np
+import pandas as pd
+
+from . import sweep
+from .io import atomic_write
+from .params import make_model
+
+REPO = sweep.codes.REPO
+VBAR0 = (0.113, 0.170, 0.226)              # 0.226: the paper; 0.113, 0.170: ours
+EPS_F = (0.01, 0.03, 0.1, 0.3, 1.0, 2.0)   # the paper's axis spans about 1% to 200%
+ALPHA, MU_T = 45.0, 1.0
+A1_V_OVER_KN = 0.13                       # v0 / sqrt(K_n / (d_p rho_p)), the appendix
+A1_DP_OVER_DB = (1.0, 2.0, 4.0, 10.0)
+A1_KB_BAR = (1.0, 10.0, 100.0)
+FIG_GRAIN = {"fig9": "rod3", "fig11": "cube8"}
+
+
+def _v0(grain: str, vbar0: float) -> float:
+    return float(f"{make_model(grain=grain + '-bonded', vbar0=vbar0).v0:.6g}")
+
+
+def _bonded(code, shape, scale, v0, failure, **values) -> sweep.Case:
+    ov = tuple(sorted({"v0": v0, **values}.items()))
+    return sweep.Case(code, shape + "-bonded", ALPHA, MU_T, scale, 1, (), ov,
+                      (("bond_failure", failure),))
+
+
+def _rigid(code, shape, scale, v0) -> sweep.Case:
+    return sweep.Case(code, shape, ALPHA, MU_T, scale, 1, (), (("v0", v0),))
+
+
+def eps_f_cases(shape: str, scale: str) -> List[sweep.Case]:
+    """Figs. 9/11 (and 12): plastic in YADE per eps_f; brittle, elastic and rigid in both codes"""
+    out = []
+    for vb in VBAR0:
+        v0 = _v0(shape, vb)
+        out += [_bonded("yade", shape, scale, v0, "plastic", eps_f=e) for e in EPS_F]
+        out += [_bonded(c, shape, scale, v0, f) for c in ("yade", "lammps")
+                for f in ("brittle", "elastic")]
+        out += [_rigid(c, shape, scale, v0) for c in ("yade", "liggghts")]
+    return out
+
+
+def a1_v0() -> float:
+    m = make_model(grain="rod3-bonded")
+    return float(f"{A1_V_OVER_KN * math.sqrt(m.Kn / (m.d_p * m.rho_p)):.6g}")
+
+
+def a1_cases(scale: str) -> List[sweep.Case]:
+    v0 = a1_v0()
+    out = []
+    for kb in A1_KB_BAR:
+        # the step follows the stiffest connector (dt_crit ~ 1/sqrt(Kb_bar))
+        dt = float(f"{0.05 * min(1.0, math.sqrt(10.0 / kb)):.6g}")
+        for r in A1_DP_OVER_DB:   # a step override skips the refusal in sweep.Case: check here
+            make_model(grain="rod3-bonded", Kb_bar=kb, dp_over_db=r, dt_over_te=dt)
+        out += [_bonded(c, "rod3", scale, v0, "elastic", Kb_bar=kb, dp_over_db=r,
+                        dt_over_te=dt) for c in ("yade", "lammps") for r in A1_DP_OVER_DB]
+    return out + [_rigid(c, "rod3", scale, v0) for c in ("yade", "liggghts")]
+
+
+FIGURE_CASES = {"fig9": lambda sc: eps_f_cases("rod3", sc),
+                "fig11": lambda sc: eps_f_cases("cube8", sc),
+                "fig12": lambda sc: eps_f_cases("rod3", sc) + eps_f_cases("cube8", sc),
+                "figA1": a1_cases}
+
+
+# ------------------------------------------------------------------------------------------
+def table(cases: List[sweep.Case], summaries: List[dict]) -> pd.DataFrame:
+    rows = []
+    for c, s in zip(cases, summaries):
+        m = c.model
+        ov = dict(c.overrides)
+        bonded = m.bonded
+        rows.append({
+            "code": c.code, "grain": c.grain, "scale": c.scale,
+            "failure": dict(c.options).get("bond_failure", "rigid"),
+            "v0": m.v0, "vbar0": round(m.vbar0, 4) if bonded else np.nan,
+            "eps_f": ov.get("eps_f", np.nan) if dict(c.options).get("bond_failure") == "plastic"
+            else np.nan,
+            "Kb_bar": m.Kb_bar if bonded else np.nan,
+            "dp_over_db": m.dp_over_db if bonded else np.nan,
+            "dt_over_te": m.dt_over_te, "status": s["status"],
+            "IT_over_I0": s.get("IT_over_I0", np.nan),
+            "IT_z_minus_y_over_I0": s.get("IT_z_over_I0", np.nan) - s.get("IT_y_over_I0", np.nan),
+            "psi": s.get("psi", np.nan), "n_bonds_broken": s.get("n_bonds_broken", np.nan),
+            "n_bonds_initial": s.get("n_bonds_initial", np.nan),
+            "n_grains": s.get("n_grains"), "wall_s": s.get("wall_s", np.nan),
+            "cpu_s": s.get("cpu_s", np.nan), "code_version": s.get("code_version", ""),
+            "out_dir": os.path.relpath(c.out_dir, REPO)})
+    return pd.DataFrame(rows)
+
+
+def _vbar_of(df, shape):
+    return {vb: _v0(shape, vb) for vb in VBAR0}
+
+
+def plot_eps_f(df: pd.DataFrame, shape: str, quantity: str, path: str, title: str) -> None:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from . import paper
+    ok = df[(df.status == "ok") & (df.grain.str.startswith(shape))]
+    panels = [quantity] + (["psi"] if quantity == "IT_over_I0" else [])
+    fig, axes = plt.subplots(1, len(panels), figsize=(5.2 * len(panels), 4.2), squeeze=False)
+    colours = dict(zip(VBAR0, ("tab:blue", "tab:orange", "tab:red")))
+    lo, hi = min(EPS_F) / 3, max(EPS_F) * 3
+    for ax, q in zip(axes[0], panels):
+        for vb, v0 in _vbar_of(df, shape).items():
+            col = colours[vb]
+            at = ok[np.isclose(ok.v0, v0)]
+            pl = at[(at.failure == "plastic")].sort_values("eps_f")
+            ax.plot(pl.eps_f, pl[q], "o-", color=col, label=f"vbar0 = {vb:g} (YADE, plastic)")
+            for code, mk in (("yade", "s"), ("lammps", "^")):
+                b = at[(at.failure == "brittle") & (at.code == code)]
+                e = at[(at.failure == "elastic") & (at.code == code)]
+                ax.plot([lo] * len(b), b[q], mk, color=col, mfc="none", ms=8,
+                        label=f"brittle limit, {code}" if vb == VBAR0[-1] else None)
+                ax.plot([hi] * len(e), e[q], mk, color=col, mfc="none", ms=8,
+                        label=f"elastic limit, {code}" if vb == VBAR0[-1] else None)
+            if q != "psi":
+                r = at[at.failure == "rigid"]
+                if len(r):
+                    ax.axhline(r[q].mean(), color=col, ls=":", lw=1,
+                               label="rigid grains (YADE, LIGGGHTS)" if vb == VBAR0[-1] else None)
+        ax.set_xscale("log")
+        ax.set_xlim(lo / 1.5, hi * 1.5)
+        ax.set_xlabel("plastic failure strain eps_f (brittle limit left, elastic right)")
+        ax.set_ylabel({"IT_over_I0": "I_T / I_0", "psi": "psi (fragmented fraction)",
+                       "IT_z_minus_y_over_I0": "(I_T^z - I_T^y) / I_0"}[q])
+        ax.grid(alpha=0.3, which="both")
+        for note in paper.FRACTURE_STATEMENTS.get((shape, q), ()):
+            ax.annotate(note, (0.02, 0.02), xycoords="axes fraction", fontsize=7, va="bottom")
+    axes[0][0].legend(fontsize=6.5, loc="best")
+    n = ok.n_grains.dropna()
+    fig.suptitle(f"{title} ({ok.scale.iloc[0] if len(ok) else ''} scale, "
+                 f"{int(n.iloc[0]) if len(n) else 0} grains, 45 deg, mu_T = 1)", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(path, dpi=130)
+    plt.close(fig)
+
+
+def plot_a1(df: pd.DataFrame, path: str) -> None:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    ok = df[df.status == "ok"]
+    fig, ax = plt.subplots(figsize=(5.4, 4.2))
+    for kb, col in zip(A1_KB_BAR, ("tab:blue", "tab:green", "tab:red")):
+        for code, mk, ls in (("yade", "o", "-"), ("lammps", "^", "--")):
+            d = ok[(ok.failure == "elastic") & np.isclose(ok.Kb_bar, kb) & (ok.code == code)]
+            d = d.sort_values("dp_over_db")
+            ax.plot(d.dp_over_db, d.IT_z_minus_y_over_I0, mk + ls, color=col, mfc="none",
+                    label=f"Kb_bar = {kb:g}, {code}")
+    r = ok[ok.failure == "rigid"]
+    if len(r):
+        ax.axhline(r.IT_z_minus_y_over_I0.mean(), color="k", ls=":", label="rigid grains")
+    ax.set_xscale("log")
+    ax.set_xlabel("d_p / d_b")
+    ax.set_ylabel("(I_T^z - I_T^y) / I_0")
+    ax.grid(alpha=0.3, which="both")
+    ax.legend(fontsize=7)
+    ax.set_title("Fig. A1: elastic connectors, rods Phi = 3, v0/sqrt(Kn/(d_p rho_p)) = 0.13",
+                 fontsize=9)
+    fig.tight_layout()
+    fig.savefig(path, dpi=130)
+    plt.close(fig)
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("figures", nargs="+", choices=sorted(FIGURE_CASES))
+    ap.add_argument("--scale", default="smoke", choices=("smoke", "study", "paper"))
+    ap.add_argument("--jobs", type=int, default=1)
+    a = ap.parse_args(argv)
+    for fig in a.figures:
+        cases = list(dict.fromkeys(FIGURE_CASES[fig](a.scale)))
+        for c in cases:       # every case validates before anything runs
+            c.model, c.spec
+        res = sweep.run(cases, jobs=a.jobs, progress=lambda s: print(s, flush=True))
+        df = table(cases, res)
+        out = os.path.join(REPO, "results", fig)
+        os.makedirs(out, exist_ok=True)
+        atomic_write(os.path.join(out, f"{fig}.csv"), df.to_csv(index=False))
+        if fig == "figA1":
+            plot_a1(df, os.path.join(out, f"{fig}.png"))
+        elif fig == "fig12":
+            for shape in ("rod3", "cube8"):
+                plot_eps_f(df, shape, "IT_z_minus_y_over_I0",
+                           os.path.join(out, f"fig12_{shape}.png"),
+                           f"Fig. 12: {'rods Phi = 3' if shape == 'rod3' else 'cubes n = 8'}")
+        else:
+            shape = FIG_GRAIN[fig]
+            plot_eps_f(df, shape, "IT_over_I0", os.path.join(out, f"{fig}.png"),
+                       f"Fig. {fig[3:]}: {'rods Phi = 3' if shape == 'rod3' else 'cubes n = 8'}")
+        bad = df[df.status != "ok"]
+        print(f"{fig}: {len(df) - len(bad)}/{len(df)} ok -> {out}", flush=True)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
