@@ -404,9 +404,16 @@ def run_case(code: str, grain: str, alpha: float, scale: str, model, out_dir: st
         return _run_case(code, grain, alpha, scale, model, out_dir, max_time_over_L,
                          snap_tbar, extra, packing)
     except codes.CodeError as exc:
+        status, reason = "failed", str(exc).splitlines()[0]
+        if code == "lammps" and re.search(r"Bond atoms \d+ \d+ missing", exc.log_tail or ""):
+            # the box leaves a sphere a chunk's flight at 2 v0: one that outran it gained
+            # energy, and LAMMPS aborts on a live bond whose sphere is gone
+            status, reason = "unstable", ("a bonded sphere left the box within one chunk, "
+                                          "faster than 2 v0 (LAMMPS aborted: bond atoms "
+                                          "missing): the run blew up")
         s = {"code": code, "grain": grain, "alpha_deg": alpha, "scale": scale,
-             "seed": model.seed, "parameters": model.record(), "status": "failed",
-             "reason": str(exc).splitlines()[0], "log_tail": exc.log_tail, **(extra or {})}
+             "seed": model.seed, "parameters": model.record(), "status": status,
+             "reason": reason, "log_tail": exc.log_tail, **(extra or {})}
         os.makedirs(out_dir, exist_ok=True)
         write_json(os.path.join(out_dir, "summary.json"), s)
         return s

@@ -3,7 +3,8 @@
     python -m harness.stability [--jobs N] [--grains sphere rod3]
 
 Stiff and extreme variants of the paper's scene (45 deg target, mu_T = 1, smoke-scale slug)
-run in YADE and LIGGGHTS at time steps from a tenth of the critical step to twice it, the
+run in YADE and LIGGGHTS (bonded rods with stiff elastic connectors, Kb_bar 10 to 1000: YADE
+and LAMMPS) at time steps from a tenth of the critical step to twice it, the
 step set on purpose above the harness' safe bound (the explicit override). Each run ends ok,
 unstable (the run watch of harness/impact.py: NaN, kinetic energy gain, overlap above
 0.4 d_p, momentum balance) or failed (a crash); a variant the model refuses before any code
@@ -55,9 +56,32 @@ VARIANTS: List[Tuple[str, float, Dict[str, float]]] = [
 # t_e/10 is 0.18 of it for rods, 0.14 for spheres; the harness refuses above 0.5 unless told
 DT_FACTORS = (0.1, 0.25, 0.5, 0.75, 1.0, 1.25, 1.5, 2.0)
 STIFF_FACTORS = (0.25, 0.5, 0.75, 1.0, 1.25, 1.5, 2.0)   # Kn x 1000: 0.1 costs 300k steps
+# bonded rods Phi = 3 with elastic connectors (the issue's Kb_bar 10 to 1000), in YADE and
+# LAMMPS: dt_crit is then the grain's stiffest connector mode (harness/bonds.py)
+BONDED_GRAIN = "rod3-bonded"
+BONDED_CODES = ("yade", "lammps")
+BONDED_OPTIONS = (("bond_failure", "elastic"),)
+BONDED_VARIANTS: List[Tuple[str, float, Dict[str, float]]] = [
+    ("connectors Kb_bar 10", 1.0, {"Kb_bar": 10.0}),
+    ("connectors Kb_bar 100", 1.0, {"Kb_bar": 100.0}),
+    ("connectors Kb_bar 1000", 1.0, {"Kb_bar": 1000.0}),
+]
 
 
-def cases(grains=("sphere",)) -> Tuple[List[sweep.Case], List[dict]]:
+def bonded_cases() -> List[sweep.Case]:
+    out = []
+    for label, mu, ov in BONDED_VARIANTS:
+        m = make_model(grain=BONDED_GRAIN, mu_T=mu, alpha=ALPHA, allow_unsafe_dt=True,
+                       options=dict(BONDED_OPTIONS), **ov)
+        ratio = m.dt_critical / m.t_e
+        for f in STIFF_FACTORS:
+            o = tuple(sorted({**ov, "dt_over_te": float(f"{f * ratio:.6g}")}.items()))
+            out += [sweep.Case(code, BONDED_GRAIN, ALPHA, mu, SCALE, 1, (), o, BONDED_OPTIONS)
+                    for code in BONDED_CODES]
+    return out
+
+
+def cases(grains=("sphere",), bonded=True) -> Tuple[List[sweep.Case], List[dict]]:
     """the runs, and the variants the model refuses (with the reason)."""
     out, refused = [], []
     for grain in grains:
@@ -72,12 +96,12 @@ def cases(grains=("sphere",)) -> Tuple[List[sweep.Case], List[dict]]:
                 o = tuple(sorted({**ov, "dt_over_te": float(f"{f * ratio:.6g}")}.items()))
                 out += [sweep.Case(code, grain, ALPHA, mu, SCALE, 1, (), o)
                         for code in sweep.CODES]
-    return out, refused
+    return out + (bonded_cases() if bonded else []), refused
 
 
 def _label(case: sweep.Case) -> str:
     ov = {k: v for k, v in case.overrides if k != "dt_over_te"}
-    for label, mu, o in VARIANTS:
+    for label, mu, o in (BONDED_VARIANTS if case.model.bonded else VARIANTS):
         if o == ov and mu == case.mu_T:
             return label
     return "?"
@@ -129,15 +153,17 @@ def plot(df: pd.DataFrame, drift: pd.DataFrame, refused: List[dict], path: str) 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     colors = {"ok": "tab:green", "unstable": "tab:red", "failed": "black"}
-    labels = [v for v, _, _ in VARIANTS]
-    fig, axs = plt.subplots(1, 3, figsize=(15, 4.8), gridspec_kw={"width_ratios": [1, 1, 1.2]})
-    for ax, code in zip(axs[:2], sweep.CODES):
+    labels = [v for v, _, _ in VARIANTS + BONDED_VARIANTS]
+    codes = [c for c in ("yade", "liggghts", "lammps") if c in set(df.code)]
+    fig, axs = plt.subplots(1, len(codes) + 1, figsize=(5 * len(codes) + 6, 4.8),
+                            gridspec_kw={"width_ratios": [1] * len(codes) + [1.2]})
+    for ax, code in zip(axs[:-1], codes):
         d = df[df.code == code]
         for r in d.itertuples():
             y = labels.index(r.variant)
             ax.scatter(r.dt_over_dtcrit, y, s=90, color=colors.get(r.status, "grey"),
                        marker="s" if r.status == "ok" else "x" if r.status == "unstable" else "o")
-        for x in refused:
+        for x in refused if code in sweep.CODES else ():
             ax.text(0.1, labels.index(x["variant"]), "refused by the model", fontsize=7,
                     va="center")
         ax.axvline(1.0, color="k", lw=0.8, ls=":")
@@ -148,7 +174,7 @@ def plot(df: pd.DataFrame, drift: pd.DataFrame, refused: List[dict], path: str) 
         ax.invert_yaxis()
         ax.set_xlabel("dt / dt_crit  (dashed: the harness' bound; dotted: dt_crit)")
         ax.set_title(f"{code}: green ok, red x unstable, black failed", fontsize=9)
-    ax = axs[2]
+    ax = axs[-1]
     for (v, code), d in drift.groupby(["variant", "code"]):
         ax.plot(d.dt_over_dtcrit, 100 * d.IT_rel_change, marker="o" if code == "yade" else "s",
                 ls="-" if code == "yade" else "--", label=f"{code} {v}", ms=4)
@@ -157,7 +183,8 @@ def plot(df: pd.DataFrame, drift: pd.DataFrame, refused: List[dict], path: str) 
     ax.set_ylabel("I_T/I0 change from the finest ok step (%)")
     ax.legend(fontsize=5.5, ncol=2)
     fig.suptitle("Stability: 45 deg target, mu_T = 1 (mu_T = 2 where marked), smoke-scale "
-                 "slug of spheres; status by the run watch of harness/impact.py", fontsize=9)
+                 "slug of spheres (connectors: of Phi = 3 rods, elastic, YADE and LAMMPS); "
+                 "status by the run watch of harness/impact.py", fontsize=9)
     fig.tight_layout()
     fig.savefig(path, dpi=120)
     plt.close(fig)
@@ -167,8 +194,9 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description="stability map of both codes")
     ap.add_argument("--jobs", type=int, default=1)
     ap.add_argument("--grains", nargs="+", default=["sphere"])
+    ap.add_argument("--no-bonded", action="store_true", help="leave out the connector variants")
     args = ap.parse_args(argv)
-    cs, refused = cases(tuple(args.grains))
+    cs, refused = cases(tuple(args.grains), bonded=not args.no_bonded)
     for r in refused:
         print(f"stability: {r['grain']} {r['variant']}: refused by the model: {r['reason']}")
     res = sweep.run(cs, jobs=args.jobs, progress=lambda s: print(s, flush=True))

@@ -99,3 +99,16 @@ def test_refused_before_any_code_runs(code, grain, opts, match):
     m = make_model(grain=grain, alpha=45.0, options=opts)
     with pytest.raises(ParameterError, match=match):
         impact.validate_case(code, grain, 45.0, m)
+
+
+@pytest.mark.parametrize("code", ["yade", "lammps"])
+def test_too_large_step_for_the_connectors_is_caught(code, tmp_path):
+    # 1.5 x the grain's connector-mode critical step (the explicit override): the run watch
+    # reports it unstable (kinetic energy gain), never a result
+    ref = make_model(grain="rod3-bonded", options={"bond_failure": "elastic"})
+    m = make_model(grain="rod3-bonded", v0=5.0, alpha=45.0, options={"bond_failure": "elastic"},
+                   dt_over_te=1.5 * ref.dt_critical / ref.t_e, allow_unsafe_dt=True)
+    p = single_grain(m.shape, m.d_p, m.rho_p, [0, 0, 0], ORIENT["rod3"], [0, 0, -5.0])
+    s = impact.run_case(code, "rod3-bonded", 45.0, "single", m, str(tmp_path / code),
+                        packing=p, max_time_over_L=40)
+    assert s["status"] == "unstable", (s["status"], s.get("reason"))
