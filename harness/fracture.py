@@ -32,7 +32,7 @@ from .params import make_model
 
 REPO = sweep.codes.REPO
 VBAR0 = (0.113, 0.170, 0.226)              # 0.226: the paper; 0.113, 0.170: ours
-EPS_F = (0.01, 0.03, 0.1, 0.3, 1.0, 2.0)   # the paper's axis spans about 1% to 200%
+EPS_F = (0.001, 0.003, 0.01, 0.03, 0.1, 0.3, 1.0, 2.0)   # 0.1% (yield strain) to 200%
 ALPHA, MU_T = 45.0, 1.0
 A1_V_OVER_KN = 0.13                       # v0 / sqrt(K_n / (d_p rho_p)), the appendix
 A1_DP_OVER_DB = (1.0, 2.0, 4.0, 10.0)

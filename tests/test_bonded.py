@@ -112,3 +112,16 @@ def test_too_large_step_for_the_connectors_is_caught(code, tmp_path):
     s = impact.run_case(code, "rod3-bonded", 45.0, "single", m, str(tmp_path / code),
                         packing=p, max_time_over_L=40)
     assert s["status"] == "unstable", (s["status"], s.get("reason"))
+
+
+@pytest.mark.parametrize("fig", ["fig9", "fig11", "figA1"])
+def test_fracture_cases_validate_and_have_their_own_folders(fig):
+    from harness import fracture
+    cases = fracture.FIGURE_CASES[fig]("smoke")
+    for c in cases:
+        impact.validate_case(c.code, c.grain, c.alpha, c.model)   # nothing is refused later
+    assert len({c.out_dir for c in cases}) == len(cases)
+    # the stated velocities: vbar0 = v0 / sqrt(Y_b / rho_p), the paper's 0.226 among them
+    if fig != "figA1":
+        vb = sorted({round(c.model.vbar0, 3) for c in cases if c.model.bonded})
+        assert vb == sorted(fracture.VBAR0) and 0.226 in vb
