@@ -9,7 +9,7 @@ names only the highest, 0.226; the two lower ones are ours (VBAR0), chosen at 1/
 a run lasts about L/v0 of physical time, so lower ones cost proportionally more. YADE runs the
 paper's elastic-perfectly plastic connector at every eps_f; both codes run its two limits, brittle
 connectors at the yield levels (eps_f -> 0) and elastic ones that never fail (eps_f -> infinity),
-and the rigid grain at the same v0 (YADE and LIGGGHTS) is marked.
+and the rigid grain at the same v0 and step (YADE and LIGGGHTS) is marked.
 Fig. 12: (I_T^z - I_T^y)/I0 of the same runs.
 Fig. A1 (appendix): elastic connectors, rods, v0 / sqrt(K_n/(d_p rho_p)) = 0.13; (I_T^z - I_T^y)/I0
 against d_p/d_b for three Kb_bar (the paper names only Kb_bar = 10: 1 and 100 are ours), both
@@ -28,7 +28,7 @@ import pandas as pd
 
 from . import sweep
 from .io import atomic_write
-from .params import make_model
+from .params import BONDED_DT_OVER_TE, make_model
 
 REPO = sweep.codes.REPO
 VBAR0 = (0.113, 0.170, 0.226)              # 0.226: the paper; 0.113, 0.170: ours
@@ -51,13 +51,16 @@ def _bonded(code, shape, scale, v0, failure, **values) -> sweep.Case:
 
 
 def _rigid(code, shape, scale, v0) -> sweep.Case:
-    return sweep.Case(code, shape, ALPHA, MU_T, scale, 1, (), (("v0", v0),))
+    # at the bonded grains' step: at t_e/10 the rigid clumps' own step error (2-3%,
+    # results/error_vs_runtime) would be mistaken for the connectors' effect
+    return sweep.Case(code, shape, ALPHA, MU_T, scale, 1, (),
+                      (("dt_over_te", BONDED_DT_OVER_TE), ("v0", v0)))
 
 
 def eps_f_cases(shape: str, scale: str) -> List[sweep.Case]:
     """Figs. 9/11 (and 12): plastic in YADE per eps_f; brittle, elastic and rigid in both codes"""
     out = []
-    for vb in VBAR0:
+    for vb in sorted(VBAR0, reverse=True):   # the paper's velocity first, then the dearer ones
         v0 = _v0(shape, vb)
         out += [_bonded("yade", shape, scale, v0, "plastic", eps_f=e) for e in EPS_F]
         out += [_bonded(c, shape, scale, v0, f) for c in ("yade", "lammps")
@@ -76,7 +79,7 @@ def a1_cases(scale: str) -> List[sweep.Case]:
     out = []
     for kb in A1_KB_BAR:
         # the step follows the stiffest connector (dt_crit ~ 1/sqrt(Kb_bar))
-        dt = float(f"{0.05 * min(1.0, math.sqrt(10.0 / kb)):.6g}")
+        dt = float(f"{BONDED_DT_OVER_TE * min(1.0, math.sqrt(10.0 / kb)):.6g}")
         for r in A1_DP_OVER_DB:   # a step override skips the refusal in sweep.Case: check here
             make_model(grain="rod3-bonded", Kb_bar=kb, dp_over_db=r, dt_over_te=dt)
         out += [_bonded(c, "rod3", scale, v0, "elastic", Kb_bar=kb, dp_over_db=r,

@@ -127,9 +127,13 @@ BOND_OPTIONS: Dict[str, Dict[str, str]] = {
         "overlay/pair yes only)",
     },
 }
-# the paper's step bound t_e/10 sits above half the bond's critical step (rods: 0.61 of it):
-# bonded grains default to t_e/20
-BONDED_DT_OVER_TE = 0.05
+# the paper's step bound t_e/10 sits above half the bond's critical step (rods: 0.61 of it),
+# and t_e/20 (0.31 of it) is not enough either: measured, a YADE smoke slug of bonded rods gains
+# kinetic energy (x1000 after 45,000 steps) at t_e/20 and is stable at t_e/40, once grains spin
+# fast after rebounding (YADE's incremental shear spring is rotated with the contact each step;
+# LAMMPS, whose shear comes from the quaternions, is stable at t_e/20). Bonded grains default to
+# t_e/40 in both codes, so that the two codes run the same step
+BONDED_DT_OVER_TE = 0.025
 
 # a time step is refused above this fraction of the critical step (see dt_critical)
 DT_SAFETY = 0.5

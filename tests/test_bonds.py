@@ -67,7 +67,7 @@ def test_rod_axial_chain_sets_the_step():
 def test_paper_step_refused_for_bonded_grains():
     with pytest.raises(ParameterError, match="connectors"):
         make_model(grain="rod3-bonded", dt_over_te=0.1)
-    assert make_model(grain="rod3-bonded").dt_over_te == 0.05
+    assert make_model(grain="rod3-bonded").dt_over_te == 0.025
 
 
 def test_cube_breaks_into_two_flakes():
