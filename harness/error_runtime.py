@@ -72,7 +72,9 @@ def _row(c: sweep.Case, s: dict) -> dict:
 
 def errors(runs: pd.DataFrame) -> pd.DataFrame:
     """per scene, code, scale and dt: |Q - Q(finest dt)| (seed 1), the seed spread (sample
-    standard deviation of seeds 1-3 at t_e/10) and, for mu_T = 0, the analytic error."""
+    standard deviation of seeds 1-3 at t_e/10) and, for mu_T = 0, the analytic error. Both
+    quantities are already fractions of I0, so errors are absolute, in I0: (I_T^z - I_T^y) is
+    zero in the frictionless scene, where a relative error would mean nothing."""
     rows = []
     ok = runs[runs.status == "ok"]
     for label, g, a, mu in SCENES:
@@ -84,12 +86,15 @@ def errors(runs: pd.DataFrame) -> pd.DataFrame:
             ref = s1.iloc[0]
             spread = d[np.isclose(d.dt_over_te, 0.1)]
             for r in s1.itertuples():
+                # CPU seconds where the summary has them (older t_e/10 runs: wall seconds,
+                # which on an idle core are within a few % of CPU)
                 row = {"scene": label, "scale": scale, "code": code, "dt_over_te": r.dt_over_te,
                        "reference_dt_over_te": ref.dt_over_te, "cpu_s": r.cpu_s,
-                       "wall_s": r.wall_s}
+                       "wall_s": r.wall_s,
+                       "time_s": r.cpu_s if np.isfinite(r.cpu_s) else r.wall_s}
                 for q in QUANTITIES:
-                    row[f"{q}_error"] = abs(getattr(r, q) - ref[q]) / abs(ref[q])
-                    row[f"{q}_seed_spread"] = (spread[q].std(ddof=1) / abs(ref[q])
+                    row[f"{q}_error"] = abs(getattr(r, q) - ref[q])
+                    row[f"{q}_seed_spread"] = (spread[q].std(ddof=1)
                                                if len(spread) > 1 else np.nan)
                 if mu == 0.0:
                     row["analytic_error"] = abs(r.IT_y_over_z - 1 / np.tan(np.radians(a)))
@@ -110,18 +115,32 @@ def logging_errors(cs, res) -> pd.DataFrame:
 
 
 def cheapest(err: pd.DataFrame) -> pd.DataFrame:
+    """per scene, code, quantity and tolerance (in I0), the cheapest setting whose error and
+    that of every finer step of the same scale are within it (a coarse step that lands close
+    by chance does not count: the trajectories are chaotic), and the seed spread beside it"""
     rows = []
     for (scene, code), d in err[err.dt_over_te > err.reference_dt_over_te].groupby(
             ["scene", "code"]):
         for tol in (0.01, 0.02, 0.05):
             for q in QUANTITIES:
-                good = d[d[f"{q}_error"] <= tol].sort_values("cpu_s")
-                best = good.iloc[0] if len(good) else None
+                good = []
+                for scale, e in d.groupby("scale"):
+                    e = e.sort_values("dt_over_te")        # finest first
+                    within = (e[f"{q}_error"] <= tol).to_numpy()
+                    n = len(within) if within.all() else int(np.argmin(within))
+                    if n:
+                        good.append(e.iloc[n - 1])         # the coarsest of the good run
+                best = min(good, key=lambda r: r.time_s) if good else None
+                spread = d[f"{q}_seed_spread"].dropna()
                 rows.append({"scene": scene, "code": code, "quantity": QUANTITIES[q],
-                             "tolerance": tol,
+                             "tolerance_I0": tol,
                              "cheapest": "-" if best is None else
                              f"{best.scale}, dt = t_e/{1 / best.dt_over_te:.0f}",
-                             "cpu_s": np.nan if best is None else best.cpu_s})
+                             "time_s": np.nan if best is None else best.time_s,
+                             "seed_spread_I0": ", ".join(
+                                 f"{sc} {v:.4f}" for sc, v in
+                                 d.dropna(subset=[f"{q}_seed_spread"]).groupby("scale")[
+                                     f"{q}_seed_spread"].first().items()) if len(spread) else ""})
     return pd.DataFrame(rows)
 
 
@@ -134,19 +153,19 @@ def plot(err: pd.DataFrame, q: str, path: str) -> None:
     for ax, scene in zip(axs[0], scenes):
         d = err[(err.scene == scene) & (err.dt_over_te > err.reference_dt_over_te)]
         for (scale, code), e in d.groupby(["scale", "code"]):
-            e = e.sort_values("cpu_s")
-            ln, = ax.loglog(e.cpu_s, e[f"{q}_error"].clip(lower=1e-6),
+            e = e.sort_values("time_s")
+            ln, = ax.loglog(e.time_s, e[f"{q}_error"].clip(lower=1e-6),
                             marker="o" if code == "yade" else "s",
                             ls="-" if scale == "study" else "--", label=f"{code} {scale}")
             sp = e[f"{q}_seed_spread"].dropna()
             if len(sp):
                 ax.axhspan(1e-6, sp.iloc[0], color=ln.get_color(), alpha=0.08)
             for r in e.itertuples():
-                ax.annotate(f"1/{1 / r.dt_over_te:.0f}", (r.cpu_s, max(getattr(
+                ax.annotate(f"1/{1 / r.dt_over_te:.0f}", (r.time_s, max(getattr(
                     r, f"{q}_error"), 1e-6)), fontsize=6)
         ax.set_title(scene, fontsize=9)
         ax.set_xlabel("CPU time per run (s)")
-        ax.set_ylabel(f"relative error of {QUANTITIES[q]} vs the finest dt")
+        ax.set_ylabel(f"|error| of {QUANTITIES[q]} vs the finest dt (in I0)")
         ax.legend(fontsize=7)
     fig.suptitle("Work-precision: points are dt/t_e, shaded: seed-to-seed spread at t_e/10 "
                  "(below it refinement buys nothing)", fontsize=9)
