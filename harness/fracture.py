@@ -130,7 +130,7 @@ def plot_eps_f(df: pd.DataFrame, shape: str, quantity: str, path: str, title: st
     from . import paper
     ok = df[(df.status == "ok") & (df.grain.str.startswith(shape))]
     panels = [quantity] + (["psi"] if quantity == "IT_over_I0" else [])
-    fig, axes = plt.subplots(1, len(panels), figsize=(5.2 * len(panels), 4.2), squeeze=False)
+    fig, axes = plt.subplots(1, len(panels), figsize=(5.6 * len(panels), 4.8), squeeze=False)
     colours = dict(zip(VBAR0, ("tab:blue", "tab:orange", "tab:red")))
     lo, hi = min(EPS_F) / 3, max(EPS_F) * 3
     for ax, q in zip(axes[0], panels):
@@ -157,13 +157,16 @@ def plot_eps_f(df: pd.DataFrame, shape: str, quantity: str, path: str, title: st
         ax.set_ylabel({"IT_over_I0": "I_T / I_0", "psi": "psi (fragmented fraction)",
                        "IT_z_minus_y_over_I0": "(I_T^z - I_T^y) / I_0"}[q])
         ax.grid(alpha=0.3, which="both")
-        for note in paper.FRACTURE_STATEMENTS.get((shape, q), ()):
-            ax.annotate(note, (0.02, 0.02), xycoords="axes fraction", fontsize=7, va="bottom")
+        notes = paper.FRACTURE_STATEMENTS.get((shape, q), ())
+        if notes:   # the paper states trends, no numbers: they stand under the panel
+            ax.text(0.0, -0.2, "\n".join(notes), transform=ax.transAxes, fontsize=6.5,
+                    va="top", color="0.25")
     axes[0][0].legend(fontsize=6.5, loc="best")
     n = ok.n_grains.dropna()
     fig.suptitle(f"{title} ({ok.scale.iloc[0] if len(ok) else ''} scale, "
-                 f"{int(n.iloc[0]) if len(n) else 0} grains, 45 deg, mu_T = 1)", fontsize=10)
-    fig.tight_layout()
+                 f"{int(n.iloc[0]) if len(n) else 0} grains, 45 deg, mu_T = 1, dt = t_e/"
+                 f"{1 / BONDED_DT_OVER_TE:.0f}; the paper's statements below)", fontsize=9)
+    fig.tight_layout(rect=(0, 0.06, 1, 1))
     fig.savefig(path, dpi=130)
     plt.close(fig)
 
@@ -200,12 +203,18 @@ def main(argv=None) -> int:
     ap.add_argument("figures", nargs="+", choices=sorted(FIGURE_CASES))
     ap.add_argument("--scale", default="smoke", choices=("smoke", "study", "paper"))
     ap.add_argument("--jobs", type=int, default=1)
+    ap.add_argument("--cached-only", action="store_true",
+                    help="tables and figures from the finished cases only (a sweep in progress)")
     a = ap.parse_args(argv)
     for fig in a.figures:
         cases = list(dict.fromkeys(FIGURE_CASES[fig](a.scale)))
         for c in cases:       # every case validates before anything runs
             c.model, c.spec
-        res = sweep.run(cases, jobs=a.jobs, progress=lambda s: print(s, flush=True))
+        if a.cached_only:
+            res = [sweep.cached(c, failed=True) or {"status": "not run", "reason": ""}
+                   for c in cases]
+        else:
+            res = sweep.run(cases, jobs=a.jobs, progress=lambda s: print(s, flush=True))
         df = table(cases, res)
         out = os.path.join(REPO, "results", fig)
         os.makedirs(out, exist_ok=True)
@@ -222,7 +231,9 @@ def main(argv=None) -> int:
             plot_eps_f(df, shape, "IT_over_I0", os.path.join(out, f"{fig}.png"),
                        f"Fig. {fig[3:]}: {'rods Phi = 3' if shape == 'rod3' else 'cubes n = 8'}")
         bad = df[df.status != "ok"]
-        print(f"{fig}: {len(df) - len(bad)}/{len(df)} ok -> {out}", flush=True)
+        print(f"{fig}: {len(df) - len(bad)}/{len(df)} ok ("
+              + ", ".join(f"{k} {v}" for k, v in bad.status.value_counts().items())
+              + f") -> {out}", flush=True)
     return 0
 
 
