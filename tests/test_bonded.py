@@ -11,6 +11,8 @@ from harness.grains import quat_between
 from harness.packing import single_grain
 from harness.params import ParameterError, make_model
 
+pytestmark = pytest.mark.codes
+
 # orientations that load the connectors in bending and tension: the rod's axis in the target's
 # slope plane at 45 deg, the cube turned 35 deg about (1, 1, 0.3)
 _AX = np.array([1.0, 1.0, 0.3]) / np.linalg.norm([1.0, 1.0, 0.3])
@@ -125,3 +127,16 @@ def test_fracture_cases_validate_and_have_their_own_folders(fig):
     if fig != "figA1":
         vb = sorted({round(c.model.vbar0, 3) for c in cases if c.model.bonded})
         assert vb == sorted(fracture.VBAR0) and 0.226 in vb
+
+
+@pytest.mark.parametrize("argv, match", [
+    (["--code", "liggghts", "--grain", "rod3-bonded"], "no breakable bond"),
+    (["--code", "lammps", "--grain", "cube8-bonded"], "plastic"),
+    (["--code", "yade", "--grain", "rod3", "--set", "eps_f=0.5"], "connectors"),
+    (["--code", "yade", "--grain", "rod3-bonded", "--set", "vbar0=0.2", "--set", "v0=20"],
+     "both given")])
+def test_cli_refuses_bad_bonded_runs_before_anything_runs(argv, match, tmp_path, capsys):
+    from harness import cli
+    out = tmp_path / "run"
+    assert cli.main(["run", "--alpha", "45", "--out", str(out)] + argv) == 2
+    assert match in capsys.readouterr().err and not out.exists()
