@@ -12,8 +12,9 @@ connectors at the yield levels (eps_f -> 0) and elastic ones that never fail (ep
 and the rigid grain at the same v0 and step (YADE and LIGGGHTS) is marked.
 Fig. 12: (I_T^z - I_T^y)/I0 of the same runs.
 Fig. A1 (appendix): elastic connectors, rods, v0 / sqrt(K_n/(d_p rho_p)) = 0.13; (I_T^z - I_T^y)/I0
-against d_p/d_b for three Kb_bar (the paper names only Kb_bar = 10: 1 and 100 are ours), both
-codes, with the rigid grain as the asymptote.
+against d_p/d_b for three Kb_bar (the paper names only Kb_bar = 10: 1 and 100 are ours), in
+LAMMPS (YADE's elastic connectors are unstable in a slug: only the paper's point is run there,
+as the record), with the rigid grain as the asymptote.
 """
 from __future__ import annotations
 
@@ -82,8 +83,14 @@ def a1_cases(scale: str) -> List[sweep.Case]:
         dt = float(f"{BONDED_DT_OVER_TE * min(1.0, math.sqrt(10.0 / kb)):.6g}")
         for r in A1_DP_OVER_DB:   # a step override skips the refusal in sweep.Case: check here
             make_model(grain="rod3-bonded", Kb_bar=kb, dp_over_db=r, dt_over_te=dt)
-        out += [_bonded(c, "rod3", scale, v0, "elastic", Kb_bar=kb, dp_over_db=r,
-                        dt_over_te=dt) for c in ("yade", "lammps") for r in A1_DP_OVER_DB]
+        # LAMMPS at every point; YADE's elastic connectors gain energy in a slug at any step
+        # (results/stability: unstable down to 0.25 dt_crit), so YADE runs only the paper's
+        # point, as the record of it
+        out += [_bonded("lammps", "rod3", scale, v0, "elastic", Kb_bar=kb, dp_over_db=r,
+                        dt_over_te=dt) for r in A1_DP_OVER_DB]
+        if kb == 10.0:
+            out.append(_bonded("yade", "rod3", scale, v0, "elastic", Kb_bar=kb,
+                               dp_over_db=1.0, dt_over_te=dt))
     return out + [_rigid(c, "rod3", scale, v0) for c in ("yade", "liggghts")]
 
 
