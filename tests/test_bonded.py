@@ -140,3 +140,26 @@ def test_cli_refuses_bad_bonded_runs_before_anything_runs(argv, match, tmp_path,
     out = tmp_path / "run"
     assert cli.main(["run", "--alpha", "45", "--out", str(out)] + argv) == 2
     assert match in capsys.readouterr().err and not out.exists()
+
+
+def _rod_vibration(amp, dt_over_te, steps=40000):
+    import subprocess
+    out = subprocess.run(["yade", "-n", "-x", "yade_scripts/bond_rod_vibration.py", str(amp),
+                          str(dt_over_te), str(steps)], capture_output=True, text=True,
+                         cwd=impact.codes.REPO, timeout=600).stdout
+    return float(out.split("KE_MAX_OVER_KE0")[-1].split()[0])
+
+
+def test_yade_connectors_conserve_energy_at_small_rotations():
+    # a free bonded rod vibrating in bending at 2e-3 rad (the plastic connector's largest elastic
+    # rotation: M_p / k_b) never regains more than its initial energy: the regime the plastic
+    # and brittle runs stay in
+    assert _rod_vibration(0.002, 0.025) <= 1.0 + 1e-6
+
+
+def test_yade_connectors_gain_energy_at_large_rotations_known_limitation():
+    # the measured limit of YADE 2023.02a's connector law (docs/bond-mapping.md): at 0.05 rad
+    # the same rod gains energy at t_e/40 (why YADE's elastic connectors are unstable in slugs);
+    # if this ever fails, YADE's elastic connectors may be usable: revisit the mapping
+    ke = _rod_vibration(0.05, 0.025)
+    assert not ke <= 1.5
