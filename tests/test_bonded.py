@@ -142,24 +142,26 @@ def test_cli_refuses_bad_bonded_runs_before_anything_runs(argv, match, tmp_path,
     assert match in capsys.readouterr().err and not out.exists()
 
 
-def _rod_vibration(amp, dt_over_te, steps=40000):
-    import subprocess
-    out = subprocess.run(["yade", "-n", "-x", "yade_scripts/bond_rod_vibration.py", str(amp),
-                          str(dt_over_te), str(steps)], capture_output=True, text=True,
-                         cwd=impact.codes.REPO, timeout=600).stdout
+def _rod_vibration(amp, dt_over_te, tmp_path, steps=40000):
+    import os
+    from harness import codes
+    script = os.path.join(codes.YADE_SCRIPTS, "bond_rod_vibration.py")
+    res = codes.run("yade", ["-n", "-x", script, str(amp), str(dt_over_te), str(steps)],
+                    cwd=str(tmp_path), log_path=str(tmp_path / "log"), timeout=600)
+    out = res.log
     return float(out.split("KE_MAX_OVER_KE0")[-1].split()[0])
 
 
-def test_yade_connectors_conserve_energy_at_small_rotations():
+def test_yade_connectors_conserve_energy_at_small_rotations(tmp_path):
     # a free bonded rod vibrating in bending at 2e-3 rad (the plastic connector's largest elastic
     # rotation: M_p / k_b) never regains more than its initial energy: the regime the plastic
     # and brittle runs stay in
-    assert _rod_vibration(0.002, 0.025) <= 1.0 + 1e-6
+    assert _rod_vibration(0.002, 0.025, tmp_path) <= 1.0 + 1e-6
 
 
-def test_yade_connectors_gain_energy_at_large_rotations_known_limitation():
+def test_yade_connectors_gain_energy_at_large_rotations_known_limitation(tmp_path):
     # the measured limit of YADE 2023.02a's connector law (docs/bond-mapping.md): at 0.05 rad
     # the same rod gains energy at t_e/40 (why YADE's elastic connectors are unstable in slugs);
     # if this ever fails, YADE's elastic connectors may be usable: revisit the mapping
-    ke = _rod_vibration(0.05, 0.025)
+    ke = _rod_vibration(0.05, 0.025, tmp_path)
     assert not ke <= 1.5
