@@ -237,6 +237,13 @@ def omega_max(offsets: np.ndarray, bonds, beam: Beam, m_p: float, d_p: float,
 # ------------------------------------------------------------------------------------------
 # a packing's connectors and, after a run, its fragments
 # ------------------------------------------------------------------------------------------
+def _grain_members(p):
+    """the sub-particle ids of each grain, in file order"""
+    order = np.argsort(p.grain, kind="stable")
+    starts = np.searchsorted(p.grain[order], np.arange(p.n_grains + 1))
+    return [order[starts[g]:starts[g + 1]] for g in range(p.n_grains)]
+
+
 def connect(p):
     """the packing with every grain's connectors (packing.bonds: sub-particle ids i, j,
     breakable). Each sub-particle is matched to its place in the grain's body frame
@@ -248,12 +255,9 @@ def connect(p):
     d_p = 2.0 * float(p.radius[0])
     off = body_offsets(p.shape, d_p)
     top = topology(p.shape)
-    order = np.argsort(p.grain, kind="stable")
-    starts = np.searchsorted(p.grain[order], np.arange(p.n_grains + 1))
     rows = []
     from .grains import quat_to_matrix
-    for g in range(p.n_grains):
-        ids = order[starts[g]:starts[g + 1]]
+    for g, ids in enumerate(_grain_members(p)):
         local = (p.pos[ids] - p.centroids[g]) @ quat_to_matrix(p.quats[g])
         dist = np.linalg.norm(local[:, None, :] - off[None, :, :], axis=2)
         slot = dist.argmin(axis=1)
@@ -272,10 +276,8 @@ def fragment_counts(p, intact_mask) -> np.ndarray:
     for i, j, _ in intact:
         per.setdefault(int(p.grain[i]), []).append((int(i), int(j)))
     out = np.zeros(p.n_grains, int)
-    order = np.argsort(p.grain, kind="stable")
-    starts = np.searchsorted(p.grain[order], np.arange(p.n_grains + 1))
-    for g in range(p.n_grains):
-        ids = [int(k) for k in order[starts[g]:starts[g + 1]]]
+    for g, members in enumerate(_grain_members(p)):
+        ids = [int(k) for k in members]
         loc = {k: n for n, k in enumerate(ids)}
         out[g] = len(fragments(len(ids), [(loc[i], loc[j]) for i, j in per.get(g, [])]))
     return out

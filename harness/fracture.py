@@ -126,10 +126,6 @@ def table(cases: List[sweep.Case], summaries: List[dict]) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
-def _vbar_of(df, shape):
-    return {vb: _v0(shape, vb) for vb in VBAR0}
-
-
 def plot_eps_f(df: pd.DataFrame, shape: str, quantity: str, path: str, title: str) -> None:
     import matplotlib
     matplotlib.use("Agg")
@@ -141,7 +137,7 @@ def plot_eps_f(df: pd.DataFrame, shape: str, quantity: str, path: str, title: st
     colours = dict(zip(VBAR0, ("tab:blue", "tab:orange", "tab:red")))
     lo, hi = min(EPS_F) / 3, max(EPS_F) * 3
     for ax, q in zip(axes[0], panels):
-        for vb, v0 in _vbar_of(df, shape).items():
+        for vb, v0 in ((vb, _v0(shape, vb)) for vb in VBAR0):
             col = colours[vb]
             at = ok[np.isclose(ok.v0, v0)]
             pl = at[(at.failure == "plastic")].sort_values("eps_f")

@@ -280,6 +280,16 @@ def read_snapshots(code: str, work: str):
     return out
 
 
+def last_whole_chunk(log: str, n_atoms: int):
+    """(step, slug momentum) of the last chunk line of a LIGGGHTS/LAMMPS run loop
+    (impact_run.in: step atoms vmax lavg px py pz) with every atom still in the box, where the
+    momentum balance closes; (0, None) when there is none"""
+    chunks = [tuple(map(float, x.split())) for x in re.findall(
+        r"^\s*(\d+\s+\d+\s+\S+\s+\S+\s+\S+\s+\S+\s+\S+)\s*$", log, re.M)]
+    whole = [c for c in chunks if int(c[1]) == n_atoms]
+    return (int(whole[-1][0]), np.array(whole[-1][4:7])) if whole else (0, None)
+
+
 def _run_lammps(p, m, alpha, work, dt, chunk, max_chunks, t_tail, I0):
     """bonded grains in LAMMPS (lammps_decks/in.bonded_impact), in the target's frame (rows of
     R: x, t, n), forces and momenta rotated back"""
@@ -317,11 +327,8 @@ def _run_lammps(p, m, alpha, work, dt, chunk, max_chunks, t_tail, I0):
     with open(files["final.dump"]) as f:   # every grain may have left the box
         rows = f.read().splitlines()[9:]
     fin = np.array([[float(v) for v in x.split()] for x in rows if x.strip()]).reshape(-1, 5)
-    chunks = [tuple(map(float, x.split())) for x in re.findall(
-        r"^\s*(\d+\s+\d+\s+\S+\s+\S+\s+\S+\s+\S+\s+\S+)\s*$", res.log, re.M)]
-    whole = [c for c in chunks if int(c[1]) == p.n_sub]
-    step_b, p_final = ((int(whole[-1][0]), np.array(whole[-1][4:7]) @ R) if whole
-                       else (0, None))
+    step_b, p_slug = last_whole_chunk(res.log, p.n_sub)
+    p_final = p_slug @ R if p_slug is not None else None
     got_v = re.search(r"LAMMPS \(([^)]+)\)", res.log)
     version = "LAMMPS " + (got_v.group(1) if got_v else codes.version("lammps"))
     # the connectors broken during the run (bond_style store/local), as atom-id pairs
@@ -489,11 +496,8 @@ def _run_case(code, grain, alpha, scale, model, out_dir, max_time_over_L, snap_t
             fin = np.loadtxt(final, skiprows=9, ndmin=2)
             n_final = len(fin)
             # the balance closes at the last chunk with every grain still in the box
-            chunks = [tuple(map(float, r.split())) for r in re.findall(
-                r"^\s*(\d+\s+\d+\s+\S+\s+\S+\s+\S+\s+\S+\s+\S+)\s*$", res.log, re.M)]
-            whole = [c for c in chunks if int(c[1]) == n_atoms]
-            step_b, p_final = ((int(whole[-1][0]), scale_p * np.array(whole[-1][4:7])) if whole
-                               else (0, None))
+            step_b, p_slug = last_whole_chunk(res.log, n_atoms)
+            p_final = scale_p * p_slug if p_slug is not None else None
             finished = "IMPACT OVER" in res.log
             # the run's own banner (probing the executable again costs 0.4 s a run)
             got_v = re.search(r"\(Version ([^,)]+)", res.log)
