@@ -12,6 +12,13 @@ what sampling it every k steps (held k dt) would have cost (logging.csv).
 Each point carries the run's CPU time. The seed-to-seed spread of the same scene (packing seeds
 1-3 at dt = t_e/10) is drawn as a band: below it, refinement buys nothing.
 
+The bonded scene (Phi = 3 rods with brittle connectors at the paper's vbar0 = 0.226, the brittle
+limit of Fig. 9) runs in YADE and LAMMPS, the two codes with breakable bonds, at the smoke scale
+only (a bonded run costs 10-50x a rigid one) and at dt/t_e = 1/20 ... 1/160: the connectors set
+the critical step (t_e/40 is the bonded grains' default), and psi, the fragmented fraction, is
+a third quantity. A step at which a code's run is unstable is recorded as such (the plots name
+it), never as an error.
+
 Writes runs.csv, errors.csv, logging.csv, cheapest.csv (the cheapest setting reaching 1%, 2%
 and 5% error per code and scene) and one work-precision PNG per quantity.
 """
@@ -27,6 +34,7 @@ import pandas as pd
 
 from . import sweep
 from .io import atomic_write
+from .params import BONDED_DT_OVER_TE as BONDED_DT
 
 OUT = os.path.join(sweep.codes.REPO, "results", "error_vs_runtime")
 # (label, grain, alpha, mu_T): the issue's representative set; the frictionless inclined
@@ -38,6 +46,21 @@ SCENES = [("normal spheres", "sphere", 90.0, 1.0),
 DT_OVER_TE = (1 / 5, 1 / 10, 1 / 20, 1 / 40, 1 / 80)
 SEEDS = (1, 2, 3)
 QUANTITIES = {"IT_over_I0": "I_T/I0", "IT_z_minus_y_over_I0": "(I_T^z - I_T^y)/I0"}
+# the bonded scene: its own codes, steps (finest t_e/160), scale and seed-spread step
+BONDED = ("inclined bonded rods Phi = 3, brittle", "rod3-bonded", 45.0, 1.0)
+BONDED_CODES = ("yade", "lammps")
+BONDED_DT_OVER_TE = (1 / 20, 1 / 40, 1 / 80, 1 / 160)
+BONDED_VBAR0 = 0.226                      # the paper's velocity
+BONDED_QUANTITIES = {**QUANTITIES, "psi": "psi"}
+
+
+def _is_bonded(grain: str) -> bool:
+    return grain.endswith("-bonded")
+
+
+def _spread_dt(grain: str) -> float:
+    """the step the seed spread is taken at: the figures' own (t_e/10 rigid, t_e/40 bonded)"""
+    return BONDED_DT if _is_bonded(grain) else 0.1
 
 
 def _case(code, grain, alpha, mu, scale, seed=1, dt_over_te=0.1) -> sweep.Case:
@@ -50,6 +73,16 @@ def _case(code, grain, alpha, mu, scale, seed=1, dt_over_te=0.1) -> sweep.Case:
     return sweep.Case(code, grain, float(alpha), float(mu), scale, int(seed), (), ov)
 
 
+def _bonded_case(code, scale, seed=1, dt_over_te=BONDED_DT) -> sweep.Case:
+    # at the default step this is exactly Fig. 9's brittle-limit case (one run serves both)
+    from .fracture import _v0
+    ov = {"v0": _v0("rod3", BONDED_VBAR0)}
+    if abs(dt_over_te - BONDED_DT) > 1e-12:
+        ov["dt_over_te"] = float(f"{dt_over_te:.6g}")
+    return sweep.Case(code, BONDED[1], BONDED[2], BONDED[3], scale, int(seed), (),
+                      tuple(sorted(ov.items())), (("bond_failure", "brittle"),))
+
+
 def cases(scales=("smoke", "study")) -> List[sweep.Case]:
     out = []
     for scale in scales:
@@ -57,6 +90,10 @@ def cases(scales=("smoke", "study")) -> List[sweep.Case]:
             for code in sweep.CODES:
                 out += [_case(code, g, a, mu, scale, 1, f) for f in DT_OVER_TE]
                 out += [_case(code, g, a, mu, scale, s) for s in SEEDS[1:]]
+    if "smoke" in scales:
+        for code in BONDED_CODES:
+            out += [_bonded_case(code, "smoke", 1, f) for f in BONDED_DT_OVER_TE]
+            out += [_bonded_case(code, "smoke", s) for s in SEEDS[1:]]
     return out
 
 
@@ -66,6 +103,8 @@ def _row(c: sweep.Case, s: dict) -> dict:
             "status": s["status"], "IT_over_I0": s.get("IT_over_I0", np.nan),
             "IT_z_minus_y_over_I0": s.get("IT_z_over_I0", np.nan) - s.get("IT_y_over_I0", np.nan),
             "IT_y_over_z": s.get("IT_y_over_I0", np.nan) / s.get("IT_z_over_I0", np.nan),
+            "psi": s.get("psi", np.nan), "reason": s.get("reason", "") if s["status"] != "ok"
+            else "",
             "wall_s": s.get("wall_s", np.nan), "cpu_s": s.get("cpu_s", np.nan),
             "n_grains": s.get("n_grains"), "out_dir": os.path.relpath(c.out_dir, sweep.codes.REPO)}
 
@@ -76,30 +115,38 @@ def errors(runs: pd.DataFrame) -> pd.DataFrame:
     quantities are already fractions of I0, so errors are absolute, in I0: (I_T^z - I_T^y) is
     zero in the frictionless scene, where a relative error would mean nothing."""
     rows = []
-    ok = runs[runs.status == "ok"]
-    for label, g, a, mu in SCENES:
-        for (scale, code), d in ok[(ok.grain == g) & (ok.alpha == a) & (ok.mu_T == mu)].groupby(
-                ["scale", "code"]):
+    for label, g, a, mu in SCENES + [BONDED]:
+        scene = runs[(runs.grain == g) & (runs.alpha == a) & (runs.mu_T == mu)]
+        qs = BONDED_QUANTITIES if _is_bonded(g) else QUANTITIES
+        for (scale, code), d_all in scene.groupby(["scale", "code"]):
+            d = d_all[d_all.status == "ok"]
             s1 = d[d.seed == 1].sort_values("dt_over_te")
             if not len(s1):
                 continue
             ref = s1.iloc[0]
-            spread = d[np.isclose(d.dt_over_te, 0.1)]
+            spread = d[np.isclose(d.dt_over_te, _spread_dt(g))]
+            # a step whose run did not finish well: a row without an error, with its status
+            for r in d_all[(d_all.seed == 1) & (d_all.status != "ok")].itertuples():
+                rows.append({"scene": label, "scale": scale, "code": code,
+                             "dt_over_te": r.dt_over_te, "status": r.status,
+                             "reference_dt_over_te": ref.dt_over_te, "cpu_s": r.cpu_s,
+                             "wall_s": r.wall_s, "time_s": np.nan})
             for r in s1.itertuples():
                 # CPU seconds where the summary has them (older t_e/10 runs: wall seconds,
                 # which on an idle core are within a few % of CPU)
                 row = {"scene": label, "scale": scale, "code": code, "dt_over_te": r.dt_over_te,
-                       "reference_dt_over_te": ref.dt_over_te, "cpu_s": r.cpu_s,
+                       "status": "ok", "reference_dt_over_te": ref.dt_over_te, "cpu_s": r.cpu_s,
                        "wall_s": r.wall_s,
                        "time_s": r.cpu_s if np.isfinite(r.cpu_s) else r.wall_s}
-                for q in QUANTITIES:
+                for q in qs:
                     row[f"{q}_error"] = abs(getattr(r, q) - ref[q])
                     row[f"{q}_seed_spread"] = (spread[q].std(ddof=1)
                                                if len(spread) > 1 else np.nan)
                 if mu == 0.0:
                     row["analytic_error"] = abs(r.IT_y_over_z - 1 / np.tan(np.radians(a)))
                 rows.append(row)
-    return pd.DataFrame(rows)
+    return pd.DataFrame(rows).sort_values(["scene", "scale", "code", "dt_over_te"],
+                                          ignore_index=True)
 
 
 def logging_errors(cs, res) -> pd.DataFrame:
@@ -121,18 +168,20 @@ def cheapest(err: pd.DataFrame) -> pd.DataFrame:
     rows = []
     for (scene, code), d in err[err.dt_over_te > err.reference_dt_over_te].groupby(
             ["scene", "code"]):
+        qs = BONDED_QUANTITIES if scene == BONDED[0] else QUANTITIES
         for tol in (0.01, 0.02, 0.05):
-            for q in QUANTITIES:
+            for q in qs:
                 good = []
                 for scale, e in d.groupby("scale"):
                     e = e.sort_values("dt_over_te")        # finest first
+                    # an unstable step has no error: it and every coarser one fail
                     within = (e[f"{q}_error"] <= tol).to_numpy()
                     n = len(within) if within.all() else int(np.argmin(within))
                     if n:
                         good.append(e.iloc[n - 1])         # the coarsest of the good run
                 best = min(good, key=lambda r: r.time_s) if good else None
                 spread = d[f"{q}_seed_spread"].dropna()
-                rows.append({"scene": scene, "code": code, "quantity": QUANTITIES[q],
+                rows.append({"scene": scene, "code": code, "quantity": qs[q],
                              "tolerance_I0": tol,
                              "cheapest": "-" if best is None else
                              f"{best.scale}, dt = t_e/{1 / best.dt_over_te:.0f}",
@@ -148,14 +197,21 @@ def plot(err: pd.DataFrame, q: str, path: str) -> None:
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    scenes = [s for s, *_ in SCENES if s in set(err.scene)]
+    has = err[f"{q}_error"].notna() if f"{q}_error" in err else err.scene.isna()
+    scenes = [s for s, *_ in SCENES + [BONDED] if s in set(err.scene[has])]
     fig, axs = plt.subplots(1, len(scenes), figsize=(4.2 * len(scenes), 4), squeeze=False)
     for ax, scene in zip(axs[0], scenes):
         d = err[(err.scene == scene) & (err.dt_over_te > err.reference_dt_over_te)]
+        bad = d[d.status != "ok"]
+        d = d[d.status == "ok"]
+        if len(bad):
+            ax.text(0.02, 0.02, "not stable: " + ", ".join(
+                f"{r.code} {r.scale} t_e/{1 / r.dt_over_te:.0f}" for r in bad.itertuples()),
+                transform=ax.transAxes, fontsize=6.5, color="tab:red")
         for (scale, code), e in d.groupby(["scale", "code"]):
             e = e.sort_values("time_s")
             ln, = ax.loglog(e.time_s, e[f"{q}_error"].clip(lower=1e-6),
-                            marker="o" if code == "yade" else "s",
+                            marker={"yade": "o", "liggghts": "s"}.get(code, "^"),
                             ls="-" if scale == "study" else "--", label=f"{code} {scale}")
             sp = e[f"{q}_seed_spread"].dropna()
             if len(sp):
@@ -165,10 +221,12 @@ def plot(err: pd.DataFrame, q: str, path: str) -> None:
                     r, f"{q}_error"), 1e-6)), fontsize=6)
         ax.set_title(scene, fontsize=9)
         ax.set_xlabel("CPU time per run (s)")
-        ax.set_ylabel(f"|error| of {QUANTITIES[q]} vs the finest dt (in I0)")
+        ax.set_ylabel(f"|error| of {BONDED_QUANTITIES[q]} vs the finest dt"
+                      + ("" if q == "psi" else " (in I0)"))
         ax.legend(fontsize=7)
-    fig.suptitle("Work-precision: points are dt/t_e, shaded: seed-to-seed spread at t_e/10 "
-                 "(below it refinement buys nothing)", fontsize=9)
+    fig.suptitle("Work-precision: points are dt/t_e, shaded: seed-to-seed spread at the "
+                 "figures' step (t_e/10 rigid, t_e/40 bonded; below it refinement buys nothing)",
+                 fontsize=9)
     fig.tight_layout()
     fig.savefig(path, dpi=120)
     plt.close(fig)
@@ -192,7 +250,7 @@ def main(argv=None) -> int:
                                                                       float_format="%.4g"))
     atomic_write(os.path.join(OUT, "cheapest.csv"),
                  cheapest(err).to_csv(index=False, float_format="%.4g"))
-    for q in QUANTITIES:
+    for q in BONDED_QUANTITIES:
         plot(err, q, os.path.join(OUT, f"work_precision_{q}.png"))
     print(f"error-vs-runtime: {len(runs)} runs -> {OUT}")
     return 0
