@@ -3,10 +3,15 @@ PY := .venv/bin/python
 HARNESS := $(PY) -m harness
 
 # impact figures: SCALE=study (default, committed), smoke (a minute) or paper (days here);
-# SEEDS: packings for the mu_T = 1 cases (the seed spread); JOBS: cases at once
+# SEEDS: packings for the mu_T = 1 cases (the seed spread);
+# NP: MPI ranks per LIGGGHTS/LAMMPS run, threads per YADE run (default 1; not part of a
+# result's key); JOBS: cases at once (default: the cores divided by NP)
 SCALE ?= study
 SEEDS ?= 1 2 3
-JOBS ?= 2
+NP ?= 1
+CORES := $(shell nproc 2>/dev/null || echo 1)
+JOBS ?= $(shell n=$$(( $(CORES) / $(NP) )); [ $$n -ge 1 ] && echo $$n || echo 1)
+export DEM_NP := $(NP)
 SWEEP = $(HARNESS) sweep --scale $(SCALE) --seeds $(SEEDS) --jobs $(JOBS) --keep-going
 FIGS = $(PY) -m harness.figures_impact --scale $(SCALE) --seeds $(SEEDS)
 

@@ -1,23 +1,38 @@
 """``make bench``: what a case costs in each code -> results/bench/.
 
-    python -m harness.bench [--scales smoke study paper] [--grains sphere rod3 cube8]
-                            [--repeats 3] [--paper-repeats 1]
+    python -m harness.bench [--parts cost ranks grains] [--scales smoke study paper]
+                            [--grains sphere rod3 cube8 rod3-bonded] [--repeats 3]
+                            [--paper-repeats 1] [--max-case-s S]
 
-The same scene (45 deg target, mu_T = 1, packing seed 1) per code, grain and scale, run
-``repeats`` times (medians quoted; paper scale ``paper-repeats`` times). Per run: wall and
-CPU seconds of the code's process, its peak memory, the steps and sub-particles (hence
-sub-particle-steps per second), and the harness' own time outside the solver (packing I/O,
-templating, parsing). Writes runs.csv, medians.csv (with the YADE / LIGGGHTS ratio on the
-identical case), scaling.csv (fitted exponents of the cost per step and per case against the
-grain count) and cost.png. Each finished run is kept (results/bench/runs/) and never rerun.
+The same scene per code, grain and scale: the 45 deg target, mu_T = 1, packing seed 1, dt =
+t_e/10 (rigid grains, YADE and LIGGGHTS) or the bonded rods of Fig. 9's brittle limit (vbar0 =
+0.226, t_e/40, YADE and LAMMPS). Three parts, run in this order:
+
+- cost: every code x grain x scale, ``repeats`` times (medians quoted; paper scale
+  ``paper-repeats`` times);
+- ranks: the study-scale spheres and rods again with 2 MPI ranks (LIGGGHTS, LAMMPS) or 2
+  threads (YADE): the speed-up of a second core;
+- grains: cost against grain count beyond the paper's slug: the paper's sphere slug stacked
+  2 and 4 times along its axis (the same grains, shifted by L + d_p; the run lasts that much
+  longer too, so the per-step cost is the one that measures the solver's scaling).
+
+Per run: wall and CPU seconds of the code's process (all ranks), its peak memory, the steps and
+sub-particles (hence sub-particle-steps per second), and the harness' own time outside the
+solver (packing I/O, templating, parsing). Writes runs.csv, medians.csv (with the YADE / other
+code CPU ratio on the identical case), scaling.csv (fitted exponents of the cost per step and
+per case against the grain count), machine.txt and cost.png. Each finished run is kept
+(results/bench/runs/<case>_<scale>_np<N>_r<k>/) and never rerun, so a killed benchmark resumes;
+``--max-case-s`` skips (and lists) cases whose predicted cost exceeds it, for a short session.
 Run it on an otherwise idle machine: the numbers are timings.
 """
 from __future__ import annotations
 
 import argparse
+import json
 import os
 import platform
 import sys
+import time
 
 import numpy as np
 import pandas as pd
@@ -27,6 +42,9 @@ from .io import atomic_write
 
 OUT = os.path.join(sweep.codes.REPO, "results", "bench")
 ALPHA, MU = 45.0, 1.0
+BONDED = "rod3-bonded"
+RANKS_SCALE, RANKS_GRAINS = "study", ("sphere", "rod3")
+STACKS = (2, 4)                  # the paper's sphere slug, 2 and 4 times as long
 
 
 def _machine() -> str:
@@ -36,29 +54,111 @@ def _machine() -> str:
             cpu = next(line.split(":", 1)[1].strip() for line in f if "model name" in line)
     except (OSError, StopIteration):
         pass
-    return f"{cpu}, {os.cpu_count()} cores, {platform.system()} {platform.release()}"
+    mem = ""
+    try:
+        with open("/proc/meminfo") as f:
+            kb = int(next(line.split()[1] for line in f if line.startswith("MemTotal")))
+        mem = f", {kb / 2 ** 20:.0f} GiB"
+    except (OSError, StopIteration, ValueError):
+        pass
+    return f"{cpu}, {os.cpu_count()} cores{mem}, {platform.system()} {platform.release()}"
 
 
-def run(scales, grains, repeats: int, paper_repeats: int, progress=print) -> pd.DataFrame:
-    rows = []
-    todo = [(c, g, sc, k) for sc in scales for g in grains for c in sweep.CODES
-            for k in range(paper_repeats if sc == "paper" else repeats)]
-    for i, (code, grain, scale, k) in enumerate(todo):
-        case = sweep.case(code, grain, ALPHA, MU, scale)
-        out = os.path.join(OUT, "runs", f"{case.name}_{scale}_r{k + 1}")
-        s = sweep.cached(case, out, failed=True)   # a kept repeat is never run again
+def _codes(grain: str):
+    return ("yade", "lammps") if grain == BONDED else sweep.CODES
+
+
+def _case(code: str, grain: str, scale: str) -> sweep.Case:
+    if grain == BONDED:
+        from .error_runtime import _bonded_case
+        return _bonded_case(code, scale)
+    return sweep.case(code, grain, ALPHA, MU, scale)
+
+
+def plan(parts, scales, grains, repeats, paper_repeats):
+    """(code, grain, scale, ranks, stack, repeat) of every run, in the order they run"""
+    todo = []
+    if "cost" in parts:
+        for sc in scales:
+            for g in grains:
+                if g == BONDED and sc == "paper":
+                    continue    # hours per case here (a Python watch per step in YADE)
+                todo += [(c, g, sc, 1, 1, k) for c in _codes(g)
+                         for k in range(paper_repeats if sc == "paper" else repeats)]
+    if "ranks" in parts:
+        todo += [(c, g, RANKS_SCALE, 2, 1, k) for g in RANKS_GRAINS for c in _codes(g)
+                 for k in range(repeats)]
+    if "grains" in parts:
+        todo += [(c, "sphere", "paper", 1, n, 0) for n in STACKS for c in sweep.CODES]
+    return todo
+
+
+def _stacked(case: sweep.Case, n: int):
+    """the case's packing n times along the slug axis (z), each copy L + d_p further up"""
+    from . import slug
+    from .packing import Packing, concat
+    p = Packing.read(slug.get(case.spec, progress=lambda s: None))
+    shift = case.spec.slug_L + 2 * float(p.radius.max())
+    parts = []
+    for k in range(n):
+        q = Packing(grain=p.grain.copy(), pos=p.pos + [0.0, 0.0, k * shift],
+                    radius=p.radius.copy(), vel=p.vel.copy(), density=p.density,
+                    shape=p.shape, meta=dict(p.meta))
+        parts.append(q)
+    return concat(parts)
+
+
+def _predicted_s(done: pd.DataFrame, code, grain, n_grains, slug_L) -> float:
+    """a rough CPU cost of a run not yet made, from the kept ones of the same code and grain:
+    grains x steps, and the steps follow the slug's length"""
+    if not len(done):
+        return 0.0
+    d = done[(done.code == code) & (done.grain == grain)]
+    if not len(d):
+        return 0.0
+    return float((d.cpu_s / (d.n_grains * d.slug_L)).median() * n_grains * slug_L)
+
+
+def run(parts, scales, grains, repeats: int, paper_repeats: int, max_case_s=None,
+        progress=print) -> pd.DataFrame:
+    rows, skipped = [], []
+    todo = plan(parts, scales, grains, repeats, paper_repeats)
+    t0 = time.perf_counter()
+    ran = 0
+    for i, (code, grain, scale, ranks, stack, k) in enumerate(todo):
+        case = _case(code, grain, scale)
+        tag = f"{scale}" + (f"_x{stack}" if stack > 1 else "") + f"_np{ranks}"
+        out = os.path.join(OUT, "runs", f"{case.name}_{tag}_r{k + 1}")
+        s = _kept(case, out, stack)
+        slug_L = case.spec.slug_L * stack
         if s is None:
-            progress(f"bench: [{i + 1}/{len(todo)}] {scale} {case.name} repeat {k + 1}")
-            s = impact.run_case(code, grain, ALPHA, scale, case.model, out,
-                                extra={"case_key": case.key()})
+            pred = _predicted_s(pd.DataFrame(rows), code, grain,
+                                case.spec.model.n_grains * stack, slug_L)
+            if max_case_s and pred > max_case_s:
+                skipped.append(f"{case.name} {tag} (predicted {pred:.0f} s)")
+                continue
+            el = time.perf_counter() - t0
+            progress(f"bench: [{i + 1}/{len(todo)}] {tag} {case.name} repeat {k + 1}"
+                     + (f" (about {pred:.0f} s)" if pred else "")
+                     + (f"; {el / 60:.0f} min so far" if ran else ""))
+            extra = {"case_key": case.key(), "bench": {"stack": stack, "ranks": ranks}}
+            kw = {"np": ranks}
+            if stack > 1:   # (the run's time bound follows the given packing's length)
+                kw["packing"] = _stacked(case, stack)
+            s = impact.run_case(code, grain, ALPHA, scale, case.model, out, extra=extra, **kw)
+            ran += 1
         if s.get("status") != "ok":
-            progress(f"bench: {case.name} {scale}: {s.get('status')} ({s.get('reason')})")
+            progress(f"bench: {case.name} {tag}: {s.get('status')} ({s.get('reason')})")
             continue
-        rows.append({"code": code, "grain": grain, "scale": scale, "repeat": k + 1,
+        rows.append({"code": code, "grain": grain, "scale": scale, "stack": stack,
+                     "ranks": s.get("ranks", ranks), "repeat": k + 1, "slug_L": slug_L,
                      "n_grains": s["n_grains"], "n_subparticles": s["n_subparticles"],
-                     "steps": s["steps"], "wall_s": s["wall_s"], "cpu_s": s.get("cpu_s"),
-                     "solver_s": s.get("solver_s"), "harness_s": s.get("harness_s"),
-                     "max_rss_mb": s.get("max_rss_mb"), "code_version": s["code_version"]})
+                     "steps": s["steps"], "dt_over_te": s["dt_over_te"], "wall_s": s["wall_s"],
+                     "cpu_s": s.get("cpu_s"), "solver_s": s.get("solver_s"),
+                     "harness_s": s.get("harness_s"), "max_rss_mb": s.get("max_rss_mb"),
+                     "IT_over_I0": s.get("IT_over_I0"), "code_version": s["code_version"]})
+    for line in skipped:
+        progress(f"bench: skipped (over --max-case-s): {line}")
     df = pd.DataFrame(rows)
     if len(df):
         df["subparticle_steps_per_s"] = df.n_subparticles * df.steps / df.solver_s
@@ -66,30 +166,50 @@ def run(scales, grains, repeats: int, paper_repeats: int, progress=print) -> pd.
     return df
 
 
+def _kept(case, out, stack):
+    """a finished run of this benchmark slot (the same case key), else None"""
+    path = os.path.join(out, "summary.json")
+    if not os.path.exists(path):
+        return None
+    with open(path) as f:
+        s = json.load(f)
+    return s if s.get("case_key") == case.key() else None
+
+
+GROUP = ["code", "grain", "scale", "stack", "ranks"]
+
+
 def medians(df: pd.DataFrame) -> pd.DataFrame:
-    g = df.groupby(["code", "grain", "scale"])
+    g = df.groupby(GROUP)
     med = g[["n_grains", "n_subparticles", "steps", "wall_s", "cpu_s", "solver_s", "harness_s",
              "max_rss_mb", "subparticle_steps_per_s", "outside_solver_share"]].median()
     med = med.join(g.size().rename("runs")).reset_index()
     med["core_minutes"] = med.cpu_s / 60
-    y = med[med.code == "yade"].set_index(["grain", "scale"]).cpu_s
-    li = med[med.code == "liggghts"].set_index(["grain", "scale"]).cpu_s
-    med["yade_over_liggghts_cpu"] = [
-        (y / li).get((r.grain, r.scale), np.nan) for r in med.itertuples()]
+    # YADE against the other code (LIGGGHTS rigid, LAMMPS bonded) on the identical case
+    idx = ["grain", "scale", "stack", "ranks"]
+    y = med[med.code == "yade"].set_index(idx).cpu_s
+    o = med[med.code != "yade"].set_index(idx).cpu_s
+    med["yade_over_other_cpu"] = [(y / o).get(tuple(getattr(r, c) for c in idx), np.nan)
+                                  for r in med.itertuples()]
+    # a second rank or thread: wall-time speed-up against one
+    one = med[med.ranks == 1].set_index(["code", "grain", "scale", "stack"]).wall_s
+    med["speedup_wall_vs_1"] = [one.get((r.code, r.grain, r.scale, r.stack), np.nan) / r.wall_s
+                                for r in med.itertuples()]
     return med
 
 
 def scaling(med: pd.DataFrame) -> pd.DataFrame:
-    """log-log fits against the grain count N: CPU per step (the solver's per-step cost) and
-    CPU per case (steps grow with the slug's length too)."""
+    """log-log fits against the grain count N, one rank: CPU per step (the solver's per-step
+    cost) and CPU per case (steps grow with the slug's length too)."""
     rows = []
-    for (code, grain), d in med.groupby(["code", "grain"]):
+    for (code, grain), d in med[med.ranks == 1].groupby(["code", "grain"]):
         if d.n_grains.nunique() < 2:
             continue
         x = np.log(d.n_grains.to_numpy(float))
         per_step = np.polyfit(x, np.log((d.cpu_s / d.steps).to_numpy(float)), 1)[0]
         per_case = np.polyfit(x, np.log(d.cpu_s.to_numpy(float)), 1)[0]
         rows.append({"code": code, "grain": grain, "points": len(d),
+                     "n_min": int(d.n_grains.min()), "n_max": int(d.n_grains.max()),
                      "exponent_cpu_per_step": per_step, "exponent_cpu_per_case": per_case})
     return pd.DataFrame(rows)
 
@@ -99,33 +219,47 @@ def plot(med: pd.DataFrame, path: str) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, axs = plt.subplots(1, 2, figsize=(10, 4))
-    for (code, grain), d in med.groupby(["code", "grain"]):
+    one = med[med.ranks == 1]
+    for (code, grain), d in one.groupby(["code", "grain"]):
         d = d.sort_values("n_grains")
-        kw = dict(marker="o" if code == "yade" else "s", ls="-" if code == "yade" else "--",
-                  label=f"{code} {grain}")
+        kw = dict(marker={"yade": "o", "liggghts": "s"}.get(code, "^"),
+                  ls="-" if code == "yade" else "--", label=f"{code} {grain}")
         axs[0].loglog(d.n_grains, d.cpu_s, **kw)
         axs[1].loglog(d.n_grains, d.cpu_s / d.steps, **kw)
-    n = np.array([300, 20000])
+    if len(one):
+        n = np.array([one.n_grains.min(), one.n_grains.max()], float)
+        ref = one[one.n_grains == one.n_grains.min()]
+        c0 = float((ref.cpu_s / ref.steps).median())
+        axs[1].loglog(n, c0 * n / n[0], "k:", lw=0.8, label="~ N")
+        axs[1].loglog(n, c0 * (n / n[0]) ** 1.1, "k-.", lw=0.8, label="~ N^1.1 (target)")
     for ax, ylab in zip(axs, ("CPU s per case", "CPU s per step")):
-        ax.set_xlabel("grains in the slug")
+        ax.set_xlabel("grains in the slug (smoke, study, paper, paper x2, x4)")
         ax.set_ylabel(ylab)
+        ax.grid(alpha=0.3, which="both")
         ax.legend(fontsize=7)
-    axs[1].loglog(n, 1e-6 * n / n[0] * 3, "k:", lw=0.8, label="~ N")
-    fig.suptitle(f"Cost on {_machine()}", fontsize=8)
+    fig.suptitle(f"Cost of one case, one core, medians (machine: {_machine()})", fontsize=8)
     fig.tight_layout()
     fig.savefig(path, dpi=120)
     plt.close(fig)
 
 
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(description="benchmark of the rigid-grain case in each code")
-    ap.add_argument("--scales", nargs="+", default=["smoke", "study", "paper"])
-    ap.add_argument("--grains", nargs="+", default=["sphere", "rod3", "cube8"])
+    ap = argparse.ArgumentParser(description="benchmark of each code on the identical case")
+    ap.add_argument("--parts", nargs="+", default=["cost", "ranks", "grains"],
+                    choices=("cost", "ranks", "grains"))
+    ap.add_argument("--scales", nargs="+", default=["smoke", "study", "paper"],
+                    choices=("smoke", "study", "paper"))
+    ap.add_argument("--grains", nargs="+", default=["sphere", "rod3", "cube8", BONDED],
+                    choices=("sphere", "rod3", "cube8", BONDED))
     ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--paper-repeats", type=int, default=1)
+    ap.add_argument("--max-case-s", type=float, default=None,
+                    help="skip runs predicted to cost more CPU seconds than this")
     args = ap.parse_args(argv)
-    df = run(args.scales, args.grains, args.repeats, args.paper_repeats,
-             progress=lambda s: print(s, flush=True))
+    if args.repeats < 1 or args.paper_repeats < 1:
+        ap.error("--repeats and --paper-repeats must be at least 1")
+    df = run(args.parts, args.scales, args.grains, args.repeats, args.paper_repeats,
+             args.max_case_s, progress=lambda s: print(s, flush=True))
     if not len(df):
         print("bench: no successful runs", file=sys.stderr)
         return 4

@@ -155,13 +155,21 @@ def cmd_sweep(args) -> int:
         cases = [c for c in cases if c.code in args.codes]
     for c in dict.fromkeys(cases):   # every case validates before anything runs
         c.model, c.spec
-    res = sweep.run(cases, jobs=args.jobs, progress=lambda s: print(s, flush=True))
+    jobs = args.jobs or max(1, (os.cpu_count() or 1) // codes.ranks())  # cores / ranks
+    res = sweep.run(cases, jobs=jobs, progress=lambda s: print(s, flush=True))
     bad = [s for s in res if s["status"] != "ok"]
     for s in bad:
         print(f"sweep: not a result: {s['code']} {s['grain']} alpha {s['alpha_deg']:g}: "
               f"{s['status']} ({s['reason']})", flush=True)
     print(f"sweep: {len(res) - len(bad)}/{len(res)} cases ok", flush=True)
     return 0 if not bad or args.keep_going else 4
+
+
+def _np_arg(p) -> None:
+    p.add_argument("--np", default=None, metavar="N",
+                   help=f"MPI ranks for LIGGGHTS and LAMMPS, threads for YADE (default: "
+                        f"${codes.NP_ENV}, which `NP=N make ...` sets, else 1); not part of a "
+                        "result's key: 1 and 2 ranks agree within the chaos")
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -204,8 +212,9 @@ def build_parser() -> argparse.ArgumentParser:
     sw.add_argument("--seeds", type=int, nargs="+", default=[1],
                     help="packing seeds for the mu_T = 1 cases (the seed spread)")
     sw.add_argument("--codes", nargs="+", choices=("yade", "liggghts", "liggghts-ms"))
-    sw.add_argument("--jobs", type=int, default=os.cpu_count() or 1,
-                    help="cases run at once (default: the number of cores)")
+    sw.add_argument("--jobs", type=int, default=None,
+                    help="cases run at once (default: the cores divided by --np)")
+    _np_arg(sw)
     sw.set_defaults(func=cmd_sweep)
     rn = sub.add_parser("run", help="one slug impact (section 3 of the paper)")
     rn.add_argument("--code", required=True, choices=("yade", "liggghts", "liggghts-ms", "lammps"),
@@ -222,6 +231,7 @@ def build_parser() -> argparse.ArgumentParser:
     rn.add_argument("--snapshots", type=float, nargs="*", default=[], metavar="TBAR",
                     help="also write the grains at these normalised times t v0/L (figs 5, 7)")
     _model_args(rn)
+    _np_arg(rn)
     rn.set_defaults(func=cmd_run)
     return ap
 
@@ -230,6 +240,8 @@ def main(argv=None) -> int:
     ap = build_parser()
     args = ap.parse_args(argv)
     try:
+        if getattr(args, "np", None) is not None:
+            os.environ[codes.NP_ENV] = str(codes.ranks(args.np))   # refused here if bad
         return args.func(args)
     except params.ParameterError as exc:
         print(f"error: {exc}", file=sys.stderr)

@@ -21,6 +21,10 @@ LIGGGHTS_DECKS = os.path.join(REPO, "liggghts_decks")
 LAMMPS_DECKS = os.path.join(REPO, "lammps_decks")
 CODES = ("yade", "liggghts", "lammps")
 LOG_TAIL_LINES = 25
+# MPI launchers: Debian's LIGGGHTS is built on Debian's Open MPI, the PyPI lmp on the MPICH
+# of its wheel (next to this interpreter); each needs its own mpirun
+MPIRUN = {"liggghts": "/usr/bin/mpirun", "lammps": "mpiexec"}
+NP_ENV = "DEM_NP"   # what `NP=N make ...` sets: ranks (LIGGGHTS, LAMMPS) or threads (YADE)
 
 
 class CodeError(RuntimeError):
@@ -39,6 +43,39 @@ def executable(code: str) -> str:
     if not path:
         raise CodeError(code, f"executable {name!r} not found (run `make install`)")
     return path
+
+
+def ranks(value=None) -> int:
+    """the ranks (threads for YADE) an impact run uses: ``value``, else $DEM_NP, else 1;
+    refused (before anything runs) unless a whole number from 1 to the cores here"""
+    raw = os.environ.get(NP_ENV, "1") if value is None else value
+    try:
+        n = int(str(raw))
+    except ValueError:
+        n = 0
+    cores = os.cpu_count() or 1
+    if not 1 <= n <= cores:
+        from .params import ParameterError
+        raise ParameterError(f"NP ({NP_ENV}) = {raw!r}: the ranks of a run must be a whole "
+                             f"number from 1 to the {cores} cores of this machine")
+    return n
+
+
+def mpi_prefix(code: str, n: int) -> list:
+    """the launcher in front of a LIGGGHTS or LAMMPS command line for n ranks ([] for 1)"""
+    if n == 1:
+        return []
+    if code not in MPIRUN:
+        raise ValueError(f"{code} runs threads, not MPI ranks")
+    exe = MPIRUN[code]
+    if code == "lammps":
+        exe = os.path.join(os.path.dirname(sys.executable), exe)
+    if not os.path.exists(exe):
+        raise CodeError(code, f"{exe} not found: MPI runs need it (run `make install`)")
+    cmd = [exe, "-np", str(n)]
+    if code == "liggghts" and hasattr(os, "geteuid") and os.geteuid() == 0:
+        cmd.append("--allow-run-as-root")   # Open MPI refuses root otherwise (CI runs as root)
+    return cmd
 
 
 def env_for(code: str) -> dict:
@@ -124,15 +161,23 @@ def _run_measured(cmd, *, cwd, env, timeout):
     return p.returncode, out, ru
 
 
-def run(code: str, args, *, cwd: str, log_path: str, timeout: float = 3600) -> RunResult:
-    """run one code, log to ``log_path``; raise CodeError on a missing code, crash or timeout."""
-    cmd = [executable(code)] + list(args)
+def run(code: str, args, *, cwd: str, log_path: str, timeout: float = 3600,
+        np: int = 1) -> RunResult:
+    """run one code, log to ``log_path``; raise CodeError on a missing code, crash or timeout.
+    np > 1: LIGGGHTS and LAMMPS under mpirun with np ranks, YADE with np threads (-j); the
+    CPU time is then that of every rank (the launcher's reaped children)."""
+    if code == "yade" and np > 1:
+        args = ["-j", str(np)] + list(args)
+    cmd = (mpi_prefix(code, np) if code != "yade" else []) + [executable(code)] + list(args)
     if code == "liggghts" and shutil.which("stdbuf"):
         # line-buffered: LIGGGHTS' error line is otherwise lost in the buffer when it aborts
         cmd = ["stdbuf", "-oL"] + cmd
+    env = env_for(code)
+    if code == "yade" and np > 1:
+        env["OMP_NUM_THREADS"] = str(np)
     t0 = time.perf_counter()
     try:
-        rc, out, ru = _run_measured(cmd, cwd=cwd, env=env_for(code), timeout=timeout)
+        rc, out, ru = _run_measured(cmd, cwd=cwd, env=env, timeout=timeout)
     except subprocess.TimeoutExpired as exc:
         raise CodeError(code, f"timed out after {timeout:.0f} s: {' '.join(cmd)}",
                         exc.output or "")

@@ -290,7 +290,7 @@ def last_whole_chunk(log: str, n_atoms: int):
     return (int(whole[-1][0]), np.array(whole[-1][4:7])) if whole else (0, None)
 
 
-def _run_lammps(p, m, alpha, work, dt, chunk, max_chunks, t_tail, I0):
+def _run_lammps(p, m, alpha, work, dt, chunk, max_chunks, t_tail, I0, np_=1):
     """bonded grains in LAMMPS (lammps_decks/in.bonded_impact), in the target's frame (rows of
     R: x, t, n), forces and momenta rotated back"""
     from dataclasses import replace
@@ -319,7 +319,7 @@ def _run_lammps(p, m, alpha, work, dt, chunk, max_chunks, t_tail, I0):
                 "bonds_out": files["bonds.dump"], **mapping.lammps_bond_vars(m),
                 **mapping.lammps_vars(m)})
     res = codes.run("lammps", args, cwd=work, log_path=os.path.join(work, "log"),
-                    timeout=6 * 3600)
+                    timeout=6 * 3600, np=np_)
     forces = pd.read_csv(files["forces.txt"], sep=r"\s+", engine="c")
     for h in ("b", "u"):   # to the lab frame
         cols = [f"f{h}{c}" for c in "xyz"]
@@ -401,15 +401,18 @@ def fracture_summary(p, bond_state: pd.DataFrame) -> dict:
 
 
 def run_case(code: str, grain: str, alpha: float, scale: str, model, out_dir: str,
-             max_time_over_L: float = 4.0, snap_tbar=(), extra=None, packing=None) -> dict:
+             max_time_over_L: float = 4.0, snap_tbar=(), extra=None, packing=None,
+             np=None) -> dict:
     """run one impact; write out_dir/summary.json and out_dir/forces.csv (and, for each
     normalised time in snap_tbar, out_dir/snap_<tbar>.csv); return the summary. A code that
-    crashes gives a summary with status 'failed', the reason and the tail of its log."""
+    crashes gives a summary with status 'failed', the reason and the tail of its log.
+    np: MPI ranks (LIGGGHTS, LAMMPS) or threads (YADE); default $DEM_NP or 1."""
     from . import codes
     from .io import write_json
+    np_ = codes.ranks(np)     # refused before anything runs
     try:
         return _run_case(code, grain, alpha, scale, model, out_dir, max_time_over_L,
-                         snap_tbar, extra, packing)
+                         snap_tbar, extra, packing, np_)
     except codes.CodeError as exc:
         status, reason = "failed", str(exc).splitlines()[0]
         if code == "lammps" and re.search(r"Bond atoms \d+ \d+ missing", exc.log_tail or ""):
@@ -427,7 +430,7 @@ def run_case(code: str, grain: str, alpha: float, scale: str, model, out_dir: st
 
 
 def _run_case(code, grain, alpha, scale, model, out_dir, max_time_over_L, snap_tbar, extra,
-              packing=None):
+              packing=None, np_=1):
     import tempfile
     import time
     from . import codes, mapping
@@ -476,8 +479,9 @@ def _run_case(code, grain, alpha, scale, model, out_dir, max_time_over_L, snap_t
                         "imp_tol": IMP_TOL * I0, "snap_every": snap_every, "snap_dir": work,
                         "forces": forces_path, "final": final, **scene,
                         **mapping.liggghts_vars(m)})
+            # multisphere: its own insertion, which MPI would change (dem-facts): one rank
             res = codes.run("liggghts", args, cwd=work, log_path=os.path.join(work, "log"),
-                            timeout=6 * 3600)
+                            timeout=6 * 3600, np=1 if ms else np_)
             n_atoms, scale_p = p.n_sub, 1.0
             if ms:
                 # what the insertion made: the slug's mass and I0 follow from the grain count
@@ -527,7 +531,7 @@ def _run_case(code, grain, alpha, scale, model, out_dir, max_time_over_L, snap_t
                     str(x) if isinstance(x, str) else repr(float(x)) for x in row.values()) + "\n")
             res = codes.run("yade", ["-n", "-x", os.path.join(codes.YADE_SCRIPTS, script),
                                      table], cwd=work, log_path=os.path.join(work, "log"),
-                            timeout=6 * 3600)
+                            timeout=6 * 3600, np=np_)
             if m.bonded:
                 bond_state = pd.read_csv(os.path.join(work, "case.bonds.csv"))
             forces = pd.read_csv(os.path.join(work, "case.forces.csv"))
@@ -539,7 +543,7 @@ def _run_case(code, grain, alpha, scale, model, out_dir, max_time_over_L, snap_t
             version = codes.version("yade")
         elif code == "lammps":
             forces, fin, p_final, n_atoms, step_b, finished, version, bond_state, res = \
-                _run_lammps(p, m, alpha, work, dt, chunk, max_chunks, t_tail, I0)
+                _run_lammps(p, m, alpha, work, dt, chunk, max_chunks, t_tail, I0, np_)
             n_final = len(fin)
         else:
             raise ValueError(f"code {code!r}: allowed yade, liggghts, liggghts-ms, lammps")
@@ -590,6 +594,7 @@ def _run_case(code, grain, alpha, scale, model, out_dir, max_time_over_L, snap_t
         "steps": int(forces.step.max()), "n_grains": n_atoms // (p.n_sub // p.n_grains),
         "n_subparticles": n_atoms,
         "I0": I0, "t_contact": t_c, "wall_s": wall, "cpu_s": res.cpu_s,
+        "ranks": 1 if code == "liggghts-ms" else np_,
         "max_rss_mb": res.max_rss_mb, "scene_version": SCENE_VERSION,
         "end_test": {"v_tol_over_v0": V_TOL, "impulse_tol_over_I0": IMP_TOL,
                      "chunk_steps": chunk, "t_tail": t_tail,

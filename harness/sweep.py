@@ -12,6 +12,7 @@ from __future__ import annotations
 import hashlib
 import json
 import os
+import re
 import threading
 import time
 from concurrent.futures import ThreadPoolExecutor, as_completed
@@ -23,6 +24,9 @@ from .io import write_json
 from .params import make_model
 
 RUNS = os.path.join(codes.REPO, "results", "runs")
+# the decks' domain-decomposition lines (and their "# MPI:" comments): how a run is executed,
+# not what it computes
+EXECUTION_ONLY = re.compile(r"^(# MPI:|processors\s|variable\s+procs_[xyz]\s).*\n", re.M)
 SCENE_FILES = {"liggghts": [os.path.join(codes.LIGGGHTS_DECKS, f) for f in (
                    "in.slug_impact", "target_halves.in", "impact_run.in", "contact_law.in",
                    "integrate_sphere.in", "integrate_rigid.in")],
@@ -80,7 +84,9 @@ class Case:
         return os.path.join(RUNS, self.scale, self.name)
 
     def key(self) -> str:
-        scene = "".join(open(f).read() for f in self.scene_files)
+        # the domain decomposition is how a run is executed, not what it computes (1 and 2
+        # ranks agree within the chaos: tests/test_parallel.py): its lines are not hashed
+        scene = "".join(EXECUTION_ONLY.sub("", open(f).read()) for f in self.scene_files)
         case = [self.code, self.grain, self.alpha, self.scale, self.seed, list(self.snapshots)]
         if self.overrides:
             case.append([list(o) for o in self.overrides])
@@ -118,6 +124,7 @@ def run_one(case: Case) -> dict:
 def run(cases: Iterable[Case], jobs: int = 1, progress: Callable[[str], None] = print) -> List[dict]:
     """every case, from the cache where it can; returns the summaries in the order given."""
     cases = list(dict.fromkeys(cases))
+    codes.ranks()             # NP refused before anything runs
     todo = [c for c in cases if cached(c) is None]
     progress(f"sweep: {len(cases)} cases, {len(cases) - len(todo)} cached, {len(todo)} to run "
              f"on {jobs} worker(s)")

@@ -1,0 +1,59 @@
+"""The benchmark's bookkeeping (harness/bench.py), without timing anything: what it plans to
+run, the stacked slug of the grain-count series, and the medians/ratios/fits on made-up runs
+whose answers are known exactly."""
+import numpy as np
+import pandas as pd
+import pytest
+
+from harness import bench
+
+
+def test_plan_covers_codes_grains_scales_ranks_and_stacks():
+    todo = bench.plan(["cost", "ranks", "grains"], ["smoke", "paper"],
+                      ["sphere", bench.BONDED], repeats=3, paper_repeats=1)
+    cost = [t for t in todo if t[3] == 1 and t[4] == 1]
+    # bonded rods: YADE and LAMMPS, never at paper scale; rigid: YADE and LIGGGHTS
+    assert {t[0] for t in cost if t[1] == bench.BONDED} == {"yade", "lammps"}
+    assert not [t for t in cost if t[1] == bench.BONDED and t[2] == "paper"]
+    assert len([t for t in cost if t[1] == "sphere" and t[2] == "smoke"]) == 6   # 2 codes x 3
+    assert len([t for t in cost if t[1] == "sphere" and t[2] == "paper"]) == 2   # 1 repeat
+    assert {t[3] for t in todo} == {1, 2} and {t[4] for t in todo} == {1, *bench.STACKS}
+
+
+def test_stacked_slug_is_the_same_grains_further_up():
+    case = bench._case("liggghts", "sphere", "smoke")
+    p = bench._stacked(case, 3)
+    from harness import slug
+    from harness.packing import Packing
+    one = Packing.read(slug.get(case.spec, progress=lambda s: None))
+    assert p.n_grains == 3 * one.n_grains and p.n_sub == 3 * one.n_sub
+    shift = case.spec.slug_L + 2 * one.radius.max()
+    assert np.allclose(p.pos[2 * one.n_sub:], one.pos + [0, 0, 2 * shift])
+    # no two copies overlap: the lowest sphere of a copy is above the highest of the one below
+    lo = p.pos[one.n_sub:2 * one.n_sub, 2].min() - one.radius.max()
+    hi = p.pos[:one.n_sub, 2].max() + one.radius.max()
+    assert lo > hi
+
+
+def test_medians_ratios_speedup_and_exponent():
+    rows = []
+    for code, f in (("yade", 3.0), ("liggghts", 1.0)):
+        for n, steps in ((100, 1000), (1000, 2000), (10000, 4000)):
+            for rep, jitter in enumerate((0.9, 1.0, 1.3)):   # the median is the middle one
+                cpu = f * 1e-6 * n ** 1.05 * steps * jitter
+                rows.append({"code": code, "grain": "sphere", "scale": str(n), "stack": 1,
+                             "ranks": 1, "repeat": rep, "n_grains": n, "n_subparticles": n,
+                             "steps": steps, "wall_s": cpu, "cpu_s": cpu, "solver_s": cpu,
+                             "harness_s": 0.01 * cpu, "max_rss_mb": 100.0,
+                             "subparticle_steps_per_s": n * steps / cpu,
+                             "outside_solver_share": 0.01})
+        rows.append({**rows[-2], "ranks": 2, "wall_s": rows[-2]["wall_s"] / 1.6})
+    med = bench.medians(pd.DataFrame(rows))
+    one = med[med.ranks == 1]
+    assert np.allclose(one[one.code == "yade"].yade_over_other_cpu, 3.0)
+    two = med[med.ranks == 2]
+    assert np.allclose(two.speedup_wall_vs_1, 1.6)
+    fit = bench.scaling(med).set_index("code")
+    assert fit.loc["yade", "exponent_cpu_per_step"] == pytest.approx(1.05, abs=1e-9)
+    # per case: N^1.05 x steps, steps ~ N^0.301 here
+    assert fit.loc["liggghts", "exponent_cpu_per_case"] > 1.3
