@@ -9,6 +9,8 @@ cd "$(dirname "$0")"
 apt_pkgs=()
 command -v yade >/dev/null 2>&1 || apt_pkgs+=(yade)
 command -v liggghts >/dev/null 2>&1 || apt_pkgs+=(liggghts)
+# LIGGGHTS under MPI (NP=N): Debian's Open MPI launcher (liggghts pulls it in via mpi-default-bin)
+[ -x /usr/bin/mpirun ] || apt_pkgs+=(openmpi-bin)
 python3 -c "import venv, ensurepip" >/dev/null 2>&1 || apt_pkgs+=(python3-venv)
 if [ ${#apt_pkgs[@]} -gt 0 ]; then
     echo "install: apt-get install ${apt_pkgs[*]}"
