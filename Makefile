@@ -16,7 +16,7 @@ SWEEP = $(HARNESS) sweep --scale $(SCALE) --seeds $(SEEDS) --jobs $(JOBS) --keep
 FIGS = $(PY) -m harness.figures_impact --scale $(SCALE) --seeds $(SEEDS)
 
 .PHONY: install test test-all verify packings packing-figures fig5 fig6 fig7 fig8 report \
-        scale-check fig9 fig11 fig12 figA1 bond-checks stability error-vs-runtime bench clean
+        scale-check fig9 fig11 fig12 figA1 fracture-report bond-checks stability error-vs-runtime bench clean
 
 # fracture figures: FSCALE=smoke (default, committed: a bonded slug at vbar0 = 0.113 lasts
 # 4x longer than a rigid one at 100 m/s, at half the step, with YADE's connector watch in Python)
@@ -91,6 +91,11 @@ fig12: install
 
 figA1: install
 	$(FRACTURE) figA1
+
+## the fracture report (both codes, every difference, the paper's statements checked) from the
+## tables of fig9, fig11 and figA1 -> results/fracture_report.md (runs nothing)
+fracture-report: install
+	$(PY) -m harness.report_fracture
 
 ## the connector's four springs read back from a vibrating bonded pair, YADE and LAMMPS
 bond-checks: install
