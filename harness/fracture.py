@@ -94,6 +94,71 @@ def a1_cases(scale: str) -> List[sweep.Case]:
     return out + [_rigid(c, "rod3", scale, v0) for c in ("yade", "liggghts")]
 
 
+def _eps_f(c: sweep.Case) -> float:
+    return dict(c.overrides)["eps_f"]
+
+
+def _plastic_groups(cases):
+    """YADE plastic cases that differ only in eps_f, each group in rising eps_f"""
+    groups = {}
+    for c in cases:
+        if dict(c.options).get("bond_failure") == "plastic":
+            rest = tuple(o for o in c.overrides if o[0] != "eps_f")
+            groups.setdefault((c.code, c.grain, c.scale, c.seed, rest, c.options), []).append(c)
+    return [sorted(g, key=_eps_f) for g in groups.values()]
+
+
+def same_run(case: sweep.Case, source: sweep.Case, s: dict) -> dict:
+    """the summary of ``case`` taken from ``source``'s run, in which no connector failed at a
+    smaller eps_f: every connector's plastic strain only grows (yade_scripts/bonds.py: the
+    plastic stretch, bending and twist accumulate), none reached source's eps_f, so none
+    reaches a larger one and the two runs are the same step by step. Written to the case's
+    own folder under its own key, marked as taken, with no time of its own."""
+    from .io import write_json
+    out = dict(s, case_key=case.key(), parameters=case.model.record(), wall_s=0.0, cpu_s=0.0,
+               same_run_as=os.path.relpath(source.out_dir, REPO),
+               same_run_reason=f"no connector failed at eps_f = {_eps_f(source):g}: the run "
+                               f"at eps_f = {_eps_f(case):g} is the same step by step")
+    os.makedirs(case.out_dir, exist_ok=True)
+    write_json(os.path.join(case.out_dir, "summary.json"), out)
+    return out
+
+
+def run_cases(cases: List[sweep.Case], jobs: int, progress=print) -> List[dict]:
+    """sweep.run, except that a plastic case whose group already has a run with no broken
+    connector at a smaller eps_f is not run again (same_run). The plastic groups go in waves
+    of their next two eps_f (two, so that two workers stay busy)."""
+    groups = _plastic_groups(cases)
+    in_groups = {c for g in groups for c in g}
+    sweep.run([c for c in cases if c not in in_groups] + [g[0] for g in groups if g],
+              jobs=jobs, progress=progress)
+    pending = [list(g) for g in groups]
+    last = None
+    while any(pending):
+        wave = []
+        for g in pending:
+            while g:
+                head = sweep.cached(g[0], failed=True)
+                if head is None:
+                    break
+                if head.get("status") == "ok" and head.get("n_bonds_broken") == 0:
+                    for c in g[1:]:
+                        if sweep.cached(c, failed=True) is None:
+                            same_run(c, g[0], head)
+                            progress(f"fracture: {c.name}: the same run as eps_f = "
+                                     f"{_eps_f(g[0]):g} (no connector failed there)")
+                    del g[:]
+                else:
+                    del g[0]
+            wave += g[:2]
+        if wave == last:   # ran, yet not cached (a scene file edited meanwhile): stop here
+            break
+        if wave:
+            sweep.run(wave, jobs=jobs, progress=progress)
+        last = wave
+    return sweep.run(cases, jobs=jobs, progress=lambda s: None)
+
+
 FIGURE_CASES = {"fig9": lambda sc: eps_f_cases("rod3", sc),
                 "fig11": lambda sc: eps_f_cases("cube8", sc),
                 "fig12": lambda sc: eps_f_cases("rod3", sc) + eps_f_cases("cube8", sc),
@@ -122,6 +187,7 @@ def table(cases: List[sweep.Case], summaries: List[dict]) -> pd.DataFrame:
             "n_bonds_initial": s.get("n_bonds_initial", np.nan),
             "n_grains": s.get("n_grains"), "wall_s": s.get("wall_s", np.nan),
             "cpu_s": s.get("cpu_s", np.nan), "code_version": s.get("code_version", ""),
+            "same_run_as": os.path.basename(s.get("same_run_as", "")),
             "out_dir": os.path.relpath(c.out_dir, REPO)})
     return pd.DataFrame(rows)
 
@@ -217,7 +283,7 @@ def main(argv=None) -> int:
             res = [sweep.cached(c, failed=True) or {"status": "not run", "reason": ""}
                    for c in cases]
         else:
-            res = sweep.run(cases, jobs=a.jobs, progress=lambda s: print(s, flush=True))
+            res = run_cases(cases, a.jobs, progress=lambda s: print(s, flush=True))
         df = table(cases, res)
         out = os.path.join(REPO, "results", fig)
         os.makedirs(out, exist_ok=True)

@@ -49,3 +49,40 @@ def test_a_missing_case_gives_no_verdict():
     df = df[~((df.failure == "plastic") & np.isclose(df.eps_f, 2.0))]
     v = _verdicts(df)
     assert v["rods: psi still ~30% at eps_f = 200% for vbar0 = 0.226"] == "-"
+
+
+def test_plastic_cases_after_one_with_no_failure_are_the_same_run(tmp_path, monkeypatch):
+    """fracture.run_cases: once a plastic run breaks no connector, every larger eps_f of the
+    same velocity is that run (taken, marked, not run); runs with failures are all run."""
+    from harness import fracture, sweep
+    monkeypatch.setattr(sweep, "RUNS", str(tmp_path))
+    ran = []
+
+    def fake_run(cases, jobs=1, progress=print):
+        out = []
+        for c in cases:
+            s = sweep.cached(c, failed=True)
+            if s is None:
+                ran.append(c)
+                e = dict(c.overrides).get("eps_f", 1.0)
+                broken = 0 if dict(c.options).get("bond_failure") != "plastic" or e >= 0.03 \
+                    else 5
+                s = {"status": "ok", "case_key": c.key(), "n_bonds_broken": broken,
+                     "IT_over_I0": 0.8 + e}
+                import json, os
+                os.makedirs(c.out_dir, exist_ok=True)
+                with open(os.path.join(c.out_dir, "summary.json"), "w") as f:
+                    json.dump(s, f)
+            out.append(s)
+        return out
+    monkeypatch.setattr(sweep, "run", fake_run)
+    cases = fracture.eps_f_cases("rod3", "smoke")
+    res = fracture.run_cases(cases, jobs=2, progress=lambda s: None)
+    plastic = [c for c in cases if dict(c.options).get("bond_failure") == "plastic"]
+    run_eps = sorted({fracture._eps_f(c) for c in ran if c in plastic})
+    # 0.001 0.003 0.01 break; 0.03 breaks none; 0.1 may run speculatively (waves of two)
+    assert run_eps[:4] == [0.001, 0.003, 0.01, 0.03] and max(run_eps) <= 0.1
+    taken = [s for c, s in zip(cases, res) if s.get("same_run_as")]
+    assert taken and all(s["IT_over_I0"] == 0.8 + 0.03 for s in taken)
+    assert all(s["case_key"] == c.key() for c, s in zip(cases, res))
+    assert len(res) == len(cases)
