@@ -1,6 +1,6 @@
 """``make bench``: what a case costs in each code -> results/bench/.
 
-    python -m harness.bench [--parts cost ranks grains] [--scales smoke study paper]
+    python -m harness.bench [--parts cost ranks tune grains] [--scales smoke study paper]
                             [--grains sphere rod3 cube8 rod3-bonded] [--repeats 3]
                             [--paper-repeats 1] [--max-case-s S]
 
@@ -12,6 +12,9 @@ t_e/10 (rigid grains, YADE and LIGGGHTS) or the bonded rods of Fig. 9's brittle 
   ``paper-repeats`` times);
 - ranks: the study-scale spheres and rods again with 2 MPI ranks (LIGGGHTS, LAMMPS) or 2
   threads (YADE): the speed-up of a second core;
+- tune: the study-scale rods with other neighbour settings (LIGGGHTS skin and bin size) and
+  collider settings (YADE verletDist, through yade_scripts/tuned.py): the speed-up each buys
+  and how far it moves I_T/I0 (tuning.csv; the scene's defaults are changed only by hand);
 - grains: cost against grain count beyond the paper's slug: the paper's sphere slug stacked
   2 and 4 times along its axis (the same grains, shifted by L + d_p; the run lasts that much
   longer too, so the per-step cost is the one that measures the solver's scaling).
@@ -19,7 +22,7 @@ t_e/10 (rigid grains, YADE and LIGGGHTS) or the bonded rods of Fig. 9's brittle 
 Per run: wall and CPU seconds of the code's process (all ranks), its peak memory, the steps and
 sub-particles (hence sub-particle-steps per second), and the harness' own time outside the
 solver (packing I/O, templating, parsing). Writes runs.csv, medians.csv (with the YADE / other
-code CPU ratio on the identical case), scaling.csv (fitted exponents of the cost per step and
+code CPU ratio on the identical case), tuning.csv, scaling.csv (fitted exponents of the cost per step and
 per case against the grain count), machine.txt and cost.png. Each finished run is kept
 (results/bench/runs/<case>_<scale>_np<N>_r<k>/) and never rerun, so a killed benchmark resumes;
 ``--max-case-s`` skips (and lists) cases whose predicted cost exceeds it, for a short session.
@@ -45,6 +48,11 @@ ALPHA, MU = 45.0, 1.0
 BONDED = "rod3-bonded"
 RANKS_SCALE, RANKS_GRAINS = "study", ("sphere", "rod3")
 STACKS = (2, 4)                  # the paper's sphere slug, 2 and 4 times as long
+# the "tune" part: study-scale rods, each setting against the default (impact.TUNING)
+TUNE_SCALE, TUNE_GRAIN = "study", "rod3"
+TUNE = {"liggghts": [{"skin_over_dp": 0.1}, {"skin_over_dp": 0.2}, {"skin_over_dp": 0.5},
+                     {"binsize_over_dp": 1.3}, {"binsize_over_dp": 4.0}],
+        "yade": [{"verlet_dist": -0.1}, {"verlet_dist": -0.25}, {"verlet_dist": -1.0}]}
 
 
 def _machine() -> str:
@@ -76,20 +84,26 @@ def _case(code: str, grain: str, scale: str) -> sweep.Case:
 
 
 def plan(parts, scales, grains, repeats, paper_repeats):
-    """(code, grain, scale, ranks, stack, repeat) of every run, in the order they run"""
+    """(code, grain, scale, ranks, stack, repeat, tuning) of every run, in the order they
+    run; tuning is () for the defaults, else a tuple of (name, value)"""
     todo = []
     if "cost" in parts:
         for sc in scales:
             for g in grains:
                 if g == BONDED and sc == "paper":
                     continue    # hours per case here (a Python watch per step in YADE)
-                todo += [(c, g, sc, 1, 1, k) for c in _codes(g)
+                todo += [(c, g, sc, 1, 1, k, ()) for c in _codes(g)
                          for k in range(paper_repeats if sc == "paper" else repeats)]
     if "ranks" in parts:
-        todo += [(c, g, RANKS_SCALE, 2, 1, k) for g in RANKS_GRAINS for c in _codes(g)
+        todo += [(c, g, RANKS_SCALE, 2, 1, k, ()) for g in RANKS_GRAINS for c in _codes(g)
                  for k in range(repeats)]
+    if "tune" in parts:
+        base = {(c, TUNE_GRAIN, TUNE_SCALE, 1, 1, k, ()) for c in TUNE for k in range(repeats)}
+        todo += [t for t in sorted(base) if t not in todo]     # the defaults, if not yet
+        todo += [(c, TUNE_GRAIN, TUNE_SCALE, 1, 1, k, tuple(sorted(t.items())))
+                 for c, ts in TUNE.items() for t in ts for k in range(repeats)]
     if "grains" in parts:
-        todo += [(c, "sphere", "paper", 1, n, 0) for n in STACKS for c in sweep.CODES]
+        todo += [(c, "sphere", "paper", 1, n, 0, ()) for n in STACKS for c in sweep.CODES]
     return todo
 
 
@@ -125,9 +139,10 @@ def run(parts, scales, grains, repeats: int, paper_repeats: int, max_case_s=None
     todo = plan(parts, scales, grains, repeats, paper_repeats)
     t0 = time.perf_counter()
     ran = 0
-    for i, (code, grain, scale, ranks, stack, k) in enumerate(todo):
+    for i, (code, grain, scale, ranks, stack, k, tune) in enumerate(todo):
         case = _case(code, grain, scale)
-        tag = f"{scale}" + (f"_x{stack}" if stack > 1 else "") + f"_np{ranks}"
+        tag = (f"{scale}" + (f"_x{stack}" if stack > 1 else "") + f"_np{ranks}"
+               + "".join(f"_{n}{v:g}" for n, v in tune))
         out = os.path.join(OUT, "runs", f"{case.name}_{tag}_r{k + 1}")
         s = _kept(case, out, stack)
         slug_L = case.spec.slug_L * stack
@@ -142,7 +157,7 @@ def run(parts, scales, grains, repeats: int, paper_repeats: int, max_case_s=None
                      + (f" (about {pred:.0f} s)" if pred else "")
                      + (f"; {el / 60:.0f} min so far" if ran else ""))
             extra = {"case_key": case.key(), "bench": {"stack": stack, "ranks": ranks}}
-            kw = {"np": ranks}
+            kw = {"np": ranks, "tuning": dict(tune) or None}
             if stack > 1:   # (the run's time bound follows the given packing's length)
                 kw["packing"] = _stacked(case, stack)
             s = impact.run_case(code, grain, ALPHA, scale, case.model, out, extra=extra, **kw)
@@ -151,6 +166,7 @@ def run(parts, scales, grains, repeats: int, paper_repeats: int, max_case_s=None
             progress(f"bench: {case.name} {tag}: {s.get('status')} ({s.get('reason')})")
             continue
         rows.append({"code": code, "grain": grain, "scale": scale, "stack": stack,
+                     "tuning": ", ".join(f"{n} = {v:g}" for n, v in tune) or "default",
                      "ranks": s.get("ranks", ranks), "repeat": k + 1, "slug_L": slug_L,
                      "n_grains": s["n_grains"], "n_subparticles": s["n_subparticles"],
                      "steps": s["steps"], "dt_over_te": s["dt_over_te"], "wall_s": s["wall_s"],
@@ -179,7 +195,45 @@ def _kept(case, out, stack):
 GROUP = ["code", "grain", "scale", "stack", "ranks"]
 
 
+def tuning_table(df: pd.DataFrame, spread: dict) -> pd.DataFrame:
+    """per code and setting: median CPU against the default's, and I_T/I0 against the
+    default's; a setting is worth keeping when it is faster by more than the repeats' own
+    scatter and moves I_T/I0 by less than the seed spread of the scene"""
+    d = df[(df.grain == TUNE_GRAIN) & (df.scale == TUNE_SCALE) & (df["stack"] == 1)
+           & (df.ranks == 1)]
+    rows = []
+    for code, dc in d.groupby("code"):
+        base = dc[dc.tuning == "default"]
+        if not len(base):
+            continue
+        t0, q0 = base.cpu_s.median(), base.IT_over_I0.median()
+        scatter = float((base.cpu_s.max() - base.cpu_s.min()) / t0) if len(base) > 1 else 0.0
+        sp = spread.get(code, np.nan)
+        for setting, ds in dc.groupby("tuning"):
+            speedup = t0 / ds.cpu_s.median()
+            dq = float(ds.IT_over_I0.median() - q0)
+            keep = ("default" if setting == "default" else
+                    "keep" if speedup - 1 > max(scatter, 0.03) and abs(dq) <= sp else
+                    "no gain" if speedup - 1 <= max(scatter, 0.03) else "changes I_T")
+            rows.append({"code": code, "setting": setting, "runs": len(ds),
+                         "cpu_s": ds.cpu_s.median(), "speedup": speedup,
+                         "IT_over_I0": ds.IT_over_I0.median(), "IT_minus_default": dq,
+                         "seed_spread": sp, "timing_scatter": scatter, "verdict": keep})
+    return pd.DataFrame(rows)
+
+
+def _study_seed_spread() -> dict:
+    path = os.path.join(sweep.codes.REPO, "results", "error_vs_runtime", "errors.csv")
+    if not os.path.exists(path):
+        return {}
+    e = pd.read_csv(path)
+    e = e[(e.scale == TUNE_SCALE) & (e.scene == "inclined rods Phi = 3")]
+    return {c: float(d.IT_over_I0_seed_spread.dropna().iloc[0]) for c, d in e.groupby("code")
+            if d.IT_over_I0_seed_spread.notna().any()}
+
+
 def medians(df: pd.DataFrame) -> pd.DataFrame:
+    df = df[df.tuning == "default"] if "tuning" in df else df
     g = df.groupby(GROUP)
     med = g[["n_grains", "n_subparticles", "steps", "wall_s", "cpu_s", "solver_s", "harness_s",
              "max_rss_mb", "subparticle_steps_per_s", "outside_solver_share"]].median()
@@ -245,8 +299,8 @@ def plot(med: pd.DataFrame, path: str) -> None:
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description="benchmark of each code on the identical case")
-    ap.add_argument("--parts", nargs="+", default=["cost", "ranks", "grains"],
-                    choices=("cost", "ranks", "grains"))
+    ap.add_argument("--parts", nargs="+", default=["cost", "ranks", "tune", "grains"],
+                    choices=("cost", "ranks", "tune", "grains"))
     ap.add_argument("--scales", nargs="+", default=["smoke", "study", "paper"],
                     choices=("smoke", "study", "paper"))
     ap.add_argument("--grains", nargs="+", default=["sphere", "rod3", "cube8", BONDED],
@@ -269,6 +323,10 @@ def main(argv=None) -> int:
     atomic_write(os.path.join(OUT, "medians.csv"), med.to_csv(index=False, float_format="%.5g"))
     atomic_write(os.path.join(OUT, "scaling.csv"), scaling(med).to_csv(index=False,
                                                                        float_format="%.3f"))
+    tt = tuning_table(df, _study_seed_spread())
+    if len(tt):
+        atomic_write(os.path.join(OUT, "tuning.csv"), tt.to_csv(index=False,
+                                                                float_format="%.5g"))
     atomic_write(os.path.join(OUT, "machine.txt"), _machine() + "\n")
     plot(med, os.path.join(OUT, "cost.png"))
     print(f"bench: {len(df)} runs -> {OUT}")

@@ -290,7 +290,8 @@ def last_whole_chunk(log: str, n_atoms: int):
     return (int(whole[-1][0]), np.array(whole[-1][4:7])) if whole else (0, None)
 
 
-def _run_lammps(p, m, alpha, work, dt, chunk, max_chunks, t_tail, I0, np_=1):
+def _run_lammps(p, m, alpha, work, dt, chunk, max_chunks, t_tail, I0, np_=1, tune=None):
+    tune = tune or tuning_values()
     """bonded grains in LAMMPS (lammps_decks/in.bonded_impact), in the target's frame (rows of
     R: x, t, n), forces and momenta rotated back"""
     from dataclasses import replace
@@ -310,7 +311,8 @@ def _run_lammps(p, m, alpha, work, dt, chunk, max_chunks, t_tail, I0, np_=1):
     files = {k: os.path.join(work, k) for k in ("forces.txt", "final.dump", "bonds.dump")}
     args = ["-in", os.path.join(codes.LAMMPS_DECKS, "in.bonded_impact"), "-echo", "none",
             "-log", "none"] + codes.var_args({
-                "deck_dir": codes.LAMMPS_DECKS, "data": data, "dt": dt, "skin": 0.3 * 2 * r,
+                "deck_dir": codes.LAMMPS_DECKS, "data": data, "dt": dt,
+                "skin": tune["skin_over_dp"] * 2 * r,
                 "ghost_cut": 2 * 2 * r, "hw": W / 2, "hl": Lt / 2, "chunk": chunk,
                 **{f"keep_{a}{e}": v[k] for e, v in (("lo", keep_lo), ("hi", keep_hi))
                    for k, a in enumerate("xyz")},
@@ -400,9 +402,32 @@ def fracture_summary(p, bond_state: pd.DataFrame) -> dict:
     return out
 
 
+# execution settings that change how fast a code finds its contacts, not what it computes
+# (make bench, "tune": the speed each buys and the momenta against the seed spread); not
+# part of a result's key. LIGGGHTS/LAMMPS: neighbour skin and bin size in d_p; YADE: the
+# collider's verletDist (negative: a fraction of the smallest radius; YADE's default -0.5).
+TUNING = {"skin_over_dp": (0.3, 0.02, 2.0), "binsize_over_dp": (2.6, 0.5, 10.0),
+          "verlet_dist": (-0.5, -2.0, -0.02)}
+
+
+def tuning_values(tuning=None) -> dict:
+    """the execution settings with the defaults filled in; unknown names and values outside
+    their range are refused before anything runs"""
+    from .params import ParameterError
+    out = {k: v[0] for k, v in TUNING.items()}
+    for k, v in (tuning or {}).items():
+        if k not in TUNING:
+            raise ParameterError(f"tuning {k!r}: allowed {', '.join(TUNING)}")
+        lo, hi = TUNING[k][1:]
+        if not lo <= float(v) <= hi:
+            raise ParameterError(f"tuning {k} = {v}: outside the allowed range [{lo}, {hi}]")
+        out[k] = float(v)
+    return out
+
+
 def run_case(code: str, grain: str, alpha: float, scale: str, model, out_dir: str,
              max_time_over_L: float = 4.0, snap_tbar=(), extra=None, packing=None,
-             np=None) -> dict:
+             np=None, tuning=None) -> dict:
     """run one impact; write out_dir/summary.json and out_dir/forces.csv (and, for each
     normalised time in snap_tbar, out_dir/snap_<tbar>.csv); return the summary. A code that
     crashes gives a summary with status 'failed', the reason and the tail of its log.
@@ -410,9 +435,12 @@ def run_case(code: str, grain: str, alpha: float, scale: str, model, out_dir: st
     from . import codes
     from .io import write_json
     np_ = codes.ranks(np)     # refused before anything runs
+    tune = tuning_values(tuning)
+    if tuning:
+        extra = {**(extra or {}), "tuning": tune}
     try:
         return _run_case(code, grain, alpha, scale, model, out_dir, max_time_over_L,
-                         snap_tbar, extra, packing, np_)
+                         snap_tbar, extra, packing, np_, tune)
     except codes.CodeError as exc:
         status, reason = "failed", str(exc).splitlines()[0]
         if code == "lammps" and re.search(r"Bond atoms \d+ \d+ missing", exc.log_tail or ""):
@@ -430,7 +458,8 @@ def run_case(code: str, grain: str, alpha: float, scale: str, model, out_dir: st
 
 
 def _run_case(code, grain, alpha, scale, model, out_dir, max_time_over_L, snap_tbar, extra,
-              packing=None, np_=1):
+              packing=None, np_=1, tune=None):
+    tune = tune or tuning_values()
     import tempfile
     import time
     from . import codes, mapping
@@ -473,7 +502,8 @@ def _run_case(code, grain, alpha, scale, model, out_dir, max_time_over_L, snap_t
                     "-log", "none"] + codes.var_args({
                         "deck_dir": codes.LIGGGHTS_DECKS, "integrator": integrator,
                         "half_b": stl["b"], "half_u": stl["u"], "dt": dt,
-                        "skin": 0.3 * 2 * p.radius[0], "binsize": 2 * 2 * p.radius[0] * 1.3,
+                        "skin": tune["skin_over_dp"] * 2 * p.radius[0],
+                        "binsize": tune["binsize_over_dp"] * 2 * p.radius[0],
                         "chunk": chunk, "max_chunks": max_chunks, "nx": n[0], "ny": n[1],
                         "nz": n[2], "v_tol": V_TOL * m.v0, "hw": W / 2, "hl": Lt / 2,
                         "imp_tol": IMP_TOL * I0, "snap_every": snap_every, "snap_dir": work,
@@ -529,9 +559,12 @@ def _run_case(code, grain, alpha, scale, model, out_dir, max_time_over_L, snap_t
             with open(table, "w") as f:
                 f.write(" ".join(row) + "\n" + " ".join(
                     str(x) if isinstance(x, str) else repr(float(x)) for x in row.values()) + "\n")
-            res = codes.run("yade", ["-n", "-x", os.path.join(codes.YADE_SCRIPTS, script),
-                                     table], cwd=work, log_path=os.path.join(work, "log"),
-                            timeout=6 * 3600, np=np_)
+            scene = [os.path.join(codes.YADE_SCRIPTS, script), table]
+            if tune["verlet_dist"] != TUNING["verlet_dist"][0]:   # the bench's tuning only
+                scene = [os.path.join(codes.YADE_SCRIPTS, "tuned.py"),
+                         f"verletDist={tune['verlet_dist']!r}"] + scene
+            res = codes.run("yade", ["-n", "-x"] + scene, cwd=work,
+                            log_path=os.path.join(work, "log"), timeout=6 * 3600, np=np_)
             if m.bonded:
                 bond_state = pd.read_csv(os.path.join(work, "case.bonds.csv"))
             forces = pd.read_csv(os.path.join(work, "case.forces.csv"))
@@ -543,7 +576,7 @@ def _run_case(code, grain, alpha, scale, model, out_dir, max_time_over_L, snap_t
             version = codes.version("yade")
         elif code == "lammps":
             forces, fin, p_final, n_atoms, step_b, finished, version, bond_state, res = \
-                _run_lammps(p, m, alpha, work, dt, chunk, max_chunks, t_tail, I0, np_)
+                _run_lammps(p, m, alpha, work, dt, chunk, max_chunks, t_tail, I0, np_, tune)
             n_final = len(fin)
         else:
             raise ValueError(f"code {code!r}: allowed yade, liggghts, liggghts-ms, lammps")

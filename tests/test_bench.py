@@ -57,3 +57,30 @@ def test_medians_ratios_speedup_and_exponent():
     assert fit.loc["yade", "exponent_cpu_per_step"] == pytest.approx(1.05, abs=1e-9)
     # per case: N^1.05 x steps, steps ~ N^0.301 here
     assert fit.loc["liggghts", "exponent_cpu_per_case"] > 1.3
+
+
+def test_tuning_verdicts():
+    """faster beyond the repeats' scatter and within the seed spread: keep; otherwise not"""
+    rows = []
+    for setting, cpu, it in (("default", [10.0, 10.2, 9.9], 0.800),
+                             ("skin_over_dp = 0.2", [8.0, 8.1, 7.9], 0.802),
+                             ("skin_over_dp = 0.5", [9.95, 10.0, 10.1], 0.801),
+                             ("binsize_over_dp = 4", [7.0, 7.0, 7.0], 0.830)):
+        for c in cpu:
+            rows.append({"code": "liggghts", "grain": bench.TUNE_GRAIN,
+                         "scale": bench.TUNE_SCALE, "stack": 1, "ranks": 1, "tuning": setting,
+                         "cpu_s": c, "IT_over_I0": it})
+    t = bench.tuning_table(pd.DataFrame(rows), {"liggghts": 0.005}).set_index("setting")
+    assert t.loc["skin_over_dp = 0.2", "verdict"] == "keep"
+    assert t.loc["skin_over_dp = 0.5", "verdict"] == "no gain"
+    assert t.loc["binsize_over_dp = 4", "verdict"] == "changes I_T"
+    assert t.loc["skin_over_dp = 0.2", "speedup"] == pytest.approx(10.0 / 8.0)
+
+
+def test_bad_tuning_refused():
+    from harness import impact
+    from harness.params import ParameterError
+    with pytest.raises(ParameterError, match="skin_over_dp"):
+        impact.tuning_values({"skin_over_dp": 5.0})
+    with pytest.raises(ParameterError, match="allowed"):
+        impact.tuning_values({"collider": 1})
