@@ -153,8 +153,13 @@ def cmd_sweep(args) -> int:
         cases += sweep.FIGURE_CASES[fig](args.scale, tuple(args.seeds))
     if args.codes:
         cases = [c for c in cases if c.code in args.codes]
-    for c in dict.fromkeys(cases):   # every case validates before anything runs
+    cases = list(dict.fromkeys(cases))
+    for c in cases:   # every case validates before anything runs
         c.model, c.spec
+    if args.shard:
+        k, n = shard(args.shard)
+        cases = cases[k::n]
+        print(f"sweep: shard {k}/{n}: {len(cases)} cases", flush=True)
     jobs = args.jobs or max(1, (os.cpu_count() or 1) // codes.ranks())  # cores / ranks
     res = sweep.run(cases, jobs=jobs, progress=lambda s: print(s, flush=True))
     bad = [s for s in res if s["status"] != "ok"]
@@ -163,6 +168,17 @@ def cmd_sweep(args) -> int:
               f"{s['status']} ({s['reason']})", flush=True)
     print(f"sweep: {len(res) - len(bad)}/{len(res)} cases ok", flush=True)
     return 0 if not bad or args.keep_going else 4
+
+
+def shard(text: str):
+    """'K/N' -> (K, N), 0 <= K < N: this job runs every N-th case from the K-th"""
+    try:
+        k, n = (int(x) for x in text.split("/"))
+    except ValueError:
+        k, n = -1, 0
+    if not (n >= 1 and 0 <= k < n):
+        raise params.ParameterError(f"--shard {text!r}: expected K/N with 0 <= K < N")
+    return k, n
 
 
 def _np_arg(p) -> None:
@@ -215,6 +231,10 @@ def build_parser() -> argparse.ArgumentParser:
     sw.add_argument("--jobs", type=int, default=None,
                     help="cases run at once (default: the cores divided by --np)")
     _np_arg(sw)
+    sw.add_argument("--shard", metavar="K/N",
+                    help="run only every N-th case from the K-th (a cluster array job; the "
+                         "cache in results/runs joins them; a last run without --shard "
+                         "finds them all cached)")
     sw.set_defaults(func=cmd_sweep)
     rn = sub.add_parser("run", help="one slug impact (section 3 of the paper)")
     rn.add_argument("--code", required=True, choices=("yade", "liggghts", "liggghts-ms", "lammps"),

@@ -67,3 +67,27 @@ def test_nan_trajectory_is_not_a_result():
     t = t.fillna(1.0)
     with pytest.raises(codes.CodeError, match="still in contact"):
         verification.measure(c, t.assign(fx=[0, 1.0, 1.0, 1.0]), 1e-9)
+
+
+@pytest.mark.parametrize("args,needle", [
+    (["run", "--code", "liggghts", "--grain", "sphere", "--np", "0"], "NP"),
+    (["run", "--code", "liggghts", "--grain", "sphere", "--np", "9999"], "NP"),
+    (["sweep", "fig6", "--scale", "smoke", "--shard", "3/3"], "--shard '3/3'"),
+    (["sweep", "fig6", "--scale", "smoke", "--shard", "x"], "--shard 'x'"),
+])
+def test_parallel_options_refused_before_anything_runs(tmp_path, args, needle):
+    out = tmp_path / "out"
+    extra = ["--out", str(out)] if args[0] == "run" else []
+    r = harness(*args, *extra)
+    assert r.returncode == 2, r.stderr
+    assert needle in r.stderr
+    assert not out.exists()
+
+
+def test_shards_partition_the_cases():
+    from harness import cli, sweep
+    cases = list(dict.fromkeys(sweep.fig8_cases("smoke", (1, 2, 3))))
+    parts = [cases[k::3] for k in range(3)]
+    assert cli.shard("1/3") == (1, 3)
+    assert sorted(c.name for p in parts for c in p) == sorted(c.name for c in cases)
+    assert not set(parts[0]) & set(parts[1])
