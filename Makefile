@@ -111,10 +111,13 @@ stability: install
 error-vs-runtime: install
 	$(PY) -m harness.error_runtime --jobs $(JOBS)
 
-## cost per case in each code (smoke, study, paper; sphere, rod3, cube8; medians of 3 repeats)
-## -> results/bench/; timings: run it on an idle machine (about 2 h here, mostly paper cubes)
+## cost per case in each code (smoke, study, paper; sphere, rod3, cube8, bonded rod3; medians
+## of 3 repeats), 2 ranks, tuning, grain-count series -> results/bench/; timings: run it on an
+## idle machine (resumable; several hours here in all: BENCH_ARGS="--max-case-s 1800" skips
+## the dearest runs)
+BENCH_ARGS ?=
 bench: install
-	$(PY) -m harness.bench
+	$(PY) -m harness.bench $(BENCH_ARGS)
 
 clean:
 	rm -rf .pytest_cache harness/__pycache__ tests/__pycache__

@@ -85,25 +85,34 @@ def _case(code: str, grain: str, scale: str) -> sweep.Case:
 
 def plan(parts, scales, grains, repeats, paper_repeats):
     """(code, grain, scale, ranks, stack, repeat, tuning) of every run, in the order they
-    run; tuning is () for the defaults, else a tuple of (name, value)"""
+    run (cheap and most telling first, so a short session still gets them; the benchmark
+    resumes where it stopped): rigid grains below paper scale, 2 ranks, tuning, rigid grains
+    at paper scale, the grain-count series, bonded rods (study scale once: ~20 min a run in
+    YADE). tuning is () for the defaults, else a tuple of (name, value)."""
+    rigid = [g for g in grains if g != BONDED]
+    small = [sc for sc in scales if sc != "paper"]
     todo = []
+
+    def cost(gs, scs, reps):
+        return [(c, g, sc, 1, 1, k, ()) for sc in scs for g in gs for c in _codes(g)
+                for k in range(reps(sc))]
     if "cost" in parts:
-        for sc in scales:
-            for g in grains:
-                if g == BONDED and sc == "paper":
-                    continue    # hours per case here (a Python watch per step in YADE)
-                todo += [(c, g, sc, 1, 1, k, ()) for c in _codes(g)
-                         for k in range(paper_repeats if sc == "paper" else repeats)]
+        todo += cost(rigid, small, lambda sc: repeats)
     if "ranks" in parts:
         todo += [(c, g, RANKS_SCALE, 2, 1, k, ()) for g in RANKS_GRAINS for c in _codes(g)
                  for k in range(repeats)]
     if "tune" in parts:
-        base = {(c, TUNE_GRAIN, TUNE_SCALE, 1, 1, k, ()) for c in TUNE for k in range(repeats)}
-        todo += [t for t in sorted(base) if t not in todo]     # the defaults, if not yet
+        base = [(c, TUNE_GRAIN, TUNE_SCALE, 1, 1, k, ()) for c in TUNE for k in range(repeats)]
+        todo += [t for t in base if t not in todo]     # the defaults, if not yet
         todo += [(c, TUNE_GRAIN, TUNE_SCALE, 1, 1, k, tuple(sorted(t.items())))
                  for c, ts in TUNE.items() for t in ts for k in range(repeats)]
+    if "cost" in parts and "paper" in scales:
+        todo += cost(rigid, ["paper"], lambda sc: paper_repeats)
     if "grains" in parts:
         todo += [(c, "sphere", "paper", 1, n, 0, ()) for n in STACKS for c in sweep.CODES]
+    if "cost" in parts and BONDED in grains:
+        # never at paper scale (hours per case here); study scale once
+        todo += cost([BONDED], small, lambda sc: repeats if sc == "smoke" else 1)
     return todo
 
 

@@ -17,6 +17,7 @@ def test_plan_covers_codes_grains_scales_ranks_and_stacks():
     assert not [t for t in cost if t[1] == bench.BONDED and t[2] == "paper"]
     assert len([t for t in cost if t[1] == "sphere" and t[2] == "smoke"]) == 6   # 2 codes x 3
     assert len([t for t in cost if t[1] == "sphere" and t[2] == "paper"]) == 2   # 1 repeat
+    assert todo[-1][1] == bench.BONDED          # the dearest last
     assert {t[3] for t in todo} == {1, 2} and {t[4] for t in todo} == {1, *bench.STACKS}
 
 
