@@ -16,7 +16,7 @@ SWEEP = $(HARNESS) sweep --scale $(SCALE) --seeds $(SEEDS) --jobs $(JOBS) --keep
 FIGS = $(PY) -m harness.figures_impact --scale $(SCALE) --seeds $(SEEDS)
 
 .PHONY: install test test-all verify packings packing-figures fig5 fig6 fig7 fig8 report \
-        scale-check fig9 fig11 fig12 figA1 fracture-report bond-checks stability error-vs-runtime bench clean
+        scale-check fig9 fig11 fig12 figA1 fracture-report exp-cumulative-axial bond-checks stability error-vs-runtime bench clean
 
 # fracture figures: FSCALE=smoke (default, committed: a bonded slug at vbar0 = 0.113 lasts
 # 4x longer than a rigid one at 100 m/s, at half the step, with YADE's connector watch in Python)
@@ -96,6 +96,11 @@ figA1: install
 ## tables of fig9, fig11 and figA1 -> results/fracture_report.md (runs nothing)
 fracture-report: install
 	$(PY) -m harness.report_fracture
+
+## experiment: YADE's rods of Fig. 9 (vbar0 0.226) with compressive yield, the contact beside
+## the connector and a cumulative axial plastic strain -> results/experiments/cumulative_axial/
+exp-cumulative-axial: install
+	$(PY) -m harness.experiments cumulative-axial --jobs $(JOBS)
 
 ## the connector's four springs read back from a vibrating bonded pair, YADE and LAMMPS
 bond-checks: install

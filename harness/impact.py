@@ -427,17 +427,24 @@ def tuning_values(tuning=None) -> dict:
 
 def run_case(code: str, grain: str, alpha: float, scale: str, model, out_dir: str,
              max_time_over_L: float = 4.0, snap_tbar=(), extra=None, packing=None,
-             np=None, tuning=None) -> dict:
+             np=None, tuning=None, yade_wrapper=None) -> dict:
     """run one impact; write out_dir/summary.json and out_dir/forces.csv (and, for each
     normalised time in snap_tbar, out_dir/snap_<tbar>.csv); return the summary. A code that
     crashes gives a summary with status 'failed', the reason and the tail of its log.
-    np: MPI ranks (LIGGGHTS, LAMMPS) or threads (YADE); default $DEM_NP or 1."""
+    np: MPI ranks (LIGGGHTS, LAMMPS) or threads (YADE); default $DEM_NP or 1.
+    yade_wrapper: experiments only (harness/experiments.py): a script in yade_scripts/ that
+    changes the scene for this run and then runs it (recorded in the summary)."""
     from . import codes
     from .io import write_json
     np_ = codes.ranks(np)     # refused before anything runs
     tune = tuning_values(tuning)
     if tuning:
         extra = {**(extra or {}), "tuning": tune}
+    if yade_wrapper:
+        if code != "yade" or tune["verlet_dist"] != TUNING["verlet_dist"][0]:
+            raise ValueError("yade_wrapper: YADE runs only, without tuning")
+        extra = {**(extra or {}), "yade_wrapper": yade_wrapper}
+        tune = dict(tune, yade_wrapper=yade_wrapper)
     try:
         return _run_case(code, grain, alpha, scale, model, out_dir, max_time_over_L,
                          snap_tbar, extra, packing, np_, tune)
@@ -563,6 +570,8 @@ def _run_case(code, grain, alpha, scale, model, out_dir, max_time_over_L, snap_t
             if tune["verlet_dist"] != TUNING["verlet_dist"][0]:   # the bench's tuning only
                 scene = [os.path.join(codes.YADE_SCRIPTS, "tuned.py"),
                          f"verletDist={tune['verlet_dist']!r}"] + scene
+            if tune.get("yade_wrapper"):                          # experiments only
+                scene = [os.path.join(codes.YADE_SCRIPTS, tune["yade_wrapper"])] + scene
             res = codes.run("yade", ["-n", "-x"] + scene, cwd=work,
                             log_path=os.path.join(work, "log"), timeout=6 * 3600, np=np_)
             if m.bonded:

@@ -10,7 +10,6 @@ re-sorts, not what the contact law computes: the benchmark measures the speed it
 checks that the momenta stay within the seed spread.
 """
 import os
-import runpy
 import sys
 
 from yade.wrapper import O, InsertionSortCollider
@@ -37,4 +36,6 @@ def contact_law(p):
 common.contact_law = contact_law
 script = os.path.abspath(sys.argv[2])
 sys.argv = [script] + sys.argv[3:]
-runpy.run_path(script, init_globals=dict(globals()), run_name="__main__")
+# in this (the __main__) namespace: PyRunner commands such as bond_watch.step() look there
+__file__ = script
+exec(compile(open(script).read(), script, "exec"))
