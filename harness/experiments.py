@@ -25,7 +25,7 @@ import numpy as np
 import pandas as pd
 
 from . import codes, fracture, impact, sweep
-from .io import atomic_write
+from .io import atomic_write, write_json
 
 OUT = os.path.join(codes.REPO, "results", "experiments")
 WRAPPER = "cumulative_axial.py"
@@ -71,8 +71,28 @@ def run(jobs: int = 1, progress=print):
                  f"psi = {s.get('psi', float('nan')):.3f}, I_T/I0 = "
                  f"{s.get('IT_over_I0', float('nan')):.4f}")
         return s
-    with ThreadPoolExecutor(max_workers=max(1, jobs)) as pool:
-        list(pool.map(one, todo))
+    # in rising eps_f, jobs at a time; once a run breaks no connector, every larger eps_f is
+    # the same run (plastic strains only grow: fracture.same_run)
+    todo.sort(key=lambda c: dict(c.overrides)["eps_f"])
+    while todo:
+        done_clean = [c for c in cs if (_kept(c) or {}).get("n_bonds_broken") == 0]
+        if done_clean:
+            src = min(done_clean, key=lambda c: dict(c.overrides)["eps_f"])
+            e0 = dict(src.overrides)["eps_f"]
+            for c in [c for c in todo if dict(c.overrides)["eps_f"] > e0]:
+                s = dict(_kept(src), experiment_key=_key(c), case_key=c.key(),
+                         same_run_as=os.path.relpath(_out(src), codes.REPO), wall_s=0.0,
+                         cpu_s=0.0, parameters=c.model.record())
+                os.makedirs(_out(c), exist_ok=True)
+                write_json(os.path.join(_out(c), "summary.json"), s)
+                progress(f"cumulative-axial: eps_f = {dict(c.overrides)['eps_f']:g}: the same "
+                         f"run as eps_f = {e0:g} (no connector failed there)")
+            todo = [c for c in todo if _kept(c) is None]
+            if not todo:
+                break
+        wave, todo = todo[:max(1, jobs)], todo[max(1, jobs):]
+        with ThreadPoolExecutor(max_workers=max(1, jobs)) as pool:
+            list(pool.map(one, wave))
     rows = []
     for c in cs:
         s = _kept(c) or {}

@@ -299,6 +299,13 @@ def write() -> str:
     for s, d in (("rod3", d9), ("cube8", d11), ("A1", dA1)):
         counts[s] = (int((d.status == "ok").sum()), len(d)) if len(d) else (0, 0)
     versions = sorted({v for d in (d9, d11, dA1) if len(d) for v in d.code_version.dropna()})
+    exp = os.path.join(RES, "experiments", "cumulative_axial", "cumulative_axial.csv")
+    exp = pd.read_csv(exp) if os.path.exists(exp) else pd.DataFrame()
+    if len(exp):
+        exp = exp.assign(eps_f=[f"{100 * e:g}%" for e in exp.eps_f])[
+            ["eps_f", "status", "psi_net_axial", "psi", "IT_over_I0_net_axial", "IT_over_I0"]]
+        exp.columns = ["eps_f", "status", "psi (Fig. 9)", "psi (cumulative axial)",
+                       "I_T/I0 (Fig. 9)", "I_T/I0 (cumulative axial)"]
     env = jinja2.Environment(loader=jinja2.FileSystemLoader(TEMPLATES))
     text = env.get_template("fracture_report.md.j2").render(
         date=datetime.date.today().isoformat(), versions=versions, counts=counts,
@@ -314,7 +321,9 @@ def write() -> str:
         cross={s: _md(x) for s, x in xc.items()},
         a1=_md(dA1[["code", "Kb_bar", "dp_over_db", "status", "IT_over_I0",
                     "IT_z_minus_y_over_I0"]]) if len(dA1) else "(not run)",
-        checks=_md(checks),
+        checks=_md(checks), cumulative=_md(exp) if len(exp) else "",
+        max_dpsi=float((exp["psi (cumulative axial)"] - exp["psi (Fig. 9)"]).abs().max())
+        if len(exp) else float("nan"),
         n_agree=int((checks.verdict == "agrees").sum()) if len(checks) else 0,
         n_checks=int((checks.verdict != "-").sum()) if len(checks) else 0)
     out = os.path.join(RES, "fracture_report.md")
