@@ -25,7 +25,8 @@ solver (packing I/O, templating, parsing). Writes runs.csv, medians.csv (with th
 code CPU ratio on the identical case), tuning.csv, scaling.csv (fitted exponents of the cost per step and
 per case against the grain count), machine.txt and cost.png. Each finished run is kept
 (results/bench/runs/<case>_<scale>_np<N>_r<k>/) and never rerun, so a killed benchmark resumes;
-``--max-case-s`` skips (and lists) cases whose predicted cost exceeds it, for a short session.
+``--max-case-s`` skips (and lists) cases whose predicted cost exceeds it, for a short session;
+``--kept-only`` writes the tables from the runs kept so far.
 Run it on an otherwise idle machine: the numbers are timings.
 """
 from __future__ import annotations
@@ -143,7 +144,7 @@ def _predicted_s(done: pd.DataFrame, code, grain, n_grains, slug_L) -> float:
 
 
 def run(parts, scales, grains, repeats: int, paper_repeats: int, max_case_s=None,
-        progress=print) -> pd.DataFrame:
+        progress=print, kept_only=False) -> pd.DataFrame:
     rows, skipped = [], []
     todo = plan(parts, scales, grains, repeats, paper_repeats)
     t0 = time.perf_counter()
@@ -155,6 +156,9 @@ def run(parts, scales, grains, repeats: int, paper_repeats: int, max_case_s=None
         out = os.path.join(OUT, "runs", f"{case.name}_{tag}_r{k + 1}")
         s = _kept(case, out, stack)
         slug_L = case.spec.slug_L * stack
+        if s is None and kept_only:
+            skipped.append(f"{case.name} {tag} (not run yet)")
+            continue
         if s is None:
             pred = _predicted_s(pd.DataFrame(rows), code, grain,
                                 case.spec.model.n_grains * stack, slug_L)
@@ -183,7 +187,7 @@ def run(parts, scales, grains, repeats: int, paper_repeats: int, max_case_s=None
                      "harness_s": s.get("harness_s"), "max_rss_mb": s.get("max_rss_mb"),
                      "IT_over_I0": s.get("IT_over_I0"), "code_version": s["code_version"]})
     for line in skipped:
-        progress(f"bench: skipped (over --max-case-s): {line}")
+        progress(f"bench: skipped: {line}")
     df = pd.DataFrame(rows)
     if len(df):
         df["subparticle_steps_per_s"] = df.n_subparticles * df.steps / df.solver_s
@@ -318,11 +322,14 @@ def main(argv=None) -> int:
     ap.add_argument("--paper-repeats", type=int, default=1)
     ap.add_argument("--max-case-s", type=float, default=None,
                     help="skip runs predicted to cost more CPU seconds than this")
+    ap.add_argument("--kept-only", action="store_true",
+                    help="the tables from the runs kept so far; run nothing")
     args = ap.parse_args(argv)
     if args.repeats < 1 or args.paper_repeats < 1:
         ap.error("--repeats and --paper-repeats must be at least 1")
     df = run(args.parts, args.scales, args.grains, args.repeats, args.paper_repeats,
-             args.max_case_s, progress=lambda s: print(s, flush=True))
+             args.max_case_s, progress=lambda s: print(s, flush=True),
+             kept_only=args.kept_only)
     if not len(df):
         print("bench: no successful runs", file=sys.stderr)
         return 4
