@@ -170,14 +170,17 @@ def _rigid(df, shape, vb, q="IT_over_I0"):
     return float(np.mean(v)) if v else float("nan")
 
 
-def paper_checks(d9, d11, dA1) -> pd.DataFrame:
-    """each statement of section 4.2 / the appendix: ours, with the criterion of 'agrees'"""
+def paper_checks(d9, d11, dA1, spread=None) -> pd.DataFrame:
+    """each statement of section 4.2 / the appendix: ours, with the criterion of 'agrees';
+    a trend smaller than the seed-spread noise everywhere gets no verdict"""
+    spread = spread or {}
     rows = []
 
     def add(statement, ours, agrees, criterion):
         rows.append({"paper": statement, "here (smoke scale)": ours,
                      "criterion": criterion,
-                     "verdict": "-" if agrees is None else ("agrees" if agrees else "differs")})
+                     "verdict": "not resolved" if agrees is None else
+                     ("agrees" if agrees else "differs")})
 
     lo, hi = min(EPS_F), max(EPS_F)
     # rods, I_T
@@ -221,42 +224,63 @@ def paper_checks(d9, d11, dA1) -> pd.DataFrame:
         add("rods: psi still ~30% at eps_f = 200% for vbar0 = 0.226",
             f"{100 * p2:.1f}%", bool(0.15 <= p2 <= 0.45) if math.isfinite(p2) else None,
             "15% to 45%")
+    # the trends of fragmentation: its two ends in each code, the most fragmented (brittle
+    # limit, eps_f -> 0) against the least (YADE plastic at the largest eps_f, LAMMPS elastic)
+    def ends(d, shape, vb, code, q):
+        least = (_val(d, shape, vb, "plastic", eps_f=hi, q=q) if code == "yade"
+                 else _val(d, shape, vb, "elastic", "lammps", q=q))
+        return _val(d, shape, vb, "brittle", code, q=q), least
+
+    def noise(shape, q):
+        sd = spread.get((shape, "yade", q))
+        return NOISE_K * math.sqrt(2) * sd if sd else 0.0
+
+    def trend(d, shape, q, sign, text, criterion_extra=""):
+        """sign: +1 if q should rise as eps_f grows (less fragmentation), -1 if it falls"""
+        deltas = [(vb, code, ends(d, shape, vb, code, q)) for vb in VBAR0
+                  for code in ("yade", "lammps")]
+        deltas = [(vb, c, lst - most) for vb, c, (most, lst) in deltas]
+        nz = noise(shape, q)
+        vals = np.array([x for *_, x in deltas])
+        if not np.isfinite(vals).all():
+            verdict = None
+        else:
+            resolved = np.abs(vals) > nz
+            # a verdict needs at least half the pairs beyond the noise
+            verdict = (bool(np.all(np.sign(vals[resolved]) == sign))
+                       if resolved.sum() * 2 >= len(vals) else None)
+        add(text, ", ".join(f"{x:+.4f} ({c} {vb})" for vb, c, x in deltas)
+            + " I0, least minus most fragmented",
+            verdict, f"the sign where beyond the noise {nz:.4f} I0, in at least half the "
+                     f"pairs (else not resolved){criterion_extra}")
+
     if len(d11):
-        dec = [_val(d11, "cube8", vb, "plastic", eps_f=hi) - _val(d11, "cube8", vb, "plastic",
-                                                                  eps_f=lo) for vb in VBAR0]
-        add("cubes: I_T/I0 decreases slightly as eps_f grows",
-            ", ".join(f"{d:+.4f} I0 at {vb}" for d, vb in zip(dec, VBAR0))
-            + f" (eps_f {100 * lo:g}% -> {100 * hi:g}%)",
-            bool(np.all(np.array(dec) < 0)) if np.isfinite(dec).all() else None,
-            "negative at every vbar0")
-        ps = [(_val(d11, "cube8", vb, "plastic", eps_f=lo, q="psi"),
-               _val(d11, "cube8", vb, "plastic", eps_f=hi, q="psi")) for vb in VBAR0]
+        trend(d11, "cube8", "IT_over_I0", -1, "cubes: I_T/I0 decreases slightly as eps_f grows")
+        ps = [(code, *ends(d11, "cube8", VBAR0[-1], code, "psi")) for code in ("yade", "lammps")]
         add("cubes: psi decreases strongly as eps_f grows",
-            ", ".join(f"{100 * a:.0f}% -> {100 * b:.0f}%" for a, b in ps),
-            bool(all(a - b >= 0.3 for a, b in ps)) if np.isfinite(ps).all() else None,
-            "a fall of at least 30 points")
+            ", ".join(f"{100 * a:.0f}% -> {100 * b:.0f}% ({c})" for c, a, b in ps)
+            + f" at vbar0 = {VBAR0[-1]}, brittle limit -> largest eps_f",
+            bool(all(a - b >= 0.3 for _, a, b in ps))
+            if np.isfinite([x for _, *ab in ps for x in ab]).all() else None,
+            "a fall of at least 30 points at the paper's vbar0")
     for shape, d in (("rod3", d9), ("cube8", d11)):
         if not len(d):
             continue
-        ratios, signs = [], []
+        ratios = []
         for vb in VBAR0:
-            zy = [_val(d, shape, vb, "plastic", eps_f=e, q="IT_z_minus_y_over_I0")
-                  for e in (lo, hi)]
-            it = [_val(d, shape, vb, "plastic", eps_f=e) for e in (lo, hi)]
-            ratios.append(abs(zy[1] / zy[0] - 1) / max(abs(it[1] / it[0] - 1), 1e-12))
-            signs.append(zy[1] - zy[0])
+            for code in ("yade", "lammps"):
+                zy = ends(d, shape, vb, code, "IT_z_minus_y_over_I0")
+                it = ends(d, shape, vb, code, "IT_over_I0")
+                ratios.append(abs(zy[1] / zy[0] - 1) / max(abs(it[1] / it[0] - 1), 1e-12))
         add(f"{SHAPES[shape][1]}: (I_T^z - I_T^y)/I0 responds to fragmentation more strongly "
             "than I_T/I0 (Fig. 12)",
-            "relative change eps_f lowest -> highest, (I_T^z - I_T^y) over I_T: "
-            + ", ".join(f"{r:.1f}x" for r in ratios),
+            "relative change from the most to the least fragmented, (I_T^z - I_T^y) over I_T: "
+            + ", ".join(f"{r:.1f}x" for r in ratios) + " (YADE, LAMMPS per vbar0)",
             bool(np.all(np.array(ratios) > 1)) if np.isfinite(ratios).all() else None,
-            "more than 1x at every vbar0")
+            "more than 1x in every pair")
         want = "falls" if shape == "rod3" else "rises"
-        add(f"{SHAPES[shape][1]}: (I_T^z - I_T^y)/I0 {want} with fragmentation",
-            ", ".join(f"{-s:+.3f} I0" for s in signs) + " (more fragmented minus less)",
-            bool(np.all((np.array(signs) > 0) == (shape == "rod3")))
-            if np.isfinite(signs).all() else None,
-            "the sign at every vbar0")
+        trend(d, shape, "IT_z_minus_y_over_I0", +1 if shape == "rod3" else -1,
+              f"{SHAPES[shape][1]}: (I_T^z - I_T^y)/I0 {want} with fragmentation")
     if len(dA1):
         ok = dA1[dA1.status == "ok"]
         el = ok[(ok.failure == "elastic") & (ok.code == "lammps")]
@@ -287,7 +311,7 @@ def write() -> str:
     d9, d11, dA1 = load("fig9"), load("fig11"), load("figA1")
     spread = seed_spread()
     m = make_model(grain="rod3-bonded")
-    checks = paper_checks(d9, d11, dA1)
+    checks = paper_checks(d9, d11, dA1, spread)
     xc = {s: cross_code(d, s, spread) for s, d in (("rod3", d9), ("cube8", d11))}
     allx = pd.concat([x.assign(shape=s) for s, x in xc.items() if len(x)], ignore_index=True) \
         if any(len(x) for x in xc.values()) else pd.DataFrame()
@@ -325,7 +349,7 @@ def write() -> str:
         max_dpsi=float((exp["psi (cumulative axial)"] - exp["psi (Fig. 9)"]).abs().max())
         if len(exp) else float("nan"),
         n_agree=int((checks.verdict == "agrees").sum()) if len(checks) else 0,
-        n_checks=int((checks.verdict != "-").sum()) if len(checks) else 0)
+        n_checks=int((checks.verdict != "not resolved").sum()) if len(checks) else 0)
     out = os.path.join(RES, "fracture_report.md")
     atomic_write(out, text)
     return out

@@ -16,6 +16,13 @@ def _fig9(deficit, psi_at_200):
             rows.append({"code": code, "failure": "rigid", "v0": v0, "eps_f": np.nan,
                          "status": "ok", "IT_over_I0": 0.80, "IT_z_minus_y_over_I0": 0.42,
                          "psi": np.nan})
+        for code in ("yade", "lammps"):   # the limits: fragmented, and not
+            rows.append({"code": code, "failure": "brittle", "v0": v0, "eps_f": np.nan,
+                         "status": "ok", "IT_over_I0": 0.80 * (1 + deficit),
+                         "IT_z_minus_y_over_I0": 0.30, "psi": 1.0})
+            rows.append({"code": code, "failure": "elastic", "v0": v0, "eps_f": np.nan,
+                         "status": "ok", "IT_over_I0": 0.80, "IT_z_minus_y_over_I0": 0.42,
+                         "psi": 0.0})
         for e in EPS_F:
             frag = 1.0 if e <= 0.1 else (psi_at_200 if vb == VBAR0[-1] else 0.0)
             it = 0.80 * (1 + deficit) if e <= 0.1 else 0.80 * (1 + deficit) * 1.015
@@ -48,7 +55,7 @@ def test_a_missing_case_gives_no_verdict():
     df = _fig9(-0.10, 0.30)
     df = df[~((df.failure == "plastic") & np.isclose(df.eps_f, 2.0))]
     v = _verdicts(df)
-    assert v["rods: psi still ~30% at eps_f = 200% for vbar0 = 0.226"] == "-"
+    assert v["rods: psi still ~30% at eps_f = 200% for vbar0 = 0.226"] == "not resolved"
 
 
 def test_plastic_cases_after_one_with_no_failure_are_the_same_run(tmp_path, monkeypatch):
