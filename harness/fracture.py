@@ -232,7 +232,8 @@ def plot_eps_f(df: pd.DataFrame, shape: str, quantity: str, path: str, title: st
                     va="top", color="0.25")
     axes[0][0].legend(fontsize=6.5, loc="best")
     n = ok.n_grains.dropna()
-    fig.suptitle(f"{title} ({ok.scale.iloc[0] if len(ok) else ''} scale, "
+    sep = "\n" if len(panels) == 1 else " "     # one panel: the title on two lines
+    fig.suptitle(f"{title} ({ok.scale.iloc[0] if len(ok) else ''} scale,{sep}"
                  f"{int(n.iloc[0]) if len(n) else 0} grains, 45 deg, mu_T = 1, dt = t_e/"
                  f"{1 / BONDED_DT_OVER_TE:.0f}; the paper's statements below)", fontsize=9)
     fig.tight_layout(rect=(0, 0.06, 1, 1))
