@@ -144,9 +144,10 @@ def _predicted_s(done: pd.DataFrame, code, grain, n_grains, slug_L) -> float:
 
 
 def run(parts, scales, grains, repeats: int, paper_repeats: int, max_case_s=None,
-        progress=print, kept_only=False) -> pd.DataFrame:
+        progress=print, kept_only=False, codes=None) -> pd.DataFrame:
     rows, skipped = [], []
-    todo = plan(parts, scales, grains, repeats, paper_repeats)
+    todo = [t for t in plan(parts, scales, grains, repeats, paper_repeats)
+            if not codes or t[0] in codes]
     t0 = time.perf_counter()
     ran = 0
     for i, (code, grain, scale, ranks, stack, k, tune) in enumerate(todo):
@@ -318,6 +319,8 @@ def main(argv=None) -> int:
                     choices=("smoke", "study", "paper"))
     ap.add_argument("--grains", nargs="+", default=["sphere", "rod3", "cube8", BONDED],
                     choices=("sphere", "rod3", "cube8", BONDED))
+    ap.add_argument("--codes", nargs="+", choices=("yade", "liggghts", "lammps"),
+                    help="only these codes' runs (default: all)")
     ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--paper-repeats", type=int, default=1)
     ap.add_argument("--max-case-s", type=float, default=None,
@@ -329,7 +332,7 @@ def main(argv=None) -> int:
         ap.error("--repeats and --paper-repeats must be at least 1")
     df = run(args.parts, args.scales, args.grains, args.repeats, args.paper_repeats,
              args.max_case_s, progress=lambda s: print(s, flush=True),
-             kept_only=args.kept_only)
+             kept_only=args.kept_only, codes=args.codes)
     if not len(df):
         print("bench: no successful runs", file=sys.stderr)
         return 4
