@@ -32,7 +32,6 @@ Run it on an otherwise idle machine: the numbers are timings.
 from __future__ import annotations
 
 import argparse
-import json
 import os
 import platform
 import sys
@@ -155,7 +154,7 @@ def run(parts, scales, grains, repeats: int, paper_repeats: int, max_case_s=None
         tag = (f"{scale}" + (f"_x{stack}" if stack > 1 else "") + f"_np{ranks}"
                + "".join(f"_{n}{v:g}" for n, v in tune))
         out = os.path.join(OUT, "runs", f"{case.name}_{tag}_r{k + 1}")
-        s = _kept(case, out, stack)
+        s = sweep.cached(case, out, failed=True)   # a kept run is never run again
         slug_L = case.spec.slug_L * stack
         if s is None and kept_only:
             skipped.append(f"{case.name} {tag} (not run yet)")
@@ -194,16 +193,6 @@ def run(parts, scales, grains, repeats: int, paper_repeats: int, max_case_s=None
         df["subparticle_steps_per_s"] = df.n_subparticles * df.steps / df.solver_s
         df["outside_solver_share"] = df.harness_s / df.solver_s
     return df
-
-
-def _kept(case, out, stack):
-    """a finished run of this benchmark slot (the same case key), else None"""
-    path = os.path.join(out, "summary.json")
-    if not os.path.exists(path):
-        return None
-    with open(path) as f:
-        s = json.load(f)
-    return s if s.get("case_key") == case.key() else None
 
 
 GROUP = ["code", "grain", "scale", "stack", "ranks"]

@@ -25,7 +25,7 @@ import numpy as np
 import pandas as pd
 
 from . import codes, fracture, impact, sweep
-from .io import atomic_write, write_json
+from .io import atomic_write
 
 OUT = os.path.join(codes.REPO, "results", "experiments")
 WRAPPER = "cumulative_axial.py"
@@ -80,11 +80,8 @@ def run(jobs: int = 1, progress=print):
             src = min(done_clean, key=lambda c: dict(c.overrides)["eps_f"])
             e0 = dict(src.overrides)["eps_f"]
             for c in [c for c in todo if dict(c.overrides)["eps_f"] > e0]:
-                s = dict(_kept(src), experiment_key=_key(c), case_key=c.key(),
-                         same_run_as=os.path.relpath(_out(src), codes.REPO), wall_s=0.0,
-                         cpu_s=0.0, parameters=c.model.record())
-                os.makedirs(_out(c), exist_ok=True)
-                write_json(os.path.join(_out(c), "summary.json"), s)
+                fracture.same_run(c, src, _kept(src), out_dir=_out(c), source_dir=_out(src),
+                                  experiment_key=_key(c))
                 progress(f"cumulative-axial: eps_f = {dict(c.overrides)['eps_f']:g}: the same "
                          f"run as eps_f = {e0:g} (no connector failed there)")
             todo = [c for c in todo if _kept(c) is None]

@@ -108,19 +108,22 @@ def _plastic_groups(cases):
     return [sorted(g, key=_eps_f) for g in groups.values()]
 
 
-def same_run(case: sweep.Case, source: sweep.Case, s: dict) -> dict:
+def same_run(case: sweep.Case, source: sweep.Case, s: dict, out_dir=None, source_dir=None,
+             **extra) -> dict:
     """the summary of ``case`` taken from ``source``'s run, in which no connector failed at a
     smaller eps_f: every connector's plastic strain only grows (yade_scripts/bonds.py: the
     plastic stretch, bending and twist accumulate), none reached source's eps_f, so none
     reaches a larger one and the two runs are the same step by step. Written to the case's
-    own folder under its own key, marked as taken, with no time of its own."""
+    own folder (out_dir, default the case's) under its own key, marked as taken, with no time
+    of its own; extra: more fields (an experiment's key)."""
     from .io import write_json
+    out_dir = out_dir or case.out_dir
     out = dict(s, case_key=case.key(), parameters=case.model.record(), wall_s=0.0, cpu_s=0.0,
-               same_run_as=os.path.relpath(source.out_dir, REPO),
+               same_run_as=os.path.relpath(source_dir or source.out_dir, REPO), **extra,
                same_run_reason=f"no connector failed at eps_f = {_eps_f(source):g}: the run "
                                f"at eps_f = {_eps_f(case):g} is the same step by step")
-    os.makedirs(case.out_dir, exist_ok=True)
-    write_json(os.path.join(case.out_dir, "summary.json"), out)
+    os.makedirs(out_dir, exist_ok=True)
+    write_json(os.path.join(out_dir, "summary.json"), out)
     return out
 
 

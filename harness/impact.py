@@ -290,8 +290,7 @@ def last_whole_chunk(log: str, n_atoms: int):
     return (int(whole[-1][0]), np.array(whole[-1][4:7])) if whole else (0, None)
 
 
-def _run_lammps(p, m, alpha, work, dt, chunk, max_chunks, t_tail, I0, np_=1, tune=None):
-    tune = tune or tuning_values()
+def _run_lammps(p, m, alpha, work, dt, chunk, max_chunks, t_tail, I0, np_, tune):
     """bonded grains in LAMMPS (lammps_decks/in.bonded_impact), in the target's frame (rows of
     R: x, t, n), forces and momenta rotated back"""
     from dataclasses import replace
@@ -444,10 +443,9 @@ def run_case(code: str, grain: str, alpha: float, scale: str, model, out_dir: st
         if code != "yade" or tune["verlet_dist"] != TUNING["verlet_dist"][0]:
             raise ValueError("yade_wrapper: YADE runs only, without tuning")
         extra = {**(extra or {}), "yade_wrapper": yade_wrapper}
-        tune = dict(tune, yade_wrapper=yade_wrapper)
     try:
         return _run_case(code, grain, alpha, scale, model, out_dir, max_time_over_L,
-                         snap_tbar, extra, packing, np_, tune)
+                         snap_tbar, extra, packing, np_, tune, yade_wrapper)
     except codes.CodeError as exc:
         status, reason = "failed", str(exc).splitlines()[0]
         if code == "lammps" and re.search(r"Bond atoms \d+ \d+ missing", exc.log_tail or ""):
@@ -465,7 +463,7 @@ def run_case(code: str, grain: str, alpha: float, scale: str, model, out_dir: st
 
 
 def _run_case(code, grain, alpha, scale, model, out_dir, max_time_over_L, snap_tbar, extra,
-              packing=None, np_=1, tune=None):
+              packing=None, np_=1, tune=None, yade_wrapper=None):
     tune = tune or tuning_values()
     import tempfile
     import time
@@ -570,8 +568,8 @@ def _run_case(code, grain, alpha, scale, model, out_dir, max_time_over_L, snap_t
             if tune["verlet_dist"] != TUNING["verlet_dist"][0]:   # the bench's tuning only
                 scene = [os.path.join(codes.YADE_SCRIPTS, "tuned.py"),
                          f"verletDist={tune['verlet_dist']!r}"] + scene
-            if tune.get("yade_wrapper"):                          # experiments only
-                scene = [os.path.join(codes.YADE_SCRIPTS, tune["yade_wrapper"])] + scene
+            if yade_wrapper:                                      # experiments only
+                scene = [os.path.join(codes.YADE_SCRIPTS, yade_wrapper)] + scene
             res = codes.run("yade", ["-n", "-x"] + scene, cwd=work,
                             log_path=os.path.join(work, "log"), timeout=6 * 3600, np=np_)
             if m.bonded:
