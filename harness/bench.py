@@ -51,8 +51,13 @@ STACKS = (2, 4)                  # the paper's sphere slug, 2 and 4 times as lon
 # the "tune" part: study-scale rods, each setting against the default (impact.TUNING)
 TUNE_SCALE, TUNE_GRAIN = "study", "rod3"
 TUNE = {"liggghts": [{"skin_over_dp": 0.1}, {"skin_over_dp": 0.2}, {"skin_over_dp": 0.5},
-                     {"binsize_over_dp": 1.3}, {"binsize_over_dp": 4.0}],
+                     {"binsize_over_dp": 1.3}, {"binsize_over_dp": 4.0},
+                     # the two that paid, together: the one candidate for adoption
+                     {"skin_over_dp": 0.5, "binsize_over_dp": 1.3}],
         "yade": [{"verlet_dist": -0.1}, {"verlet_dist": -0.25}, {"verlet_dist": -1.0}]}
+# the setting that paid on the rods, checked on the other shapes before anyone adopts it:
+# (code, setting, [(grain, scale), ...]); the default runs of these scenes are the cost part's
+TUNE_CHECK = [("liggghts", {"binsize_over_dp": 1.3}, [("cube8", "study"), ("sphere", "paper")])]
 
 
 def _machine() -> str:
@@ -108,6 +113,10 @@ def plan(parts, scales, grains, repeats, paper_repeats):
                  for c, ts in TUNE.items() for t in ts for k in range(repeats)]
     if "cost" in parts and "paper" in scales:
         todo += cost(rigid, ["paper"], lambda sc: paper_repeats)
+    if "tune" in parts:
+        todo += [(c, g, sc, 1, 1, k, tuple(sorted(t.items()))) for c, t, scenes in TUNE_CHECK
+                 for g, sc in scenes if g in grains and sc in scales
+                 for k in range(paper_repeats if sc == "paper" else repeats)]
     if "grains" in parts:
         todo += [(c, "sphere", "paper", 1, n, 0, ()) for n in STACKS for c in sweep.CODES]
     if "cost" in parts and BONDED in grains:
@@ -202,37 +211,52 @@ def tuning_table(df: pd.DataFrame, spread: dict) -> pd.DataFrame:
     """per code and setting: median CPU against the default's, and I_T/I0 against the
     default's; a setting is worth keeping when it is faster by more than the repeats' own
     scatter and moves I_T/I0 by less than the seed spread of the scene"""
-    d = df[(df.grain == TUNE_GRAIN) & (df.scale == TUNE_SCALE) & (df["stack"] == 1)
-           & (df.ranks == 1)]
+    scenes = {(TUNE_GRAIN, TUNE_SCALE)} | {gs for _, _, sc in TUNE_CHECK for gs in sc}
+    in_scene = np.array([(g, sc) in scenes for g, sc in zip(df.grain, df.scale)], bool)
+    d = df[in_scene & (df["stack"] == 1).to_numpy() & (df.ranks == 1).to_numpy()]
     rows = []
-    for code, dc in d.groupby("code"):
+    for (code, grain, scale), dc in d.groupby(["code", "grain", "scale"]):
         base = dc[dc.tuning == "default"]
-        if not len(base):
+        if not len(base) or len(dc.tuning.unique()) < 2:
             continue
         t0, q0 = base.cpu_s.median(), base.IT_over_I0.median()
+        # one run per setting at paper scale: the scatter of the study repeats stands in
         scatter = float((base.cpu_s.max() - base.cpu_s.min()) / t0) if len(base) > 1 else 0.0
-        sp = spread.get(code, np.nan)
+        sp = spread.get((code, grain, scale), np.nan)
         for setting, ds in dc.groupby("tuning"):
             speedup = t0 / ds.cpu_s.median()
             dq = float(ds.IT_over_I0.median() - q0)
             keep = ("default" if setting == "default" else
                     "keep" if speedup - 1 > max(scatter, 0.03) and abs(dq) <= sp else
                     "no gain" if speedup - 1 <= max(scatter, 0.03) else "changes I_T")
-            rows.append({"code": code, "setting": setting, "runs": len(ds),
+            rows.append({"code": code, "grain": grain, "scale": scale, "setting": setting,
+                         "runs": len(ds),
                          "cpu_s": ds.cpu_s.median(), "speedup": speedup,
                          "IT_over_I0": ds.IT_over_I0.median(), "IT_minus_default": dq,
                          "seed_spread": sp, "timing_scatter": scatter, "verdict": keep})
     return pd.DataFrame(rows)
 
 
+# the error-against-run-time scene whose seed spread (seeds 1-3) judges a setting on a grain;
+# the spheres' scene is frictionless (the tightest spread measured), and a paper-scale check
+# is judged by the study-scale spread (no paper-scale seeds are run)
+SPREAD_SCENE = {"rod3": "inclined rods Phi = 3", "cube8": "inclined cubes",
+                "sphere": "inclined spheres, mu_T = 0"}
+
+
 def _study_seed_spread() -> dict:
+    """{(code, grain, scale): seed spread of I_T/I0} from results/error_vs_runtime"""
     path = os.path.join(sweep.codes.REPO, "results", "error_vs_runtime", "errors.csv")
     if not os.path.exists(path):
         return {}
     e = pd.read_csv(path)
-    e = e[(e.scale == TUNE_SCALE) & (e.scene == "inclined rods Phi = 3")]
-    return {c: float(d.IT_over_I0_seed_spread.dropna().iloc[0]) for c, d in e.groupby("code")
-            if d.IT_over_I0_seed_spread.notna().any()}
+    out = {}
+    for grain, scene in SPREAD_SCENE.items():
+        for code, d in e[(e.scale == "study") & (e.scene == scene)].groupby("code"):
+            v = d.IT_over_I0_seed_spread.dropna()
+            if len(v):
+                out[(code, grain, "study")] = out[(code, grain, "paper")] = float(v.iloc[0])
+    return out
 
 
 def medians(df: pd.DataFrame) -> pd.DataFrame:

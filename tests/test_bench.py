@@ -71,7 +71,21 @@ def test_tuning_verdicts():
             rows.append({"code": "liggghts", "grain": bench.TUNE_GRAIN,
                          "scale": bench.TUNE_SCALE, "stack": 1, "ranks": 1, "tuning": setting,
                          "cpu_s": c, "IT_over_I0": it})
-    t = bench.tuning_table(pd.DataFrame(rows), {"liggghts": 0.005}).set_index("setting")
+    # a check scene (paper-scale spheres, one run each) judged by its own spread; a scene
+    # with default runs only gives no rows
+    for setting, it in (("default", 0.700), ("binsize_over_dp = 1.3", 0.7004)):
+        rows.append({"code": "liggghts", "grain": "sphere", "scale": "paper", "stack": 1,
+                     "ranks": 1, "tuning": setting, "cpu_s": 20.0 if setting == "default"
+                     else 16.0, "IT_over_I0": it})
+    rows.append({"code": "yade", "grain": "cube8", "scale": "study", "stack": 1, "ranks": 1,
+                 "tuning": "default", "cpu_s": 1.0, "IT_over_I0": 0.7})
+    spread = {("liggghts", bench.TUNE_GRAIN, bench.TUNE_SCALE): 0.005,
+              ("liggghts", "sphere", "paper"): 0.0003}
+    tt = bench.tuning_table(pd.DataFrame(rows), spread)
+    assert set(tt.grain) == {bench.TUNE_GRAIN, "sphere"}
+    sph = tt[tt.grain == "sphere"].set_index("setting")
+    assert sph.loc["binsize_over_dp = 1.3", "verdict"] == "changes I_T"   # 0.0004 > 0.0003
+    t = tt[tt.grain == bench.TUNE_GRAIN].set_index("setting")
     assert t.loc["skin_over_dp = 0.2", "verdict"] == "keep"
     assert t.loc["skin_over_dp = 0.5", "verdict"] == "no gain"
     assert t.loc["binsize_over_dp = 4", "verdict"] == "changes I_T"
