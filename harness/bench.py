@@ -23,7 +23,8 @@ Per run: wall and CPU seconds of the code's process (all ranks), its peak memory
 sub-particles (hence sub-particle-steps per second), and the harness' own time outside the
 solver (packing I/O, templating, parsing). Writes runs.csv, medians.csv (with the YADE / other
 code CPU ratio on the identical case), tuning.csv, scaling.csv (fitted exponents of the cost per step and
-per case against the grain count), machine.txt and cost.png. Each finished run is kept
+per case against the grain count), scaling_local.csv (the per-step exponent between
+neighbouring grain counts), machine.txt and cost.png. Each finished run is kept
 (results/bench/runs/<case>_<scale>_np<N>_r<k>/) and never rerun, so a killed benchmark resumes;
 ``--max-case-s`` skips (and lists) cases whose predicted cost exceeds it, for a short session;
 ``--kept-only`` writes the tables from the runs kept so far.
@@ -295,6 +296,22 @@ def scaling(med: pd.DataFrame) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
+def local_scaling(med: pd.DataFrame) -> pd.DataFrame:
+    """the per-step exponent between neighbouring grain counts: a fit over all points is
+    pulled down by the fixed cost per step of the small slugs, so the slope at the large end
+    (the one that decides what a bigger slug costs) is told apart"""
+    rows = []
+    for (code, grain), d in med[med.ranks == 1].groupby(["code", "grain"]):
+        d = d.sort_values("n_grains")
+        n, c = d.n_grains.to_numpy(float), (d.cpu_s / d.steps).to_numpy(float)
+        for k in range(len(d) - 1):
+            rows.append({"code": code, "grain": grain, "n_from": int(n[k]),
+                         "n_to": int(n[k + 1]),
+                         "exponent_cpu_per_step": np.log(c[k + 1] / c[k])
+                         / np.log(n[k + 1] / n[k])})
+    return pd.DataFrame(rows)
+
+
 def plot(med: pd.DataFrame, path: str) -> None:
     import matplotlib
     matplotlib.use("Agg")
@@ -355,6 +372,8 @@ def main(argv=None) -> int:
     atomic_write(os.path.join(OUT, "medians.csv"), med.to_csv(index=False, float_format="%.5g"))
     atomic_write(os.path.join(OUT, "scaling.csv"), scaling(med).to_csv(index=False,
                                                                        float_format="%.3f"))
+    atomic_write(os.path.join(OUT, "scaling_local.csv"),
+                 local_scaling(med).to_csv(index=False, float_format="%.3f"))
     tt = tuning_table(df, _study_seed_spread())
     if len(tt):
         atomic_write(os.path.join(OUT, "tuning.csv"), tt.to_csv(index=False,

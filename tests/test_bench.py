@@ -58,6 +58,10 @@ def test_medians_ratios_speedup_and_exponent():
     assert fit.loc["yade", "exponent_cpu_per_step"] == pytest.approx(1.05, abs=1e-9)
     # per case: N^1.05 x steps, steps ~ N^0.301 here
     assert fit.loc["liggghts", "exponent_cpu_per_case"] > 1.3
+    loc = bench.local_scaling(med)
+    y = loc[loc.code == "yade"]
+    assert len(y) == med[(med.code == "yade") & (med.ranks == 1)].n_grains.nunique() - 1
+    assert np.allclose(y.exponent_cpu_per_step, 1.05)
 
 
 def test_tuning_verdicts():
