@@ -1,12 +1,12 @@
 """``make bench``: what a case costs in each code -> results/bench/.
 
-    python -m harness.bench [--parts cost ranks tune grains] [--scales smoke study paper]
+    python -m harness.bench [--parts cost ranks tune grains profile] [--scales smoke study paper]
                             [--grains sphere rod3 cube8 rod3-bonded] [--repeats 3]
                             [--paper-repeats 1] [--max-case-s S]
 
 The same scene per code, grain and scale: the 45 deg target, mu_T = 1, packing seed 1, dt =
 t_e/10 (rigid grains, YADE and LIGGGHTS) or the bonded rods of Fig. 9's brittle limit (vbar0 =
-0.226, t_e/40, YADE and LAMMPS). Three parts, run in this order:
+0.226, t_e/40, YADE and LAMMPS). Five parts, run in this order:
 
 - cost: every code x grain x scale, ``repeats`` times (medians quoted; paper scale
   ``paper-repeats`` times);
@@ -15,9 +15,13 @@ t_e/10 (rigid grains, YADE and LIGGGHTS) or the bonded rods of Fig. 9's brittle 
 - tune: the study-scale rods with other neighbour settings (LIGGGHTS skin and bin size) and
   collider settings (YADE verletDist, through yade_scripts/tuned.py): the speed-up each buys
   and how far it moves I_T/I0 (tuning.csv; the scene's defaults are changed only by hand);
+  the setting that paid, checked on study cubes and paper spheres (TUNE_CHECK);
 - grains: cost against grain count beyond the paper's slug: the paper's sphere slug stacked
   2 and 4 times along its axis (the same grains, shifted by L + d_p; the run lasts that much
   longer too, so the per-step cost is the one that measures the solver's scaling).
+- profile: YADE's spheres (study, paper) and rods (study) once more with the engine timers on
+  (yade_scripts/timed.py): where its time goes, per engine and per step and grain
+  (profile.csv).
 
 Per run: wall and CPU seconds of the code's process (all ranks), its peak memory, the steps and
 sub-particles (hence sub-particle-steps per second), and the harness' own time outside the
@@ -33,6 +37,7 @@ Run it on an otherwise idle machine: the numbers are timings.
 from __future__ import annotations
 
 import argparse
+import json
 import os
 import platform
 import sys
@@ -59,6 +64,10 @@ TUNE = {"liggghts": [{"skin_over_dp": 0.1}, {"skin_over_dp": 0.2}, {"skin_over_d
 # the setting that paid on the rods, checked on the other shapes before anyone adopts it:
 # (code, setting, [(grain, scale), ...]); the default runs of these scenes are the cost part's
 TUNE_CHECK = [("liggghts", {"binsize_over_dp": 1.3}, [("cube8", "study"), ("sphere", "paper")])]
+# the "profile" part: where YADE's time goes (yade_scripts/timed.py, engine timers on), once per
+# scene; the spheres at study and paper scale tell what grows faster than the grain count
+PROFILE_SCENES = [("sphere", "study"), ("sphere", "paper"), ("rod3", "study")]
+PROFILE = (("profile", 1),)     # the tuning slot of a profiled run (no setting is changed)
 
 
 def _machine() -> str:
@@ -120,6 +129,9 @@ def plan(parts, scales, grains, repeats, paper_repeats):
                  for k in range(paper_repeats if sc == "paper" else repeats)]
     if "grains" in parts:
         todo += [(c, "sphere", "paper", 1, n, 0, ()) for n in STACKS for c in sweep.CODES]
+    if "profile" in parts:
+        todo += [("yade", g, sc, 1, 1, 0, PROFILE) for g, sc in PROFILE_SCENES
+                 if g in grains and sc in scales]
     if "cost" in parts and BONDED in grains:
         # never at paper scale (hours per case here); study scale once
         todo += cost([BONDED], small, lambda sc: repeats if sc == "smoke" else 1)
@@ -180,7 +192,8 @@ def run(parts, scales, grains, repeats: int, paper_repeats: int, max_case_s=None
                      + (f" (about {pred:.0f} s)" if pred else "")
                      + (f"; {el / 60:.0f} min so far" if ran else ""))
             extra = {"case_key": case.key(), "bench": {"stack": stack, "ranks": ranks}}
-            kw = {"np": ranks, "tuning": dict(tune) or None}
+            kw = ({"np": ranks, "yade_wrapper": "timed.py"} if tune == PROFILE else
+                  {"np": ranks, "tuning": dict(tune) or None})
             if stack > 1:   # (the run's time bound follows the given packing's length)
                 kw["packing"] = _stacked(case, stack)
             s = impact.run_case(code, grain, ALPHA, scale, case.model, out, extra=extra, **kw)
@@ -195,7 +208,8 @@ def run(parts, scales, grains, repeats: int, paper_repeats: int, max_case_s=None
                      "steps": s["steps"], "dt_over_te": s["dt_over_te"], "wall_s": s["wall_s"],
                      "cpu_s": s.get("cpu_s"), "solver_s": s.get("solver_s"),
                      "harness_s": s.get("harness_s"), "max_rss_mb": s.get("max_rss_mb"),
-                     "IT_over_I0": s.get("IT_over_I0"), "code_version": s["code_version"]})
+                     "IT_over_I0": s.get("IT_over_I0"), "code_version": s["code_version"],
+                     "engine_times": _engine_times(s) if tune == PROFILE else None})
     for line in skipped:
         progress(f"bench: skipped: {line}")
     df = pd.DataFrame(rows)
@@ -208,13 +222,39 @@ def run(parts, scales, grains, repeats: int, paper_repeats: int, max_case_s=None
 GROUP = ["code", "grain", "scale", "stack", "ranks"]
 
 
+def _engine_times(summary: dict) -> dict:
+    """the ENGINE TIMES line of a profiled YADE run (yade_scripts/timed.py), from its log"""
+    for line in reversed((summary.get("log_tail") or "").splitlines()):
+        if line.startswith("ENGINE TIMES "):
+            return json.loads(line[len("ENGINE TIMES "):])
+    raise ValueError("a profiled run without its ENGINE TIMES line (yade_scripts/timed.py)")
+
+
+def profile_table(df: pd.DataFrame) -> pd.DataFrame:
+    """per profiled scene and engine: CPU seconds, their share of the run, and microseconds
+    per step and grain (what grows faster than the grain count shows there); "scene Python"
+    is the rest: the scene's own loop between steps and loading the packing"""
+    rows = []
+    for r in df[df.tuning == "profile"].itertuples():
+        t = dict(r.engine_times)
+        total = t.pop("total")
+        t["scene Python"] = total - sum(t.values())
+        for engine, sec in sorted(t.items(), key=lambda kv: -kv[1]):
+            rows.append({"code": r.code, "grain": r.grain, "scale": r.scale,
+                         "n_grains": r.n_grains, "steps": r.steps, "engine": engine,
+                         "cpu_s": sec, "share": sec / total,
+                         "us_per_step_grain": 1e6 * sec / (r.steps * r.n_grains)})
+    return pd.DataFrame(rows)
+
+
 def tuning_table(df: pd.DataFrame, spread: dict) -> pd.DataFrame:
     """per code and setting: median CPU against the default's, and I_T/I0 against the
     default's; a setting is worth keeping when it is faster by more than the repeats' own
     scatter and moves I_T/I0 by less than the seed spread of the scene"""
     scenes = {(TUNE_GRAIN, TUNE_SCALE)} | {gs for _, _, sc in TUNE_CHECK for gs in sc}
     in_scene = np.array([(g, sc) in scenes for g, sc in zip(df.grain, df.scale)], bool)
-    d = df[in_scene & (df["stack"] == 1).to_numpy() & (df.ranks == 1).to_numpy()]
+    d = df[in_scene & (df["stack"] == 1).to_numpy() & (df.ranks == 1).to_numpy()
+           & (df.tuning != "profile").to_numpy()]
     rows = []
     for (code, grain, scale), dc in d.groupby(["code", "grain", "scale"]):
         base = dc[dc.tuning == "default"]
@@ -343,8 +383,8 @@ def plot(med: pd.DataFrame, path: str) -> None:
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description="benchmark of each code on the identical case")
-    ap.add_argument("--parts", nargs="+", default=["cost", "ranks", "tune", "grains"],
-                    choices=("cost", "ranks", "tune", "grains"))
+    ap.add_argument("--parts", nargs="+", default=["cost", "ranks", "tune", "grains", "profile"],
+                    choices=("cost", "ranks", "tune", "grains", "profile"))
     ap.add_argument("--scales", nargs="+", default=["smoke", "study", "paper"],
                     choices=("smoke", "study", "paper"))
     ap.add_argument("--grains", nargs="+", default=["sphere", "rod3", "cube8", BONDED],
@@ -368,12 +408,17 @@ def main(argv=None) -> int:
         return 4
     med = medians(df)
     os.makedirs(OUT, exist_ok=True)
-    atomic_write(os.path.join(OUT, "runs.csv"), df.to_csv(index=False, float_format="%.6g"))
+    atomic_write(os.path.join(OUT, "runs.csv"), df.drop(columns=["engine_times"]).to_csv(
+        index=False, float_format="%.6g"))
     atomic_write(os.path.join(OUT, "medians.csv"), med.to_csv(index=False, float_format="%.5g"))
     atomic_write(os.path.join(OUT, "scaling.csv"), scaling(med).to_csv(index=False,
                                                                        float_format="%.3f"))
     atomic_write(os.path.join(OUT, "scaling_local.csv"),
                  local_scaling(med).to_csv(index=False, float_format="%.3f"))
+    pt = profile_table(df)
+    if len(pt):
+        atomic_write(os.path.join(OUT, "profile.csv"), pt.to_csv(index=False,
+                                                                 float_format="%.4g"))
     tt = tuning_table(df, _study_seed_spread())
     if len(tt):
         atomic_write(os.path.join(OUT, "tuning.csv"), tt.to_csv(index=False,

@@ -650,7 +650,7 @@ def _run_case(code, grain, alpha, scale, model, out_dir, max_time_over_L, snap_t
     if code == "liggghts-ms":
         summary.update(packing=f"LIGGGHTS fix insert/pack, seed {scene['seed']}",
                        packing_key=None, multisphere=ms_info)
-    if status != "ok":
+    if status != "ok" or yade_wrapper:     # a wrapper reports at the log's end (timed.py)
         summary["log_tail"] = log_tail
     os.makedirs(out_dir, exist_ok=True)
     if snaps:

@@ -1,6 +1,8 @@
 """The benchmark's bookkeeping (harness/bench.py), without timing anything: what it plans to
 run, the stacked slug of the grain-count series, and the medians/ratios/fits on made-up runs
 whose answers are known exactly."""
+import json
+
 import numpy as np
 import pandas as pd
 import pytest
@@ -103,3 +105,23 @@ def test_bad_tuning_refused():
         impact.tuning_values({"skin_over_dp": 5.0})
     with pytest.raises(ParameterError, match="allowed"):
         impact.tuning_values({"collider": 1})
+
+
+def test_profile_table_reads_engine_times():
+    """the timed wrapper's line is parsed; the engines' rest is the scene's Python"""
+    log = "IMPACT OVER case\nENGINE TIMES " + json.dumps(
+        {"ForceResetter": 1.0, "InsertionSortCollider": 3.0, "InteractionLoop": 4.0,
+         "NewtonIntegrator": 1.0, "total": 10.0})
+    t = bench._engine_times({"log_tail": log})
+    df = pd.DataFrame([{"code": "yade", "grain": "sphere", "scale": "paper",
+                        "tuning": "profile", "n_grains": 100, "steps": 1000,
+                        "engine_times": t},
+                       {"code": "yade", "grain": "sphere", "scale": "paper",
+                        "tuning": "default", "n_grains": 100, "steps": 1000,
+                        "engine_times": None}])
+    p = bench.profile_table(df).set_index("engine")
+    assert p.share.sum() == pytest.approx(1.0)
+    assert p.loc["scene Python", "cpu_s"] == pytest.approx(1.0)
+    assert p.loc["InteractionLoop", "us_per_step_grain"] == pytest.approx(4e6 / 1e5)
+    with pytest.raises(ValueError, match="ENGINE TIMES"):
+        bench._engine_times({"log_tail": "IMPACT OVER case"})
