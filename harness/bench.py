@@ -19,9 +19,10 @@ t_e/10 (rigid grains, YADE and LIGGGHTS) or the bonded rods of Fig. 9's brittle 
 - grains: cost against grain count beyond the paper's slug: the paper's sphere slug stacked
   2 and 4 times along its axis (the same grains, shifted by L + d_p; the run lasts that much
   longer too, so the per-step cost is the one that measures the solver's scaling).
-- profile: YADE's spheres (study, paper) and rods (study) once more with the engine timers on
-  (yade_scripts/timed.py): where its time goes, per engine and per step and grain
-  (profile.csv).
+- profile: spheres (study, paper), rods and cubes (study) once more in each code with its
+  timers: YADE's engine timers (yade_scripts/timed.py), LIGGGHTS' own breakdown (every
+  LIGGGHTS summary has it, code_timers_s): where the time goes, per part and per step and
+  grain (profile.csv).
 
 Per run: wall and CPU seconds of the code's process (all ranks), its peak memory, the steps and
 sub-particles (hence sub-particle-steps per second), and the harness' own time outside the
@@ -64,9 +65,11 @@ TUNE = {"liggghts": [{"skin_over_dp": 0.1}, {"skin_over_dp": 0.2}, {"skin_over_d
 # the setting that paid on the rods, checked on the other shapes before anyone adopts it:
 # (code, setting, [(grain, scale), ...]); the default runs of these scenes are the cost part's
 TUNE_CHECK = [("liggghts", {"binsize_over_dp": 1.3}, [("cube8", "study"), ("sphere", "paper")])]
-# the "profile" part: where YADE's time goes (yade_scripts/timed.py, engine timers on), once per
-# scene; the spheres at study and paper scale tell what grows faster than the grain count
-PROFILE_SCENES = [("sphere", "study"), ("sphere", "paper"), ("rod3", "study")]
+# the "profile" part: where each code's time goes, once per scene: YADE with its engine timers
+# on (yade_scripts/timed.py), LIGGGHTS from the breakdown it prints after each run command;
+# the spheres at study and paper scale tell what grows faster than the grain count
+PROFILE_SCENES = [("sphere", "study"), ("sphere", "paper"), ("rod3", "study"),
+                  ("cube8", "study")]
 PROFILE = (("profile", 1),)     # the tuning slot of a profiled run (no setting is changed)
 
 
@@ -130,8 +133,8 @@ def plan(parts, scales, grains, repeats, paper_repeats):
     if "grains" in parts:
         todo += [(c, "sphere", "paper", 1, n, 0, ()) for n in STACKS for c in sweep.CODES]
     if "profile" in parts:
-        todo += [("yade", g, sc, 1, 1, 0, PROFILE) for g, sc in PROFILE_SCENES
-                 if g in grains and sc in scales]
+        todo += [(c, g, sc, 1, 1, 0, PROFILE) for g, sc in PROFILE_SCENES
+                 if g in grains and sc in scales for c in sweep.CODES]
     if "cost" in parts and BONDED in grains:
         # never at paper scale (hours per case here); study scale once
         todo += cost([BONDED], small, lambda sc: repeats if sc == "smoke" else 1)
@@ -192,7 +195,8 @@ def run(parts, scales, grains, repeats: int, paper_repeats: int, max_case_s=None
                      + (f" (about {pred:.0f} s)" if pred else "")
                      + (f"; {el / 60:.0f} min so far" if ran else ""))
             extra = {"case_key": case.key(), "bench": {"stack": stack, "ranks": ranks}}
-            kw = ({"np": ranks, "yade_wrapper": "timed.py"} if tune == PROFILE else
+            kw = ({"np": ranks, "yade_wrapper": "timed.py"} if tune == PROFILE and
+                  code == "yade" else {"np": ranks} if tune == PROFILE else
                   {"np": ranks, "tuning": dict(tune) or None})
             if stack > 1:   # (the run's time bound follows the given packing's length)
                 kw["packing"] = _stacked(case, stack)
@@ -223,7 +227,13 @@ GROUP = ["code", "grain", "scale", "stack", "ranks"]
 
 
 def _engine_times(summary: dict) -> dict:
-    """the ENGINE TIMES line of a profiled YADE run (yade_scripts/timed.py), from its log"""
+    """{part: seconds, "total": seconds} of a profiled run: LIGGGHTS' own breakdown of its
+    loop (code_timers_s), or the ENGINE TIMES line of YADE's (yade_scripts/timed.py)"""
+    if summary.get("code") == "liggghts":
+        t = dict(summary.get("code_timers_s") or {})
+        if not t:
+            raise ValueError("a profiled LIGGGHTS run without its timer breakdown")
+        return {**t, "total": sum(t.values())}
     for line in reversed((summary.get("log_tail") or "").splitlines()):
         if line.startswith("ENGINE TIMES "):
             return json.loads(line[len("ENGINE TIMES "):])
@@ -231,14 +241,16 @@ def _engine_times(summary: dict) -> dict:
 
 
 def profile_table(df: pd.DataFrame) -> pd.DataFrame:
-    """per profiled scene and engine: CPU seconds, their share of the run, and microseconds
-    per step and grain (what grows faster than the grain count shows there); "scene Python"
-    is the rest: the scene's own loop between steps and loading the packing"""
+    """per profiled scene and engine (YADE) or timer (LIGGGHTS): seconds, their share of the
+    run, and microseconds per step and grain (what grows faster than the grain count shows
+    there); YADE's "scene Python" is the rest: the scene's own loop between steps and loading
+    the packing. LIGGGHTS' shares are of its loop time (its timers add up to it)."""
     rows = []
     for r in df[df.tuning == "profile"].itertuples():
         t = dict(r.engine_times)
         total = t.pop("total")
-        t["scene Python"] = total - sum(t.values())
+        if r.code == "yade":
+            t["scene Python"] = total - sum(t.values())
         for engine, sec in sorted(t.items(), key=lambda kv: -kv[1]):
             rows.append({"code": r.code, "grain": r.grain, "scale": r.scale,
                          "n_grains": r.n_grains, "steps": r.steps, "engine": engine,

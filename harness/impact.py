@@ -462,6 +462,20 @@ def run_case(code: str, grain: str, alpha: float, scale: str, model, out_dir: st
         return s
 
 
+_TIMER = re.compile(r"^(\w+)\s+time \(%\) = (\S+)", re.M)
+
+
+def liggghts_timers(log: str) -> dict:
+    """LIGGGHTS' own breakdown of its loop time (the table after each run command), summed
+    over the chunks: seconds in the pair forces, neighbour lists, communication, output and
+    "Other" (LIGGGHTS 3.8 has no Modify line: the fixes, i.e. rigid bodies, walls and the
+    averaging, count there); {} when the log has none"""
+    out = {}
+    for name, sec in _TIMER.findall(log):
+        out[name] = out.get(name, 0.0) + float(sec)
+    return out
+
+
 def _run_case(code, grain, alpha, scale, model, out_dir, max_time_over_L, snap_tbar, extra,
               packing=None, np_=1, tune=None, yade_wrapper=None):
     tune = tune or tuning_values()
@@ -485,6 +499,7 @@ def _run_case(code, grain, alpha, scale, model, out_dir, max_time_over_L, snap_t
         # the slug's tail reaches the target plane by then (its far end, at v0)
         t_tail = float((p.pos @ n).max() / n[2] / m.v0 + 2 * spec.slug_D / m.v0)
         t_c = contact_time(alpha, m.v0, 2 * p.radius[0])
+        timers = {}     # the code's own breakdown of its time, where it prints one
         snap_every = int(round(SNAP_DTBAR * spec.slug_L / m.v0 / dt)) if snap_tbar else 0
         # YADE writes only the steps of LIGGGHTS' dumps nearest the times asked for
         snap_steps = sorted({snap_every * int(round((t_c + tb * spec.slug_L / m.v0) / dt
@@ -541,6 +556,7 @@ def _run_case(code, grain, alpha, scale, model, out_dir, max_time_over_L, snap_t
             # the run's own banner (probing the executable again costs 0.4 s a run)
             got_v = re.search(r"\(Version ([^,)]+)", res.log)
             version = got_v.group(1) if got_v else codes.version("liggghts")
+            timers = liggghts_timers(res.log)
         elif code == "yade":
             pk = os.path.join(work, "slug.csv")
             p.write(pk)
@@ -634,6 +650,7 @@ def _run_case(code, grain, alpha, scale, model, out_dir, max_time_over_L, snap_t
         "steps": int(forces.step.max()), "n_grains": n_atoms // (p.n_sub // p.n_grains),
         "n_subparticles": n_atoms,
         "I0": I0, "t_contact": t_c, "wall_s": wall, "cpu_s": res.cpu_s,
+        **({"code_timers_s": timers} if timers else {}),
         "ranks": 1 if code == "liggghts-ms" else np_,
         "max_rss_mb": res.max_rss_mb, "scene_version": SCENE_VERSION,
         "end_test": {"v_tol_over_v0": V_TOL, "impulse_tol_over_I0": IMP_TOL,

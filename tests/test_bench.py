@@ -123,5 +123,20 @@ def test_profile_table_reads_engine_times():
     assert p.share.sum() == pytest.approx(1.0)
     assert p.loc["scene Python", "cpu_s"] == pytest.approx(1.0)
     assert p.loc["InteractionLoop", "us_per_step_grain"] == pytest.approx(4e6 / 1e5)
+    lig = bench._engine_times({"code": "liggghts", "code_timers_s": {"Pair": 1.0, "Other": 3.0}})
+    assert lig == {"Pair": 1.0, "Other": 3.0, "total": 4.0}
     with pytest.raises(ValueError, match="ENGINE TIMES"):
         bench._engine_times({"log_tail": "IMPACT OVER case"})
+
+
+def test_liggghts_timers_summed_over_chunks():
+    """the breakdown LIGGGHTS prints after each run command, summed over the chunks"""
+    from harness import impact
+    one = ("Loop time of 0.5 on 1 procs for 100 steps with 437 atoms\n\n"
+           "Pair  time (%) = 0.1 (20)\nNeigh time (%) = 0.05 (10)\n"
+           "Comm  time (%) = 0.01 (2)\nOutpt time (%) = 0.001 (0.2)\n"
+           "Other time (%) = 0.339 (67.8)\n")
+    t = impact.liggghts_timers("step ...\n" + one + "thermo\n" + one)
+    assert t == pytest.approx({"Pair": 0.2, "Neigh": 0.1, "Comm": 0.02, "Outpt": 0.002,
+                               "Other": 0.678})
+    assert impact.liggghts_timers("no table") == {}
