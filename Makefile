@@ -117,7 +117,7 @@ error-vs-runtime: install
 	$(PY) -m harness.error_runtime --jobs $(JOBS)
 
 ## cost per case in each code (smoke, study, paper; sphere, rod3, cube8, bonded rod3; medians
-## of 3 repeats), 2 ranks, tuning, grain-count series -> results/bench/; timings: run it on an
+## of 3 repeats), 2 ranks, tuning, grain-count series, profile -> results/bench/; timings: run it on an
 ## idle machine (resumable; several hours here in all: BENCH_ARGS="--max-case-s 1800" skips
 ## the dearest runs)
 BENCH_ARGS ?=

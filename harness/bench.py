@@ -206,7 +206,8 @@ def run(parts, scales, grains, repeats: int, paper_repeats: int, max_case_s=None
             progress(f"bench: {case.name} {tag}: {s.get('status')} ({s.get('reason')})")
             continue
         rows.append({"code": code, "grain": grain, "scale": scale, "stack": stack,
-                     "tuning": ", ".join(f"{n} = {v:g}" for n, v in tune) or "default",
+                     "tuning": "profile" if tune == PROFILE else
+                     ", ".join(f"{n} = {v:g}" for n, v in tune) or "default",
                      "ranks": s.get("ranks", ranks), "repeat": k + 1, "slug_L": slug_L,
                      "n_grains": s["n_grains"], "n_subparticles": s["n_subparticles"],
                      "steps": s["steps"], "dt_over_te": s["dt_over_te"], "wall_s": s["wall_s"],
