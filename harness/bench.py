@@ -377,6 +377,13 @@ def plot(med: pd.DataFrame, path: str) -> None:
                   ls="-" if code == "yade" else "--", label=f"{code} {grain}")
         axs[0].loglog(d.n_grains, d.cpu_s, **kw)
         axs[1].loglog(d.n_grains, d.cpu_s / d.steps, **kw)
+    # the paper's cost of a rigid-grain case (section 2.4: 1-10 core-hours, Abaqus) and the
+    # issue's targets for the faster code (1 core-minute spheres, 10 cubes), at its grain count
+    n_paper = float(sweep.case("liggghts", "sphere", ALPHA, MU, "paper").spec.model.n_grains)
+    marks = [axs[0].vlines(n_paper, 3600, 36000, color="k", lw=4, alpha=0.35,
+                           label="the paper: 1-10 core-h (Abaqus)"),
+             axs[0].plot([n_paper] * 2, [60, 600], "k_", ms=14, mew=2,
+                         label="targets: 1 (spheres), 10 (cubes) core-min")[0]]
     if len(one):
         n = np.array([one.n_grains.min(), one.n_grains.max()], float)
         ref = one[one.n_grains == one.n_grains.min()]
@@ -387,7 +394,8 @@ def plot(med: pd.DataFrame, path: str) -> None:
         ax.set_xlabel("grains in the slug (smoke, study, paper, paper x2, x4)")
         ax.set_ylabel(ylab)
         ax.grid(alpha=0.3, which="both")
-        ax.legend(fontsize=7)
+    axs[0].legend(handles=marks, fontsize=7, loc="upper left")   # the codes: right panel
+    axs[1].legend(fontsize=7)
     fig.suptitle(f"Cost of one case, one core, medians (machine: {_machine()})", fontsize=8)
     fig.tight_layout()
     fig.savefig(path, dpi=120)
