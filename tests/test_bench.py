@@ -23,6 +23,20 @@ def test_plan_covers_codes_grains_scales_ranks_and_stacks():
     assert {t[3] for t in todo} == {1, 2} and {t[4] for t in todo} == {1, *bench.STACKS}
 
 
+def test_plan_tune_check_and_profile_follow_the_scenes_asked_for():
+    """the tuning check and the profile run once per code and scene, only for the grains and
+    scales asked for; a profiled run changes no setting"""
+    todo = bench.plan(["tune", "profile"], ["study", "paper"], ["sphere", "rod3", "cube8"],
+                      repeats=3, paper_repeats=1)
+    prof = [t for t in todo if t[6] == bench.PROFILE]
+    assert len(prof) == 2 * len(bench.PROFILE_SCENES) and {t[5] for t in prof} == {0}
+    check = [t for t in todo if t[6] == (("binsize_over_dp", 1.3),) and t[1] != bench.TUNE_GRAIN]
+    assert sorted({(t[1], t[2]) for t in check}) == [("cube8", "study"), ("sphere", "paper")]
+    assert len([t for t in check if t[2] == "paper"]) == 1       # paper_repeats
+    small = bench.plan(["tune", "profile"], ["study"], ["rod3"], repeats=3, paper_repeats=1)
+    assert not [t for t in small if t[1] != "rod3" or t[2] != "study"]
+
+
 def test_stacked_slug_is_the_same_grains_further_up():
     case = bench._case("liggghts", "sphere", "smoke")
     p = bench._stacked(case, 3)
