@@ -195,9 +195,11 @@ def run(parts, scales, grains, repeats: int, paper_repeats: int, max_case_s=None
                      + (f" (about {pred:.0f} s)" if pred else "")
                      + (f"; {el / 60:.0f} min so far" if ran else ""))
             extra = {"case_key": case.key(), "bench": {"stack": stack, "ranks": ranks}}
-            kw = ({"np": ranks, "yade_wrapper": "timed.py"} if tune == PROFILE and
-                  code == "yade" else {"np": ranks} if tune == PROFILE else
-                  {"np": ranks, "tuning": dict(tune) or None})
+            kw = {"np": ranks}
+            if tune != PROFILE:
+                kw["tuning"] = dict(tune) or None
+            elif code == "yade":      # LIGGGHTS' summaries carry its timers anyway
+                kw["yade_wrapper"] = "timed.py"
             if stack > 1:   # (the run's time bound follows the given packing's length)
                 kw["packing"] = _stacked(case, stack)
             s = impact.run_case(code, grain, ALPHA, scale, case.model, out, extra=extra, **kw)

@@ -8,9 +8,10 @@ At the end one line goes to the log:
 
     ENGINE TIMES {"ForceResetter": s, ..., "total": s}
 
-seconds in each engine (O.engines, their execTime: wall time, one thread here), and "total" the process' CPU
-seconds from the first step to the end: what the engines do not account for is the scene's
-own Python between steps (force sums, the overlap and energy watch, the end test). The
+seconds in each engine (O.engines, their execTime: wall time, one thread here), and "total"
+the process' CPU seconds from the case's set-up (its contact law) to the end: what the
+engines do not account for is loading the packing and the scene's own Python between steps
+(force sums, the overlap and energy watch, the end test). The
 timers cost a little themselves, so a timed run is not one of the benchmark's cost runs.
 """
 import json
@@ -20,29 +21,21 @@ import time
 
 from yade.wrapper import O
 
-HERE = os.path.dirname(os.path.abspath(sys.argv[0]))
-sys.path.insert(0, HERE)
-import common  # noqa: E402
+sys.path.insert(0, os.path.dirname(os.path.abspath(sys.argv[0])))
+from wrapping import after_contact_law, run_scene  # noqa: E402
 
-_contact_law = common.contact_law
 _T0 = []
 
 
-def contact_law(p):
-    out = _contact_law(p)        # after O.reset(): the engines of this case
+def start_timers(p):
     O.timingEnabled = True
     _T0.append(time.process_time())
-    return out
 
 
-common.contact_law = contact_law
-script = os.path.abspath(sys.argv[1])
-sys.argv = [script] + sys.argv[2:]
-# in this (the __main__) namespace: PyRunner commands look there
-__file__ = script
-exec(compile(open(script).read(), script, "exec"))
+after_contact_law(start_timers)
+run_scene(sys.argv[1:], globals())
 times = {}
-for e in O.engines:
+for e in O.engines:      # those of the last case in the table
     name = e.label or type(e).__name__
     times[name] = times.get(name, 0.0) + e.execTime * 1e-9   # ns
 times["total"] = time.process_time() - _T0[-1]

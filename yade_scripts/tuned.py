@@ -14,28 +14,20 @@ import sys
 
 from yade.wrapper import O, InsertionSortCollider
 
-HERE = os.path.dirname(os.path.abspath(sys.argv[0]))
-sys.path.insert(0, HERE)
-import common  # noqa: E402
+sys.path.insert(0, os.path.dirname(os.path.abspath(sys.argv[0])))
+from wrapping import after_contact_law, run_scene  # noqa: E402
 
 key, _, value = sys.argv[1].partition("=")
 if key != "verletDist":
     raise SystemExit(f"tuned.py: expected verletDist=VALUE, got {sys.argv[1]!r}")
 VERLET = float(value)
-_contact_law = common.contact_law
 
 
-def contact_law(p):
-    out = _contact_law(p)
+def set_verlet(p):
     for e in O.engines:
         if isinstance(e, InsertionSortCollider):
             e.verletDist = VERLET
-    return out
 
 
-common.contact_law = contact_law
-script = os.path.abspath(sys.argv[2])
-sys.argv = [script] + sys.argv[3:]
-# in this (the __main__) namespace: PyRunner commands such as bond_watch.step() look there
-__file__ = script
-exec(compile(open(script).read(), script, "exec"))
+after_contact_law(set_verlet)
+run_scene(sys.argv[2:], globals())
