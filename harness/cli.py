@@ -10,7 +10,7 @@ import os
 import json
 import sys
 
-from . import codes, params
+from . import codes, hand_runs, params
 
 
 def _model_args(p: argparse.ArgumentParser) -> None:
@@ -253,6 +253,9 @@ def build_parser() -> argparse.ArgumentParser:
     _model_args(rn)
     _np_arg(rn)
     rn.set_defaults(func=cmd_run)
+    hr = sub.add_parser("hand-runs", help="each deck's hand-run defaults (the harness' values "
+                        "for one smoke case) and the reference of its hand run")
+    hr.set_defaults(func=lambda args: hand_runs.main())
     return ap
 
 

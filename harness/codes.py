@@ -13,6 +13,7 @@ import shutil
 import subprocess
 import sys
 import time
+from contextlib import contextmanager
 from dataclasses import dataclass
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -161,11 +162,71 @@ def _run_measured(cmd, *, cwd, env, timeout):
     return p.returncode, out, ru
 
 
+_INDEX = re.compile(r"^\s*variable\s+(\w+)\s+index\s", re.M)
+_INCLUDE = re.compile(r"^\s*include\s+\$\{deck_dir\}/(\S+)", re.M)
+
+
+def deck_defaults(deck: str, deck_dir: str) -> set:
+    """the variables a deck (and what it includes from ${deck_dir}) gives hand-run defaults
+    (`variable X index ...`), the decomposition's procs_* aside"""
+    names, todo, seen = set(), [deck], set()
+    while todo:
+        path = todo.pop()
+        if path in seen or not os.path.exists(path):
+            continue
+        seen.add(path)
+        text = open(path).read()
+        names |= set(_INDEX.findall(text))
+        todo += [os.path.join(deck_dir, f) for f in _INCLUDE.findall(text)]
+    return {n for n in names if not n.startswith("procs_")}
+
+
+def check_deck_defaults(args) -> None:
+    """a harness run passes every variable its deck has a hand-run default for, so that no
+    default enters a result (nor the result's key: harness/sweep.scene_text)"""
+    args = list(args)
+    given = {args[i + 1]: args[i + 2] for i, a in enumerate(args[:-2]) if a == "-var"}
+    if "-in" not in args or "deck_dir" not in given:
+        return
+    missing = deck_defaults(args[args.index("-in") + 1], given["deck_dir"]) - set(given)
+    if missing:
+        raise ValueError(f"deck {args[args.index('-in') + 1]}: the harness does not pass "
+                         f"{', '.join(sorted(missing))}; a hand-run default would enter the "
+                         f"result")
+
+
+class Captured(Exception):
+    """raised by run() inside capture(): the code's inputs are kept, nothing ran"""
+
+    def __init__(self, code: str, args: list, files: str):
+        super().__init__(f"{code} not run: its inputs are in {files}")
+        self.code, self.args, self.files = code, args, files
+
+
+_CAPTURE = []
+
+
+@contextmanager
+def capture(dest: str):
+    """inside: the next code launched is not run; its arguments and the files of its work
+    folder (copied to dest) come back as a Captured exception (hand-run defaults)"""
+    _CAPTURE.append(dest)
+    try:
+        yield
+    finally:
+        _CAPTURE.pop()
+
+
 def run(code: str, args, *, cwd: str, log_path: str, timeout: float = 3600,
         np: int = 1) -> RunResult:
     """run one code, log to ``log_path``; raise CodeError on a missing code, crash or timeout.
     np > 1: LIGGGHTS and LAMMPS under mpirun with np ranks, YADE with np threads (-j); the
     CPU time is then that of every rank (the launcher's reaped children)."""
+    if code != "yade":
+        check_deck_defaults(args)
+    if _CAPTURE:
+        shutil.copytree(cwd, _CAPTURE[-1], dirs_exist_ok=True)
+        raise Captured(code, list(args), _CAPTURE[-1])
     if code == "yade" and np > 1:
         args = ["-j", str(np)] + list(args)
     cmd = (mpi_prefix(code, np) if code != "yade" else []) + [executable(code)] + list(args)

@@ -137,23 +137,42 @@ def chunk_steps(m) -> int:
     return max(1, int(round(CHUNK_TE / m.dt_over_te)))
 
 
-# the run watch (every step): a stable run of this dissipative scene never gains kinetic
-# energy; overlaps are 10-15% of d_p at 100 m/s, and near the radius the linear law is
-# meaningless; the momentum balance closes to 1e-5 I0 (LIGGGHTS) and 1e-15 (YADE) when stable
+# the run watch: a stable run of this dissipative scene never gains kinetic energy; overlaps
+# are 10-15% of d_p at 100 m/s, and near the radius the linear law is meaningless; the momentum
+# balance closes to 1e-5 I0 (LIGGGHTS) and 1e-15 (YADE) when stable
 KE_TOL = 0.01
 OVERLAP_TOL = 0.4       # of d_p: 80% of the radius (YADE's facet contact ends at the radius)
 BALANCE_TOL = 1e-3
+# LIGGGHTS reads its watch every WATCH_TE contact times, not every step (the reductions over
+# all atoms cost 24-29% of a run). An energy gain only grows, so a sample sees it; an overlap
+# peaks once per contact, so the sample nearest the peak of a contact lasting T sees at least
+# cos(pi dt_w / 2T) of it (a half sine): the overlap bound is tightened by that factor, and a
+# run that overlapped the target by more than OVERLAP_TOL d_p at any step is still flagged.
+WATCH_TE = 0.5
 
 
-def watch_run(code: str, forces: pd.DataFrame, d_p: float) -> dict:
-    """the instability indicators of one run from its per-step log: the largest kinetic
-    energy over the first step's (the atoms' for LIGGGHTS: the same ratio for rigid bodies),
-    and the deepest sub-particle overlap with the target over d_p."""
-    ke = forces.ke.to_numpy()
+def watch_steps(m) -> int:
+    """steps between two readings of the LIGGGHTS watch at the model's time step"""
+    return max(1, int(round(WATCH_TE / m.dt_over_te)))
+
+
+def overlap_tol(m, every: int) -> float:
+    """the bound on the sampled overlap (in d_p) that keeps OVERLAP_TOL on the true one"""
+    T = m.contact_time("target")
+    return OVERLAP_TOL * math.cos(min(math.pi / 2, math.pi * every * m.dt / (2 * T)))
+
+
+def watch_run(code: str, forces: pd.DataFrame, d_p: float, watch: pd.DataFrame = None) -> dict:
+    """the instability indicators of one run from its log (``watch``: LIGGGHTS' sampled
+    one, else the per-step force log): the largest kinetic energy over the first reading's
+    (the atoms' for LIGGGHTS: the same ratio for rigid bodies), and the deepest sub-particle
+    overlap with the target over d_p."""
+    w = forces if watch is None else watch
+    ke = w.ke.to_numpy()
     if code != "yade":
-        overlap = max(0.0, -float(forces.gapmin.min()))
+        overlap = max(0.0, -float(w.gapmin.min()))
     else:
-        overlap = float(forces.overlap.max())
+        overlap = float(w.overlap.max())
     ke0 = ke[0] if len(ke) and ke[0] > 0 else float("nan")
     return {"ke_max_over_ke0": float(np.max(ke) / ke0) if len(ke) else float("nan"),
             "max_target_overlap_over_dp": overlap / d_p}
@@ -500,6 +519,7 @@ def _run_case(code, grain, alpha, scale, model, out_dir, max_time_over_L, snap_t
         t_tail = float((p.pos @ n).max() / n[2] / m.v0 + 2 * spec.slug_D / m.v0)
         t_c = contact_time(alpha, m.v0, 2 * p.radius[0])
         timers = {}     # the code's own breakdown of its time, where it prints one
+        watch_log, watch_every = None, 1   # LIGGGHTS: its watch file, read every few steps
         snap_every = int(round(SNAP_DTBAR * spec.slug_L / m.v0 / dt)) if snap_tbar else 0
         # YADE writes only the steps of LIGGGHTS' dumps nearest the times asked for
         snap_steps = sorted({snap_every * int(round((t_c + tb * spec.slug_L / m.v0) / dt
@@ -508,6 +528,8 @@ def _run_case(code, grain, alpha, scale, model, out_dir, max_time_over_L, snap_t
         if code in ("liggghts", "liggghts-ms"):
             ms = code == "liggghts-ms"
             forces_path = os.path.join(work, "forces.txt")
+            watch_path = os.path.join(work, "watch.txt")
+            watch_every = watch_steps(m)
             final = os.path.join(work, "final.dump")
             if ms:
                 scene = multisphere_scene(grain, alpha, spec, m, work, box)
@@ -527,7 +549,8 @@ def _run_case(code, grain, alpha, scale, model, out_dir, max_time_over_L, snap_t
                         "chunk": chunk, "max_chunks": max_chunks, "nx": n[0], "ny": n[1],
                         "nz": n[2], "v_tol": V_TOL * m.v0, "hw": W / 2, "hl": Lt / 2,
                         "imp_tol": IMP_TOL * I0, "snap_every": snap_every, "snap_dir": work,
-                        "forces": forces_path, "final": final, **scene,
+                        "forces": forces_path, "watch": watch_path,
+                        "watch_every": watch_every, "final": final, **scene,
                         **mapping.liggghts_vars(m)})
             # multisphere: its own insertion, which MPI would change (dem-facts): one rank
             res = codes.run("liggghts", args, cwd=work, log_path=os.path.join(work, "log"),
@@ -547,6 +570,7 @@ def _run_case(code, grain, alpha, scale, model, out_dir, max_time_over_L, snap_t
                            "volume_fraction": spec.volume_fraction * n_ins / spec.model.n_grains
                            / MS_STRETCH}
             forces = pd.read_csv(forces_path, sep=" ", engine="c")  # fix print: single spaces
+            watch_log = pd.read_csv(watch_path, sep=" ", engine="c")
             fin = np.loadtxt(final, skiprows=9, ndmin=2)
             n_final = len(fin)
             # the balance closes at the last chunk with every grain still in the box
@@ -619,7 +643,8 @@ def _run_case(code, grain, alpha, scale, model, out_dir, max_time_over_L, snap_t
         impulse -= 0.5 * F[-1] * dt
     balance = float(np.linalg.norm(impulse + (p_final - p_initial))) / I0 \
         if p_final is not None else float("nan")
-    watch = watch_run(code, forces, m.d_p)
+    watch = watch_run(code, forces, m.d_p, watch_log)
+    tol_overlap = OVERLAP_TOL if watch_log is None else overlap_tol(m, watch_every)
     # a run cut by the time bound still counts when the transmitted momentum has stopped
     # changing: grains rebounding into the incoming slug keep touching the target with small
     # impulses for a long time at study scale and beyond (measured: 0.3% of I0 over 1.2 ms)
@@ -627,15 +652,17 @@ def _run_case(code, grain, alpha, scale, model, out_dir, max_time_over_L, snap_t
     tail_I = float(np.linalg.norm(F_all[last].sum(axis=0))) * dt / I0
     tail = {"converged": bool(tail_I <= TAIL_TOL), "impulse_over_I0": tail_I}
     status, reason = "ok", ""
-    if not np.all(np.isfinite(forces.to_numpy())):
+    if not (np.all(np.isfinite(forces.to_numpy())) and
+            (watch_log is None or np.all(np.isfinite(watch_log.to_numpy())))):
         status, reason = "unstable", "NaN in the target force or the kinetic energy"
     elif watch["ke_max_over_ke0"] > 1 + KE_TOL:
         status, reason = "unstable", (f"kinetic energy rose to {watch['ke_max_over_ke0']:.4f} "
                                       f"of its initial value (allowed 1 + {KE_TOL:g})")
-    elif watch["max_target_overlap_over_dp"] > OVERLAP_TOL:
+    elif watch["max_target_overlap_over_dp"] > tol_overlap:
         status, reason = "unstable", (f"a sub-particle overlapped the target by "
                                       f"{watch['max_target_overlap_over_dp']:.2f} d_p (allowed "
-                                      f"{OVERLAP_TOL:g} d_p: the linear law means nothing there)")
+                                      f"{tol_overlap:.3g} d_p: the linear law means nothing "
+                                      f"beyond {OVERLAP_TOL:g} d_p)")
     elif not finished and not tail["converged"]:
         status, reason = "failed", (f"the impact did not end within the time bound and the "
                                     f"target took {tail['impulse_over_I0']:.1e} I0 over its last "
@@ -659,6 +686,7 @@ def _run_case(code, grain, alpha, scale, model, out_dir, max_time_over_L, snap_t
                      "the time bound, momentum converged" if tail["converged"] else
                      "the time bound", "last_chunks_impulse_over_I0": tail_I}, "status": status, "reason": reason,
         "momentum_balance_error": balance, "momentum_balance_step": step_b, **watch,
+        "watch": {"every_steps": watch_every, "overlap_tol_over_dp": tol_overlap},
         "IT_error_if_logged_every_k_steps": sampling_errors(forces, dt),
         "subparticles_left_box": n_atoms - n_final, **mom, **(extra or {}),
     }
