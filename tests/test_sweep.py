@@ -9,7 +9,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from harness import impact, report_impact, sweep
+from harness import codes, impact, report_impact, sweep
 from harness.figures_impact import aggregate
 
 
@@ -119,3 +119,45 @@ def test_one_seed_case_borrows_the_mu1_spread():
     row = r[(r.mu_T == 0.0) & (r.quantity == "I_T/I0")].iloc[0]
     assert row.noise_from == "spread at mu_T = 1"
     assert row.noise == pytest.approx(math.sqrt(2) * 0.01, rel=1e-9)
+
+
+def test_key_reads_commands_not_comments_or_hand_run_defaults(tmp_path, monkeypatch):
+    deck = tmp_path / "in.x"
+    base = "variable deck_dir index d\ninclude ${deck_dir}/defaults/x.in\nfix a all nve  # why\n"
+    deck.write_text(base)
+    c = sweep.case("liggghts", "sphere", 45, 1.0, "smoke")
+    monkeypatch.setattr(sweep, "SCENE_FILES", {"liggghts": [str(deck)]})
+    k0 = c.key()
+    deck.write_text("# a new comment\n\n" + base.replace("# why", "# because") +
+                    "variable procs_x index *\nprocessors ${procs_x} * 1\nvariable v index 3\n")
+    assert c.key() == k0                       # comments, defaults, decomposition
+    deck.write_text(base + 'print "a # inside quotes is text"\n')
+    assert c.key() != k0                       # a command
+    deck.write_text(base.replace("nve", "nve/sphere"))
+    assert c.key() != k0
+
+
+def test_a_deck_default_the_harness_does_not_pass_is_refused(tmp_path):
+    (tmp_path / "defaults").mkdir()
+    (tmp_path / "defaults" / "x.in").write_text("variable dt index 1e-7\nvariable kn index 1\n")
+    (tmp_path / "in.x").write_text("variable deck_dir index .\n"
+                                   "include ${deck_dir}/defaults/x.in\nvariable procs_x index *\n")
+    args = ["-in", str(tmp_path / "in.x"), "-var", "deck_dir", str(tmp_path), "-var", "dt", "1"]
+    assert codes.deck_defaults(str(tmp_path / "in.x"), str(tmp_path)) == {"deck_dir", "dt", "kn"}
+    with pytest.raises(ValueError, match="does not pass kn"):
+        codes.check_deck_defaults(args)
+    codes.check_deck_defaults(args + ["-var", "kn", "2"])
+
+
+def test_liggghts_watch_sampling_keeps_the_overlap_bound():
+    m = sweep.case("liggghts", "sphere", 45, 1.0, "smoke").model
+    every = impact.watch_steps(m)
+    assert every == round(impact.WATCH_TE / m.dt_over_te) == 5
+    # a half-sine overlap of the target contact's duration, sampled at the worst phase (the
+    # peak midway between two readings), is seen at exactly the tightened bound's fraction
+    T, dt = m.contact_time("target"), m.dt
+    t = np.arange(0.0, T, every * dt) + (T / 2 - every * dt / 2) % (every * dt)
+    seen = np.sin(np.pi * t / T).max()
+    assert seen == pytest.approx(impact.overlap_tol(m, every) / impact.OVERLAP_TOL, rel=1e-9)
+    assert impact.overlap_tol(m, 1) < impact.OVERLAP_TOL      # every step: nearly the bound
+    assert impact.overlap_tol(m, 1) > 0.99 * impact.OVERLAP_TOL

@@ -1,0 +1,36 @@
+"""Decks run by hand (harness/hand_runs.py): their defaults are the harness' own values for
+their smoke case, and the hand run reproduces its committed reference and the harness' run."""
+import os
+import re
+
+import pytest
+
+from harness import hand_runs
+
+pytestmark = pytest.mark.codes
+
+
+@pytest.mark.parametrize("deck", sorted(hand_runs.DECKS))
+def test_defaults_are_the_harness_values(deck, tmp_path):
+    """params is the one source of truth: a changed parameter model makes the committed
+    defaults stale (rewrite them with `python -m harness hand-runs`)"""
+    got = hand_runs.captured_args(deck, str(tmp_path))
+    text = open(os.path.join(hand_runs._dirs(deck)[2], deck.replace("in.", "", 1) + ".in")).read()
+    defaults = dict(re.findall(r"^variable (\w+)\s+index (\S+)", text, re.M))
+    assert set(defaults) == set(got) - {"deck_dir"}
+    for k, v in defaults.items():
+        if "/" not in v and k not in ("snap_every", "snap_dir") + hand_runs.DECKS[deck][2]:
+            assert v == got[k], k
+
+
+@pytest.mark.parametrize("deck", sorted(hand_runs.DECKS))
+def test_hand_run_reproduces_its_reference(deck, tmp_path):
+    """one rank on this binary is deterministic (measured: bit-identical momenta), so the hand
+    run must give its reference and the harness' run of the same case to round-off (1e-12)"""
+    res = hand_runs.hand_run(deck, str(tmp_path))
+    assert res.returncode == 0, res.stdout[-2000:]
+    got = hand_runs.momenta(deck, str(tmp_path))
+    ref = hand_runs.reference(deck)
+    for q in ("IT_over_I0", "IT_z_over_I0", "IT_y_over_I0", "JT_y_over_I0"):
+        assert got[q] == pytest.approx(ref["hand_run"][q], rel=1e-12, abs=1e-14), q
+        assert got[q] == pytest.approx(ref["harness"][q], rel=1e-12, abs=1e-14), q
