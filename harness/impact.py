@@ -552,7 +552,7 @@ def _run_case(code, grain, alpha, scale, model, out_dir, max_time_over_L, snap_t
                         "forces": forces_path, "watch": watch_path,
                         "watch_every": watch_every, "final": final, **scene,
                         **mapping.liggghts_vars(m)})
-            # multisphere: its own insertion, which MPI would change (dem-facts): one rank
+            # multisphere: its own insertion, which MPI would change (docs/code-facts.md): one rank
             res = codes.run("liggghts", args, cwd=work, log_path=os.path.join(work, "log"),
                             timeout=6 * 3600, np=1 if ms else np_)
             n_atoms, scale_p = p.n_sub, 1.0

@@ -3,7 +3,7 @@
 The physics is one law (params.Model); the codes differ only in how they are told it:
 
 * YADE ViscElMat holds per-*material* kn, ks, cn; a contact gets a1*a2/(a1+a2) of the two
-  materials' values (measured, see dem-facts.md and tests/test_verification.py; the docstring's
+  materials' values (measured, see docs/code-facts.md and tests/test_verification.py; the docstring's
   2*a1*a2/(a1+a2) is not what runs). Grain values are therefore doubled, and the target's are
   solved so that the grain-target contact gets the paper's value. Friction is per material pair
   through MatchMaker. YADE always clips the normal force at zero.

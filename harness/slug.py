@@ -14,7 +14,7 @@ starts again from step (i).
 
 Why LIGGGHTS: the construction is the most expensive run of the study (tens of thousands of
 steps of the whole slug), and LIGGGHTS was 10x faster than YADE on the same slug
-(dem-facts.md); its ``fix rigid`` reads bodies from a data file written by harness/packing.py.
+(docs/code-facts.md); its ``fix rigid`` reads bodies from a data file written by harness/packing.py.
 
 Construction-only settings (``BUILD``) are recorded in the packing's provenance. The contact
 law is the paper's with two changes that only affect how fast the pack forms: a softer spring

@@ -60,7 +60,7 @@ def test_target_damping_readings():
     zt = ZETA * math.sqrt(2)
     assert lit.restitution("target") == pytest.approx(
         math.exp(-math.pi * zt / math.sqrt(1 - zt * zt)), rel=1e-12)
-    assert lit.restitution("target") == pytest.approx(0.602, abs=1e-3)  # dem-facts: "about 0.60"
+    assert lit.restitution("target") == pytest.approx(0.602, abs=1e-3)  # docs/code-facts.md: 0.602
     w0 = math.sqrt(0.69e6 / M_P)
     assert lit.contact_time("target") == pytest.approx(math.pi / (w0 * math.sqrt(1 - zt * zt)),
                                                        rel=1e-12)  # 2.117 us
@@ -74,7 +74,7 @@ def test_target_damping_readings():
 
 def test_clipped_law_options():
     eq23 = make_model(options={"normal_force": "clipped", "damping": "eq2.3"})
-    # the paper's gamma under the clip restitutes more (dem-facts: YADE measured 0.7186 at
+    # the paper's gamma under the clip restitutes more (docs/code-facts.md: YADE measured 0.7186 at
     # t_e/400; the step error there is +0.0004)
     assert eq23.restitution("grain") == pytest.approx(0.7182, abs=2e-4)
     match = make_model(options={"normal_force": "clipped", "damping": "match_e"})

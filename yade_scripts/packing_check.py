@@ -1,7 +1,7 @@
 # -*- coding: utf-8 -*-
 """Load a code-neutral packing as YADE clumps and report what YADE sees: mass, momentum,
-centroid and inertia of the whole slug (used by tests/test_packing_codes.py to prove that every
-code starts from the same state).
+centroid and inertia of the whole slug (tests/test_slug.py::test_every_code_sees_the_same_slug:
+every code starts from the same state).
 
     yade -n -x yade_scripts/packing_check.py PACKING.csv VZ OUT.json
 
