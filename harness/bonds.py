@@ -116,19 +116,6 @@ class Beam:
     def V_p(self) -> float:
         return 2.0 * self.M_p / self.L
 
-    # plastic end displacement per unit plastic strain, each mode alone
-    @property
-    def u_per_strain(self) -> float:
-        return self.L
-
-    @property
-    def theta_per_strain(self) -> float:
-        return 2.0 * self.L / self.d
-
-    @property
-    def phi_per_strain(self) -> float:
-        return 2.0 * math.sqrt(3.0) * self.L / self.d
-
     def record(self) -> dict:
         return {"L": self.L, "d_b": self.d, "E_b": self.E, "G_b": self.G, "nu_b": self.nu,
                 "A_b": self.A, "I_b": self.I, "J_b": self.J, "shear_theory": self.shear,

@@ -167,7 +167,7 @@ def fig8(scale: str, seeds=(1,)) -> str:
             axs[0].plot(paper.PHI[s["grain"]], s["value"], "k*", ms=12)
     axs[0].plot([], [], "k*", ms=10, label="paper: I_T/I0 = 0.76 (Phi 1), 0.80 (Phi 4)")
     axs[1].axhline(0.0, color="k", lw=0.8, ls=":")
-    ratio, quote = paper.CUBE_OVER_SPHERE_FRICTION
+    ratio, _ = paper.CUBE_OVER_SPHERE_FRICTION
     sph = agg[(agg.grain == "sphere") & (agg.mu_T == 1.0)].IT_z_minus_y_over_I0.mean()
     if np.isfinite(sph):
         axs[1].plot(1, ratio * sph, "k*", ms=12,

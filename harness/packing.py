@@ -17,7 +17,6 @@ every code starts from the identical state.
 """
 from __future__ import annotations
 
-import csv
 import json
 import os
 from dataclasses import dataclass, field
@@ -179,9 +178,3 @@ def concat(parts: List[Packing]) -> Packing:
                    shape=shapes.pop() if len(shapes) == 1 else "mixed",
                    bonds=np.vstack(bonds) if bonds else np.zeros((0, 3), int),
                    meta=dict(parts[0].meta))
-
-
-def read_csv_rows(path: str):
-    """stdlib reader (for YADE's Python, which has no pandas): list of dicts of floats."""
-    with open(path) as f:
-        return [{k: float(v) for k, v in r.items()} for r in csv.DictReader(f)]
