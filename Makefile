@@ -15,7 +15,7 @@ export DEM_NP := $(NP)
 SWEEP = $(HARNESS) sweep --scale $(SCALE) --seeds $(SEEDS) --jobs $(JOBS) --keep-going
 FIGS = $(PY) -m harness.figures_impact --scale $(SCALE) --seeds $(SEEDS)
 
-.PHONY: install test test-all verify packings packing-figures fig5 fig6 fig7 fig8 report \
+.PHONY: install test test-all check-results verify packings packing-figures fig5 fig6 fig7 fig8 report \
         scale-check fig9 fig11 fig12 figA1 fracture-report exp-cumulative-axial bond-checks stability error-vs-runtime bench clean
 
 # fracture figures: FSCALE=smoke (default, committed: a bonded slug at vbar0 = 0.113 lasts
@@ -29,6 +29,11 @@ install:
 ## the tests CI runs (everything but the `slow` marker; about 4 minutes)
 test: install
 	$(PY) -m pytest -q -m "not slow"
+
+## a fresh clone regenerates every committed figure, table and report from committed data,
+## identical but for the date of making (CI runs it; about a minute, no code launched)
+check-results: install
+	$(HARNESS) check-results
 
 ## every test, slow ones included
 test-all: install

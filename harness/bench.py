@@ -48,7 +48,7 @@ import numpy as np
 import pandas as pd
 
 from . import impact, sweep
-from .io import atomic_write
+from .io import atomic_write, out_path
 
 OUT = os.path.join(sweep.codes.REPO, "results", "bench")
 ALPHA, MU = 45.0, 1.0
@@ -430,25 +430,27 @@ def main(argv=None) -> int:
         print("bench: no successful runs", file=sys.stderr)
         return 4
     med = medians(df)
-    os.makedirs(OUT, exist_ok=True)
-    atomic_write(os.path.join(OUT, "runs.csv"), df.drop(columns=["engine_times"]).to_csv(
+    out = out_path("bench")
+    os.makedirs(out, exist_ok=True)
+    atomic_write(os.path.join(out, "runs.csv"), df.drop(columns=["engine_times"]).to_csv(
         index=False, float_format="%.6g"))
-    atomic_write(os.path.join(OUT, "medians.csv"), med.to_csv(index=False, float_format="%.5g"))
-    atomic_write(os.path.join(OUT, "scaling.csv"), scaling(med).to_csv(index=False,
+    atomic_write(os.path.join(out, "medians.csv"), med.to_csv(index=False, float_format="%.5g"))
+    atomic_write(os.path.join(out, "scaling.csv"), scaling(med).to_csv(index=False,
                                                                        float_format="%.3f"))
-    atomic_write(os.path.join(OUT, "scaling_local.csv"),
+    atomic_write(os.path.join(out, "scaling_local.csv"),
                  local_scaling(med).to_csv(index=False, float_format="%.3f"))
     pt = profile_table(df)
     if len(pt):
-        atomic_write(os.path.join(OUT, "profile.csv"), pt.to_csv(index=False,
+        atomic_write(os.path.join(out, "profile.csv"), pt.to_csv(index=False,
                                                                  float_format="%.4g"))
     tt = tuning_table(df, _study_seed_spread())
     if len(tt):
-        atomic_write(os.path.join(OUT, "tuning.csv"), tt.to_csv(index=False,
+        atomic_write(os.path.join(out, "tuning.csv"), tt.to_csv(index=False,
                                                                 float_format="%.5g"))
-    atomic_write(os.path.join(OUT, "machine.txt"), _machine() + "\n")
-    plot(med, os.path.join(OUT, "cost.png"))
-    print(f"bench: {len(df)} runs -> {OUT}")
+    if not args.kept_only:   # the machine the kept runs were timed on stays on record
+        atomic_write(os.path.join(out, "machine.txt"), _machine() + "\n")
+    plot(med, os.path.join(out, "cost.png"))
+    print(f"bench: {len(df)} runs -> {out}")
     return 0
 
 

@@ -11,6 +11,7 @@ import json
 import sys
 
 from . import codes, hand_runs, params
+from .io import RESULTS, out_path
 
 
 def _model_args(p: argparse.ArgumentParser) -> None:
@@ -70,8 +71,13 @@ def cmd_verify(args) -> int:
 def cmd_verify_report(args) -> int:
     from . import report_verification
     model = _model(args)
-    docs = report_verification.run_all(args.codes, model,
-                                       progress=lambda s: print(s, file=sys.stderr))
+    if args.from_json:    # the committed documents: nothing run (make check-results)
+        docs = [json.load(open(os.path.join(RESULTS, "verification", f"{c}.json")))
+                for c in args.codes]
+    else:
+        docs = report_verification.run_all(args.codes, model,
+                                           progress=lambda s: print(s, file=sys.stderr))
+    args.out = args.out or out_path("verification")
     report_verification.write(docs, args.out, model)
     failed = sum(not t["passed"] for d in docs for t in d["tests"])
     print(f"wrote {args.out}/README.md: {sum(len(d['tests']) for d in docs)} checks in "
@@ -202,7 +208,9 @@ def build_parser() -> argparse.ArgumentParser:
     r = sub.add_parser("verify-report", help="verification suite in several codes, written to "
                        "results/verification/ (make verify)")
     r.add_argument("--codes", nargs="+", default=list(codes.CODES), choices=codes.CODES)
-    r.add_argument("--out", default="results/verification")
+    r.add_argument("--out", default=None, help="default: results/verification")
+    r.add_argument("--from-json", action="store_true", help="the report from the committed "
+                   "results/verification/<code>.json documents: nothing run")
     _model_args(r)
     r.set_defaults(func=cmd_verify_report)
     pk = sub.add_parser("pack", help="build (or take from the cache) a slug packing")
@@ -256,6 +264,9 @@ def build_parser() -> argparse.ArgumentParser:
     hr = sub.add_parser("hand-runs", help="each deck's hand-run defaults (the harness' values "
                         "for one smoke case) and the reference of its hand run")
     hr.set_defaults(func=lambda args: hand_runs.main())
+    cr = sub.add_parser("check-results", help="regenerate every committed figure, table and "
+                        "report from committed data into a temporary folder and compare")
+    cr.set_defaults(func=lambda args: __import__("harness.check_results").check_results.main())
     return ap
 
 

@@ -33,7 +33,7 @@ import numpy as np
 import pandas as pd
 
 from . import sweep
-from .io import atomic_write
+from .io import atomic_write, out_path, read_table, write_table
 from .params import BONDED_DT_OVER_TE as BONDED_DT
 
 OUT = os.path.join(sweep.codes.REPO, "results", "error_vs_runtime")
@@ -237,22 +237,28 @@ def main(argv=None) -> int:
     ap.add_argument("--scales", nargs="+", default=["smoke", "study"],
                     choices=("smoke", "study", "paper"))
     ap.add_argument("--jobs", type=int, default=1)
+    ap.add_argument("--from-table", action="store_true", help="errors, cheapest steps and "
+                    "plots from the committed runs.csv alone (logging.csv needs the summaries)")
     args = ap.parse_args(argv)
-    cs = cases(tuple(args.scales))
-    res = sweep.run(cs, jobs=args.jobs, progress=lambda s: print(s, flush=True))
-    runs = pd.DataFrame([_row(c, s) for c, s in zip(dict.fromkeys(cs), res)])
+    out = out_path("error_vs_runtime")
+    os.makedirs(out, exist_ok=True)
+    if args.from_table:
+        runs = read_table(os.path.join(OUT, "runs.csv"))
+    else:
+        cs = cases(tuple(args.scales))
+        res = sweep.run(cs, jobs=args.jobs, progress=lambda s: print(s, flush=True))
+        runs = write_table(os.path.join(out, "runs.csv"), pd.DataFrame(
+            [_row(c, s) for c, s in zip(dict.fromkeys(cs), res)]), "%.6g")
+        atomic_write(os.path.join(out, "logging.csv"),
+                     logging_errors(list(dict.fromkeys(cs)), res).to_csv(index=False,
+                                                                          float_format="%.4g"))
     err = errors(runs)
-    os.makedirs(OUT, exist_ok=True)
-    atomic_write(os.path.join(OUT, "runs.csv"), runs.to_csv(index=False, float_format="%.6g"))
-    atomic_write(os.path.join(OUT, "errors.csv"), err.to_csv(index=False, float_format="%.4g"))
-    atomic_write(os.path.join(OUT, "logging.csv"),
-                 logging_errors(list(dict.fromkeys(cs)), res).to_csv(index=False,
-                                                                      float_format="%.4g"))
-    atomic_write(os.path.join(OUT, "cheapest.csv"),
+    atomic_write(os.path.join(out, "errors.csv"), err.to_csv(index=False, float_format="%.4g"))
+    atomic_write(os.path.join(out, "cheapest.csv"),
                  cheapest(err).to_csv(index=False, float_format="%.4g"))
     for q in BONDED_QUANTITIES:
-        plot(err, q, os.path.join(OUT, f"work_precision_{q}.png"))
-    print(f"error-vs-runtime: {len(runs)} runs -> {OUT}")
+        plot(err, q, os.path.join(out, f"work_precision_{q}.png"))
+    print(f"error-vs-runtime: {len(runs)} runs -> {out}")
     return 0
 
 

@@ -25,7 +25,7 @@ import numpy as np
 import pandas as pd
 
 from . import codes, fracture, impact, sweep
-from .io import atomic_write
+from .io import out_path, read_table, write_table
 
 OUT = os.path.join(codes.REPO, "results", "experiments")
 WRAPPER = "cumulative_axial.py"
@@ -104,8 +104,7 @@ def run(jobs: int = 1, progress=print):
     df = pd.DataFrame(rows)
     out = os.path.join(OUT, "cumulative_axial")
     os.makedirs(out, exist_ok=True)
-    atomic_write(os.path.join(out, "cumulative_axial.csv"), df.to_csv(index=False,
-                                                                      float_format="%.6g"))
+    df = write_table(os.path.join(out, "cumulative_axial.csv"), df, "%.6g")
     _plot(df, os.path.join(out, "cumulative_axial.png"))
     return df
 
@@ -138,7 +137,14 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("experiment", choices=("cumulative-axial",))
     ap.add_argument("--jobs", type=int, default=1)
+    ap.add_argument("--from-table", action="store_true", help="the figure from the committed "
+                    "table alone: nothing run, no summary read")
     a = ap.parse_args(argv)
+    if a.from_table:
+        df = read_table(os.path.join(OUT, "cumulative_axial", "cumulative_axial.csv"))
+        os.makedirs(out_path("experiments", "cumulative_axial"), exist_ok=True)
+        _plot(df, out_path("experiments", "cumulative_axial", "cumulative_axial.png"))
+        return 0
     print(run(a.jobs, progress=lambda s: print(s, flush=True)).to_string(index=False))
     return 0
 

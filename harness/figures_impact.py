@@ -18,9 +18,8 @@ import numpy as np
 import pandas as pd
 
 from . import paper, sweep
-from .io import atomic_write
+from .io import atomic_write, out_path
 
-RESULTS = os.path.join(sweep.codes.REPO, "results")
 STYLE = {"yade": dict(marker="o", ls="-", mfc=None, cube="D"),
          "liggghts": dict(marker="s", ls="--", mfc="none", cube="d"),
          # LIGGGHTS multisphere bodies from its own insertion (mu_T = 1 only)
@@ -61,7 +60,7 @@ def aggregate(df: pd.DataFrame) -> pd.DataFrame:
 
 def out_dir(fig: str, scale: str) -> str:
     """results/<fig>/ for the default scale, results/<fig>/<scale>/ for the others."""
-    d = os.path.join(RESULTS, fig)
+    d = out_path(fig)
     return d if scale == sweep.DEFAULT_SCALE else os.path.join(d, scale)
 
 

@@ -10,11 +10,10 @@ import numpy as np
 
 from . import slug
 from .grains import quat_to_matrix
-from .io import write_json
+from .io import out_path, write_json
 from .packing import Packing
 from .params import GRAIN_SHAPES
 
-OUT = os.path.join(slug.REPO, "results", "packings")
 
 
 def section(p: Packing, ax, title: str) -> None:
@@ -42,7 +41,7 @@ def main(scale: str = "paper") -> int:
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    os.makedirs(OUT, exist_ok=True)
+    os.makedirs(out_path("packings"), exist_ok=True)
     found = []
     for g in GRAIN_SHAPES:
         spec = slug.spec_for(g, scale, 1)
@@ -69,7 +68,7 @@ def main(scale: str = "paper") -> int:
     axes[0][0].set_ylabel("z (mm)")
     fig.suptitle(f"Sections y = 0 through the {scale}-scale slugs (colour: grain)", fontsize=9)
     fig.tight_layout()
-    fig.savefig(os.path.join(OUT, f"sections_{scale}.png"), dpi=150)
+    fig.savefig(out_path("packings", f"sections_{scale}.png"), dpi=150)
     plt.close(fig)
     rods = [(g, p) for g, p in found if g.startswith("rod")]
     if rods:
@@ -84,9 +83,9 @@ def main(scale: str = "paper") -> int:
         ax.set_ylabel("probability density")
         ax.legend(fontsize=7)
         fig.tight_layout()
-        fig.savefig(os.path.join(OUT, f"rod_orientations_{scale}.png"), dpi=150)
+        fig.savefig(out_path("packings", f"rod_orientations_{scale}.png"), dpi=150)
         plt.close(fig)
-    write_json(os.path.join(OUT, f"summary_{scale}.json"), summary)
+    write_json(out_path("packings", f"summary_{scale}.json"), summary)
     write_table()
     print(json.dumps(summary, indent=1))
     return 0
@@ -104,7 +103,7 @@ def write_table() -> None:
             "| deepest overlap / d_p | tries | build wall time (s) |",
             "|---|---|---|---|---|---|---|---|---|---|---|"]
     for scale in ("smoke", "study", "paper"):
-        path = os.path.join(OUT, f"summary_{scale}.json")
+        path = out_path("packings", f"summary_{scale}.json")
         if not os.path.exists(path):
             continue
         for g, s in json.load(open(path)).items():
@@ -116,7 +115,7 @@ def write_table() -> None:
     rows += ["", "Figures: `sections_<scale>.png` (a cut y = 0 through each slug, like the "
              "paper's Fig. 4d), `rod_orientations_<scale>.png` (|cos| of the rod axes against "
              "the isotropic distribution)."]
-    atomic_write(os.path.join(OUT, "README.md"), "\n".join(rows) + "\n")
+    atomic_write(out_path("packings", "README.md"), "\n".join(rows) + "\n")
 
 
 if __name__ == "__main__":

@@ -22,13 +22,13 @@ import argparse
 import math
 import os
 import sys
-from typing import Dict, List
+from typing import List
 
 import numpy as np
 import pandas as pd
 
 from . import sweep
-from .io import atomic_write
+from .io import RESULTS, atomic_write, out_path, read_table
 from .params import BONDED_DT_OVER_TE, make_model
 
 REPO = sweep.codes.REPO
@@ -271,6 +271,16 @@ def plot_a1(df: pd.DataFrame, path: str) -> None:
     plt.close(fig)
 
 
+def _cases_and_summaries(fig: str, a):
+    cases = list(dict.fromkeys(FIGURE_CASES[fig](a.scale)))
+    for c in cases:       # every case validates before anything runs
+        c.model, c.spec
+    if a.cached_only:
+        return cases, [sweep.cached(c, failed=True) or {"status": "not run", "reason": ""}
+                       for c in cases]
+    return cases, run_cases(cases, a.jobs, progress=lambda s: print(s, flush=True))
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("figures", nargs="+", choices=sorted(FIGURE_CASES))
@@ -278,20 +288,17 @@ def main(argv=None) -> int:
     ap.add_argument("--jobs", type=int, default=1)
     ap.add_argument("--cached-only", action="store_true",
                     help="tables and figures from the finished cases only (a sweep in progress)")
+    ap.add_argument("--from-table", action="store_true", help="the figures from the committed "
+                    "table (results/<fig>/<fig>.csv) alone: nothing run, no summary read")
     a = ap.parse_args(argv)
     for fig in a.figures:
-        cases = list(dict.fromkeys(FIGURE_CASES[fig](a.scale)))
-        for c in cases:       # every case validates before anything runs
-            c.model, c.spec
-        if a.cached_only:
-            res = [sweep.cached(c, failed=True) or {"status": "not run", "reason": ""}
-                   for c in cases]
-        else:
-            res = run_cases(cases, a.jobs, progress=lambda s: print(s, flush=True))
-        df = table(cases, res)
-        out = os.path.join(REPO, "results", fig)
+        out = out_path(fig)
         os.makedirs(out, exist_ok=True)
-        atomic_write(os.path.join(out, f"{fig}.csv"), df.to_csv(index=False))
+        if a.from_table:
+            df = read_table(os.path.join(RESULTS, fig, f"{fig}.csv"))
+        else:
+            df = table(*_cases_and_summaries(fig, a))
+            atomic_write(os.path.join(out, f"{fig}.csv"), df.to_csv(index=False))
         if fig == "figA1":
             plot_a1(df, os.path.join(out, f"{fig}.png"))
         elif fig == "fig12":

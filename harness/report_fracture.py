@@ -20,7 +20,7 @@ import pandas as pd
 
 from . import paper
 from .fracture import A1_V_OVER_KN, EPS_F, VBAR0
-from .io import atomic_write
+from .io import atomic_write, out_path
 from .params import BONDED_DT_OVER_TE, make_model
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -321,7 +321,7 @@ def write() -> str:
     xc = {s: cross_code(d, s, spread) for s, d in (("rod3", d9), ("cube8", d11))}
     allx = pd.concat([x.assign(shape=s) for s, x in xc.items() if len(x)], ignore_index=True) \
         if any(len(x) for x in xc.values()) else pd.DataFrame()
-    atomic_write(os.path.join(RES, "fracture_report.csv"),
+    atomic_write(out_path("fracture_report.csv"),
                  pd.concat([allx.assign(table="cross_code"),
                             checks.assign(table="paper")], ignore_index=True)
                  .to_csv(index=False, float_format="%.6g"))
@@ -356,7 +356,7 @@ def write() -> str:
         if len(exp) else float("nan"),
         n_agree=int((checks.verdict == "agrees").sum()) if len(checks) else 0,
         n_checks=int((checks.verdict != "not resolved").sum()) if len(checks) else 0)
-    out = os.path.join(RES, "fracture_report.md")
+    out = out_path("fracture_report.md")
     atomic_write(out, text)
     return out
 

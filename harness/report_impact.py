@@ -22,7 +22,7 @@ import numpy as np
 import pandas as pd
 
 from . import figures_impact as fi, impact, paper, params, sweep
-from .io import atomic_write
+from .io import atomic_write, out_path
 from .report_verification import TEMPLATES, _md
 
 QUANT = {"IT_over_I0": "I_T/I0", "IT_z_over_I0": "I_T^z/I0", "IT_y_over_I0": "I_T^y/I0",
@@ -167,8 +167,8 @@ def write(scale: str, seeds) -> str:
     agg = fi.aggregate(df)
     cmp = compare(agg)
     stem = "report" if scale == sweep.DEFAULT_SCALE else f"report_{scale}"
-    out = os.path.join(fi.RESULTS, stem + ".md")
-    atomic_write(os.path.join(fi.RESULTS, stem + ".csv"), cmp.to_csv(index=False,
+    out = out_path(stem + ".md")
+    atomic_write(out_path(stem + ".csv"), cmp.to_csv(index=False,
                                                                      float_format="%.6g"))
     ok = df[df.status == "ok"]
     # the frictionless split, eq. (3.4), per code

@@ -29,10 +29,10 @@ import numpy as np
 import pandas as pd
 
 from . import sweep
-from .io import atomic_write
+from .io import RESULTS, atomic_write, out_path, read_table, write_table
 from .params import ParameterError, make_model
 
-OUT = os.path.join(sweep.codes.REPO, "results", "stability")
+
 SCALE = "smoke"
 ALPHA = 45.0
 # the variants: (label, mu_T, model overrides); Kn x 1000 is the stiffness of a much harder
@@ -195,21 +195,27 @@ def main(argv=None) -> int:
     ap.add_argument("--jobs", type=int, default=1)
     ap.add_argument("--grains", nargs="+", default=["sphere"])
     ap.add_argument("--no-bonded", action="store_true", help="leave out the connector variants")
+    ap.add_argument("--from-table", action="store_true", help="the map from the committed "
+                    "runs.csv and refused.csv alone: nothing run, no summary read")
     args = ap.parse_args(argv)
-    cs, refused = cases(tuple(args.grains), bonded=not args.no_bonded)
-    for r in refused:
-        print(f"stability: {r['grain']} {r['variant']}: refused by the model: {r['reason']}")
-    res = sweep.run(cs, jobs=args.jobs, progress=lambda s: print(s, flush=True))
-    df = table(cs, res)
+    out = out_path("stability")
+    os.makedirs(out, exist_ok=True)
+    if args.from_table:
+        df = read_table(os.path.join(RESULTS, "stability", "runs.csv"))
+        refused = pd.read_csv(os.path.join(RESULTS, "stability", "refused.csv")).to_dict("records")
+    else:
+        cs, refused = cases(tuple(args.grains), bonded=not args.no_bonded)
+        for r in refused:
+            print(f"stability: {r['grain']} {r['variant']}: refused by the model: {r['reason']}")
+        res = sweep.run(cs, jobs=args.jobs, progress=lambda s: print(s, flush=True))
+        df = write_table(os.path.join(out, "runs.csv"), table(cs, res), "%.6g")
+        atomic_write(os.path.join(out, "refused.csv"), pd.DataFrame(refused).to_csv(index=False))
     lim, drift = summarise(df)
-    os.makedirs(OUT, exist_ok=True)
-    atomic_write(os.path.join(OUT, "runs.csv"), df.to_csv(index=False, float_format="%.6g"))
-    atomic_write(os.path.join(OUT, "largest_stable.csv"), lim.to_csv(index=False,
+    atomic_write(os.path.join(out, "largest_stable.csv"), lim.to_csv(index=False,
                                                                      float_format="%.4g"))
-    atomic_write(os.path.join(OUT, "drift.csv"), drift.to_csv(index=False, float_format="%.6g"))
-    atomic_write(os.path.join(OUT, "refused.csv"), pd.DataFrame(refused).to_csv(index=False))
-    plot(df, drift, refused, os.path.join(OUT, "stability.png"))
-    print(f"stability: {len(df)} runs -> {OUT}")
+    atomic_write(os.path.join(out, "drift.csv"), drift.to_csv(index=False, float_format="%.6g"))
+    plot(df, drift, refused, os.path.join(out, "stability.png"))
+    print(f"stability: {len(df)} runs -> {out}")
     return 0
 
 

@@ -1,0 +1,149 @@
+"""A fresh clone regenerates every committed figure, table and report from committed data.
+
+    python -m harness check-results      (make check-results; CI runs it)
+
+Every generator runs in its mode that launches no code (figures and reports from the committed
+run summaries, tables from the committed run tables) into a temporary folder; each file it
+writes must equal the committed one, but for the line that says when it was made. Committed
+files under results/ that are neither regenerated here nor declared as data (INPUTS) fail too.
+"""
+from __future__ import annotations
+
+import os
+import re
+import sys
+import tempfile
+import time
+from typing import Callable, List, Tuple
+
+from .io import OUT_ENV, RESULTS
+
+# (what, how it is made without running a code)
+TARGETS: List[Tuple[str, Callable[[], object]]] = []
+
+
+def _target(what: str):
+    def add(fn):
+        TARGETS.append((what, fn))
+        return fn
+    return add
+
+
+@_target("Figs. 5-8 and report.md (study scale, from results/runs/study)")
+def _impact():
+    from . import figures_impact, report_impact, sweep
+    figures_impact.main(["fig5", "fig6", "fig7", "fig8", "--scale", sweep.DEFAULT_SCALE,
+                         "--seeds", *map(str, sweep.SPREAD_SEEDS)])
+    report_impact.main(["--scale", sweep.DEFAULT_SCALE])
+
+
+@_target("Figs. 9, 11, 12, A1 (from their committed tables) and fracture_report.md")
+def _fracture():
+    from . import fracture, report_fracture
+    fracture.main(["fig9", "fig11", "fig12", "figA1", "--from-table"])
+    report_fracture.main([])
+
+
+@_target("packing sections, orientations and README (from results/packings)")
+def _packings():
+    from . import figures_packing
+    for scale in ("paper", "smoke"):
+        figures_packing.main(scale)
+
+
+@_target("verification report (from results/verification/<code>.json)")
+def _verification():
+    from .cli import main
+    main(["verify-report", "--from-json"])
+
+
+@_target("stability map (from results/stability/runs.csv)")
+def _stability():
+    from . import stability
+    stability.main(["--from-table"])
+
+
+@_target("error against run time (from results/error_vs_runtime/runs.csv)")
+def _error_runtime():
+    from . import error_runtime
+    error_runtime.main(["--from-table"])
+
+
+@_target("cumulative-axial experiment figure (from its table)")
+def _experiment():
+    from . import experiments
+    experiments.main(["cumulative-axial", "--from-table"])
+
+
+@_target("bench tables and cost figure (from results/bench/runs)")
+def _bench():
+    from . import bench
+    bench.main(["--kept-only"])
+
+
+# committed files that are data, not made by a target above (runs, packings, the tables the
+# studies write from their runs, the machine the bench was timed on)
+INPUTS = re.compile(r"^(runs/|packings/(smoke|study|paper)/|bench/runs/|bench/machine\.txt$|"
+                    r"bench/watch_cut.*\.csv$|experiments/cumulative_axial/[^/]+/|"
+                    r"experiments/cumulative_axial/cumulative_axial\.csv$|"
+                    r"fig(9|11|12|A1)/fig\w+\.csv$|stability/(runs|refused)\.csv$|"
+                    r"error_vs_runtime/(runs|logging)\.csv$|verification/\w+\.json$)")
+# the line that says when a report was made
+WHEN = re.compile(r"\bon \d{4}-\d{2}-\d{2}\b")
+TEXT = (".md", ".csv", ".json", ".txt")
+
+
+def differs(made: str, committed: str) -> str:
+    """'' when equal (text: but for the date of making), else why"""
+    if not os.path.exists(committed):
+        return "not committed"
+    if made.endswith(TEXT):
+        a, b = (open(p).read().splitlines() for p in (made, committed))
+        if len(a) != len(b):
+            return f"{len(a)} lines against {len(b)} committed"
+        for i, (x, y) in enumerate(zip(a, b)):
+            if x != y and not (WHEN.search(x) and WHEN.sub("", x) == WHEN.sub("", y)):
+                return f"line {i + 1}: {x[:80]!r} against {y[:80]!r}"
+        return ""
+    with open(made, "rb") as f, open(committed, "rb") as g:
+        return "" if f.read() == g.read() else "bytes differ"
+
+
+def committed_outputs() -> List[str]:
+    """every committed file under results/ that is not data"""
+    import subprocess
+    out = subprocess.run(["git", "ls-files", "results"], cwd=os.path.dirname(RESULTS),
+                         capture_output=True, text=True).stdout.split()
+    return [os.path.relpath(os.path.join(os.path.dirname(RESULTS), f), RESULTS) for f in out
+            if not INPUTS.match(os.path.relpath(os.path.join(os.path.dirname(RESULTS), f),
+                                                RESULTS))]
+
+
+def main(argv=None) -> int:
+    bad, made = [], set()
+    with tempfile.TemporaryDirectory(prefix="check-results-") as tmp:
+        os.environ[OUT_ENV] = tmp
+        try:
+            for what, fn in TARGETS:
+                t0 = time.perf_counter()
+                fn()
+                print(f"check-results: {what}: {time.perf_counter() - t0:.1f} s", flush=True)
+        finally:
+            del os.environ[OUT_ENV]
+        for d, _, files in os.walk(tmp):
+            for name in files:
+                rel = os.path.relpath(os.path.join(d, name), tmp)
+                made.add(rel)
+                why = differs(os.path.join(d, name), os.path.join(RESULTS, rel))
+                if why:
+                    bad.append(f"results/{rel}: {why}")
+    bad += [f"results/{f}: committed, but no target regenerates it"
+            for f in committed_outputs() if f not in made]
+    for b in bad:
+        print(f"check-results: FAIL {b}")
+    print(f"check-results: {len(made)} files regenerated, {len(bad)} differ or are missing")
+    return 1 if bad else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
