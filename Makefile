@@ -26,9 +26,11 @@ FRACTURE = $(PY) -m harness.fracture --scale $(FSCALE) --jobs $(JOBS)
 install:
 	@./install.sh
 
-## the tests CI runs (everything but the `slow` marker; about 4 minutes)
+## the tests CI runs (everything but the `slow` marker; about 4 minutes), then the check that
+## the committed results regenerate
 test: install
 	$(PY) -m pytest -q -m "not slow"
+	$(HARNESS) check-results
 
 ## a fresh clone regenerates every committed figure, table and report from committed data,
 ## identical but for the date of making (CI runs it; about a minute, no code launched)
