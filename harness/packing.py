@@ -25,7 +25,7 @@ from typing import Any, Dict, List, Optional
 import numpy as np
 
 from .grains import body_offsets, quat_to_matrix
-from .io import atomic_write
+from .io import atomic_write, csv_fault, json_fault
 
 COLUMNS = ("id", "grain", "x", "y", "z", "radius", "vx", "vy", "vz")
 
@@ -92,6 +92,25 @@ class Packing:
         return cls(grain=a[:, 1].astype(int), pos=a[:, 2:5], radius=a[:, 5], vel=a[:, 6:9],
                    density=side["density"], shape=side["shape"], bonds=bonds, meta=meta,
                    centroids=cents, quats=quats)
+
+    @staticmethod
+    def fault(path: str):
+        """None if the packing at path reads whole, else (the file at fault, why): its sidecar
+        is a JSON object and each CSV has its header, the sidecar's number of rows and no cut
+        last line (a truncated file would otherwise load as a smaller packing)."""
+        side, why = json_fault(path + ".json")
+        if side is None:
+            return path + ".json", why or "absent"
+        files = [(path, side.get("n_subparticles"), len(COLUMNS))]
+        if os.path.exists(path + ".grains.csv"):
+            files.append((path + ".grains.csv", side.get("n_grains"), 8))
+        if side.get("n_bonds") or os.path.exists(path + ".bonds.csv"):
+            files.append((path + ".bonds.csv", side.get("n_bonds"), 3))
+        for f, rows, cols in files:
+            why = csv_fault(f, rows, cols)
+            if why:
+                return f, why
+        return None
 
     def box(self, margin: float):
         """((xlo, xhi), (ylo, yhi), (zlo, zhi)) around every sub-particle, plus margin."""

@@ -37,6 +37,7 @@ import numpy as np
 
 from . import codes, mapping
 from .grains import body_offsets, matrix_to_quat, quat_to_matrix
+from .io import json_fault, keep_aside
 from .packing import Packing
 from .params import GRAIN_SHAPES, Model, ParameterError, make_model
 
@@ -490,21 +491,33 @@ def export(src: str, out: str) -> None:
     os.replace(tmp, out + ".vtu")
 
 
+PACKING_FILES = ("", ".grains.csv", ".bonds.csv", ".json")   # what Packing.read reads
+
+
 def committed_path(spec: SlugSpec, scale: str) -> str:
     return os.path.join(COMMITTED, scale, f"{spec.grain}_seed{spec.seed}.csv")
 
 
 def find(spec: SlugSpec) -> Optional[str]:
-    """an existing packing for spec: the cache, or a committed one built with the same key."""
+    """an existing packing for spec: the cache, or a committed one built with the same key.
+    One that does not read whole (Packing.fault) is named, kept aside and not found: it is
+    built again."""
     path = os.path.join(CACHE, spec.key(), "packing.csv")
     if os.path.exists(path + ".json"):
-        return path
+        bad = Packing.fault(path)
+        if not bad:
+            return path
+        keep_aside(os.path.dirname(path), f"{os.path.basename(bad[0])}: {bad[1]}")
     for scale, (D, L) in SCALES.items():
         c = committed_path(spec, scale)
         if (D, L) == (spec.slug_D, spec.slug_L) and os.path.exists(c + ".json"):
-            with open(c + ".json") as f:
-                if json.load(f).get("key") == spec.key():
-                    return c
+            side, why = json_fault(c + ".json")
+            if side is not None and side.get("key") != spec.key():
+                continue
+            bad = (c + ".json", why) if side is None else Packing.fault(c)
+            if not bad:
+                return c
+            keep_aside(bad[0], bad[1], also=[c + ext for ext in PACKING_FILES])
     return None
 
 

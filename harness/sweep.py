@@ -20,7 +20,7 @@ from dataclasses import dataclass, field
 from typing import Callable, Iterable, List, Optional, Tuple
 
 from . import codes, impact, slug
-from .io import write_json
+from .io import csv_fault, keep_aside, read_json, write_json
 from .params import make_model
 
 RUNS = os.path.join(codes.REPO, "results", "runs")
@@ -125,13 +125,27 @@ def cached(case: Case, out_dir: Optional[str] = None, failed: bool = False) -> O
     """the case's summary in out_dir (default: its own) if it was run with the same key,
     else None; a failed run counts only with ``failed`` (the sweep runs it again)."""
     path = os.path.join(out_dir or case.out_dir, "summary.json")
-    if not os.path.exists(path):
+    s = read_json(path)       # an unreadable one is named, kept aside and run again
+    if s is None:
         return None
-    with open(path) as f:
-        s = json.load(f)
     if s.get("case_key") != case.key() or (s.get("status") == "failed" and not failed):
         return None
-    return s
+    return s if _files_whole(os.path.dirname(path), s) else None
+
+
+def _files_whole(d: str, s: dict) -> bool:
+    """the run's own files beside its summary (forces.csv, the snapshots it lists) are whole
+    where they are present: a truncated one makes the run unreadable (its summary and the bad
+    file are kept aside and the case runs again). forces.csv may be absent (not committed)."""
+    names = ["forces.csv"] + [m["file"] for m in s.get("snapshots") or () if "file" in m]
+    for name in names:
+        f = os.path.join(d, name)
+        why = csv_fault(f) if os.path.exists(f) else None
+        if why:
+            keep_aside(os.path.join(d, "summary.json"), f"its {name} is {why}",
+                       also=[f])
+            return False
+    return True
 
 
 def run_one(case: Case) -> dict:
@@ -184,8 +198,9 @@ def run(cases: Iterable[Case], jobs: int = 1, progress: Callable[[str], None] = 
 
 
 def _read(case: Case) -> dict:
-    with open(os.path.join(case.out_dir, "summary.json")) as f:
-        return json.load(f)
+    s = read_json(os.path.join(case.out_dir, "summary.json"))
+    return s if s is not None else {"code": case.code, "grain": case.grain, "status": "failed",
+                                    "reason": "no readable summary.json after its run"}
 
 
 # ------------------------------------------------------------------------------------------

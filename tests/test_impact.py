@@ -9,7 +9,7 @@ import sys
 
 import pytest
 
-from harness import impact
+from harness import impact, tolerances
 from harness.params import make_model
 
 pytestmark = pytest.mark.codes
@@ -32,32 +32,39 @@ def test_frictionless_split(code, alpha, tmp_path_factory):
     """mu_T = 0: the target force is along its normal, so I_T^z / I_T^y = tan(alpha) exactly
     (eq. 3.4); grains touching the target's edges are the only exception (tolerance 1%). The
     magnitude is I0 sin(alpha) with no rebound, and more with some: at least that, at most
-    (1 + e_target) I0 sin(alpha)."""
+    (1 + e_target) I0 sin(alpha). Within those bounds: the code's own measured value for this
+    packing, to its seed spread (harness/tolerances.py, impact.split<alpha>.<code>)."""
     s = run(code, "sphere", alpha, 0.0, tmp_path_factory)
     assert s["status"] == "ok", s
     a = math.radians(alpha)
     assert s["IT_z_over_I0"] / s["IT_y_over_I0"] == pytest.approx(math.tan(a), rel=0.01)
     e_t = make_model().restitution("target")
     assert math.sin(a) <= s["IT_over_I0"] <= (1 + e_t) * math.sin(a)
+    tolerances.check(f"impact.split{alpha:g}.{code}", s["IT_over_I0"])
 
 
 @pytest.mark.parametrize("code", ["yade", "liggghts"])
 def test_normal_impact(code, tmp_path_factory):
     """alpha = 90: I_T/I0 between 1 (no rebound) and 1 + e_target; with mu_T = 0 no momentum
-    goes along the target (J_T^y/I0 below 1%, edge contacts only) and I_T^y ~ 0."""
+    goes along the target (J_T^y/I0 below 1%, edge contacts only) and I_T^y ~ 0. Within the
+    bounds: the code's own measured value for this packing, to its seed spread
+    (harness/tolerances.py, impact.normal.<code>)."""
     s = run(code, "sphere", 90.0, 0.0, tmp_path_factory)
     assert s["status"] == "ok", s
     assert 1.0 <= s["IT_over_I0"] <= 1 + make_model().restitution("target")
+    tolerances.check(f"impact.normal.{code}", s["IT_over_I0"])
     assert s["JT_y_over_I0"] < 0.01 and abs(s["IT_y_over_I0"]) < 0.01
-    assert s["momentum_balance_error"] < 1e-3
+    assert s["momentum_balance_error"] < tolerances.TABLE["balance.watch"].value
 
 
 @pytest.mark.parametrize("grain", ["sphere", "rod3", "cube8"])
 def test_codes_agree_on_the_same_packing(grain, tmp_path_factory):
     """45 deg, mu_T = 1, the same smoke packing: YADE and LIGGGHTS integrate the same law
-    (tests/test_verification.py), so their momenta differ only by chaos. Measured on 437 grains:
-    I_T within 0.4-0.8%, its components within 1-3%. Tolerances 2% and 5% until the seed-to-seed
-    spread (the rigid-grain report) gives a measured noise band."""
+    (tests/test_verification.py), so their momenta differ by chaos: two realisations, each
+    with its seed spread. Measured on 437 grains, packings 1-3: L - Y within 0.001-0.013 I0 for
+    I_T (cubes: LIGGGHTS above YADE on all three), 0.018 I0 for a component; declared
+    tolerance 2 sigma_d (0.014 I0 for I_T, 0.020 and 0.024 for I_T^z and I_T^y:
+    harness/tolerances.py, cross_code.*)."""
     y = run("yade", grain, 45.0, 1.0, tmp_path_factory)
     g = run("liggghts", grain, 45.0, 1.0, tmp_path_factory)
     assert y["status"] == g["status"] == "ok"
@@ -65,10 +72,10 @@ def test_codes_agree_on_the_same_packing(grain, tmp_path_factory):
     # the target's impulse is minus the slug's momentum change: exactly in YADE (1e-15), and in
     # LIGGGHTS up to the velocity-dependent force recomputed at the start of each chunk (1e-5;
     # it was 6e-4 to 1e-3 for rigid grains while fix rigid stood before the wall in the deck)
-    assert y["momentum_balance_error"] < 1e-12 and g["momentum_balance_error"] < 1e-4
-    assert y["IT_over_I0"] == pytest.approx(g["IT_over_I0"], rel=0.02)
-    for q in ("IT_z_over_I0", "IT_y_over_I0"):
-        assert y[q] == pytest.approx(g[q], rel=0.05), q
+    assert y["momentum_balance_error"] < tolerances.TABLE["balance.yade"].value
+    assert g["momentum_balance_error"] < tolerances.TABLE["balance.liggghts"].value
+    for q in ("IT_over_I0", "IT_z_over_I0", "IT_y_over_I0"):
+        tolerances.check(f"cross_code.{q}", g[q] - y[q])
 
 
 def test_summary_has_provenance(tmp_path):

@@ -3,16 +3,17 @@ threads, give the momenta of one rank; NP is refused before anything runs when i
 number of cores this machine has.
 
 Tolerances: a slug is chaotic, so 2 ranks (another summation order, round-off) give another
-realisation of the same impact, not the same numbers; they are held to the smoke scale's
-seed-to-seed spread (sample std over packings 1-3 at t_e/10, results/error_vs_runtime:
-0.003-0.006 I0 for I_T/I0, 0.013-0.023 I0 for (I_T^z - I_T^y)/I0), with a factor 2. A single
-bonded grain is not chaotic: 1 and 2 ranks agree to round-off (1e-6 I0 allowed)."""
+realisation of the same impact, not the same numbers; their difference is held to sqrt(2)
+times the smoke scale's seed-to-seed spread of that code and scene (sample std over packings
+1-3 at t_e/10: harness/tolerances.py, ranks.*; the spreads are in results/error_vs_runtime),
+0.0036-0.0077 I0 for I_T/I0, 0.0042-0.030 I0 for (I_T^z - I_T^y)/I0. A single bonded grain
+is not chaotic: 1 and 2 ranks agree to round-off (1e-6 I0 allowed)."""
 import os
 
 import numpy as np
 import pytest
 
-from harness import codes, impact, sweep
+from harness import codes, impact, sweep, tolerances
 from harness.params import ParameterError
 
 from test_bonded import one_grain
@@ -35,9 +36,9 @@ def _slug(code, grain, alpha, np_, tmp_path):
                                                 ("yade", "sphere", 90.0)])
 def test_two_ranks_give_the_momenta_of_one(code, grain, alpha, tmp_path):
     one, two = (_slug(code, grain, alpha, n, tmp_path) for n in (1, 2))
-    assert two["IT_over_I0"] == pytest.approx(one["IT_over_I0"], abs=0.012)
+    tolerances.check(f"ranks.{code}.{grain}.IT_over_I0", two["IT_over_I0"] - one["IT_over_I0"])
     zy = [s["IT_z_over_I0"] - s["IT_y_over_I0"] for s in (one, two)]
-    assert zy[1] == pytest.approx(zy[0], abs=0.05)
+    tolerances.check(f"ranks.{code}.{grain}.IT_z_minus_y_over_I0", zy[1] - zy[0])
     # the balance closes in each (impact.BALANCE_TOL), whatever the ranks
     assert two["momentum_balance_error"] <= impact.BALANCE_TOL
 

@@ -8,7 +8,7 @@ import sys
 import numpy as np
 import pytest
 
-from harness import readers, slug
+from harness import readers, slug, tolerances
 from harness.packing import Packing
 from harness.params import GRAIN_SHAPES
 
@@ -49,10 +49,13 @@ def test_grains_are_rigid_copies_of_the_shape(packing):
 
 
 def test_rods_not_left_aligned():
-    """step (i) aligned would give S = 1; the built slug must be far from it."""
+    """step (i) aligned would give S = 1; the built slug must be far from it, and at the S of
+    the random-start packings measured (harness/tolerances.py, packing.S.rod3: the committed
+    smoke packing's S, to the spread of the committed rod3 packings' S)."""
     p = Packing.read(slug.get(slug.spec_for("rod3", "smoke", 1), progress=lambda s: None))
     S = p.meta["order_parameter_S"]
     assert abs(S) < 0.3, S
+    tolerances.check("packing.S.rod3", S)
 
 
 @pytest.mark.parametrize("code", ["yade", "liggghts", "lammps"])
