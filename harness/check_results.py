@@ -109,18 +109,26 @@ def differs(made: str, committed: str) -> str:
         return "" if f.read() == g.read() else "bytes differ"
 
 
+def _git(*args, stdin=""):
+    import subprocess
+    return subprocess.run(["git", *args], cwd=os.path.dirname(RESULTS), input=stdin,
+                          capture_output=True, text=True).stdout.split()
+
+
 def committed_outputs() -> List[str]:
     """every committed file under results/ that is not data"""
-    import subprocess
-    out = subprocess.run(["git", "ls-files", "results"], cwd=os.path.dirname(RESULTS),
-                         capture_output=True, text=True).stdout.split()
-    return [os.path.relpath(os.path.join(os.path.dirname(RESULTS), f), RESULTS) for f in out
-            if not INPUTS.match(os.path.relpath(os.path.join(os.path.dirname(RESULTS), f),
-                                                RESULTS))]
+    rel = [os.path.relpath(f, "results") for f in _git("ls-files", "results")]
+    return [f for f in rel if not INPUTS.match(f)]
+
+
+def ignored(rel: List[str]) -> set:
+    """the outputs .gitignore keeps out of the repository (made again by their targets)"""
+    got = _git("check-ignore", "--stdin", stdin="\n".join("results/" + f for f in rel))
+    return {os.path.relpath(f, "results") for f in got}
 
 
 def main(argv=None) -> int:
-    bad, made = [], set()
+    bad = []
     with tempfile.TemporaryDirectory(prefix="check-results-") as tmp:
         os.environ[OUT_ENV] = tmp
         try:
@@ -130,13 +138,12 @@ def main(argv=None) -> int:
                 print(f"check-results: {what}: {time.perf_counter() - t0:.1f} s", flush=True)
         finally:
             del os.environ[OUT_ENV]
-        for d, _, files in os.walk(tmp):
-            for name in files:
-                rel = os.path.relpath(os.path.join(d, name), tmp)
-                made.add(rel)
-                why = differs(os.path.join(d, name), os.path.join(RESULTS, rel))
-                if why:
-                    bad.append(f"results/{rel}: {why}")
+        made = {os.path.relpath(os.path.join(d, f), tmp) for d, _, fs in os.walk(tmp)
+                for f in fs}
+        for rel in sorted(made - ignored(sorted(made))):
+            why = differs(os.path.join(tmp, rel), os.path.join(RESULTS, rel))
+            if why:
+                bad.append(f"results/{rel}: {why}")
     bad += [f"results/{f}: committed, but no target regenerates it"
             for f in committed_outputs() if f not in made]
     for b in bad:

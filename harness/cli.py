@@ -111,7 +111,7 @@ def cmd_packings(args) -> int:
     import os
     import time
     from . import slug
-    from .packing import Packing
+    from .packing import Packing, stem
     specs = [slug.spec_for(g, args.scale, args.seed) for g in args.grains]
     for i, spec in enumerate(specs):
         cached = slug.find(spec) is not None
@@ -122,7 +122,7 @@ def cmd_packings(args) -> int:
         src = slug.get(spec, progress=lambda s: print("  " + s, flush=True))
         dst = slug.committed_path(spec, args.scale)
         if os.path.abspath(src) != os.path.abspath(dst):  # the copy that is committed
-            Packing.read(src).write(dst)
+            Packing.read(src).store(stem(dst))
         print(f"packings: {spec.grain} done in {time.perf_counter() - t0:.0f} s -> {dst}",
               flush=True)
     return 0

@@ -28,6 +28,17 @@ def body_offsets(shape: str, d_p: float) -> np.ndarray:
     raise ValueError(f"unknown grain shape {shape!r}")
 
 
+def subparticle_positions(shape: str, d_p: float, cents, quats) -> np.ndarray:
+    """(n_grains * n_sub, 3) sub-particle centres, grain by grain, of grains at ``cents``
+    oriented by ``quats`` (w, x, y, z): how a slug is built, and how a stored one is read"""
+    off = body_offsets(shape, d_p)
+    cents = np.asarray(cents, float)
+    if len(off) == 1:
+        return (cents[:, None, :] + np.zeros((len(cents), 1, 3))).reshape(-1, 3)
+    R = np.stack([quat_to_matrix(q) for q in quats])
+    return (cents[:, None, :] + np.einsum("nij,kj->nki", R, off)).reshape(-1, 3)
+
+
 def inertia_tensor(offsets: np.ndarray, d_p: float, rho: float) -> np.ndarray:
     """exact inertia tensor about the centroid of non-overlapping spheres (solid sphere plus
     parallel-axis term for each)."""

@@ -501,7 +501,7 @@ def _run_case(code, grain, alpha, scale, model, out_dir, max_time_over_L, snap_t
     import tempfile
     import time
     from . import codes, mapping
-    from .io import atomic_write, write_json
+    from .io import atomic_write, write_gz, write_json
     t_case = time.perf_counter()
     m = model
     validate_case(code, grain, alpha, m)
@@ -705,10 +705,10 @@ def _run_case(code, grain, alpha, scale, model, out_dir, max_time_over_L, snap_t
         summary["snapshots"] = []
         for want in snap_tbar:
             k = int(np.argmin(np.abs(tbars - want)))
-            name = f"snap_{want:.2f}.csv"
+            name = f"snap_{want:.2f}.csv.gz"
             df = snaps[steps[k]]
             df.insert(0, "tbar", tbars[k])
-            atomic_write(os.path.join(out_dir, name), df.to_csv(index=False, float_format="%.6g"))
+            write_gz(os.path.join(out_dir, name), df.to_csv(index=False, float_format="%.6g"))
             summary["snapshots"].append({"tbar_asked": want, "tbar": float(tbars[k]),
                                          "step": int(steps[k]), "file": name})
     atomic_write(os.path.join(out_dir, "forces.csv"),

@@ -31,6 +31,18 @@ def atomic_write(path: str, text: str) -> None:
         raise
 
 
+def write_gz(path: str, text: str) -> None:
+    """text gzip-compressed, atomically, the same bytes for the same text (no time stamp)"""
+    import gzip
+    d = os.path.dirname(os.path.abspath(path))
+    os.makedirs(d, exist_ok=True)
+    tmp = os.path.join(d, f".tmp-{os.getpid()}-{os.path.basename(path)}")
+    with open(tmp, "wb") as f:
+        f.write(gzip.compress(text.encode(), compresslevel=9, mtime=0))
+    os.chmod(tmp, 0o644)
+    os.replace(tmp, path)
+
+
 def write_json(path: str, obj) -> None:
     atomic_write(path, json.dumps(obj, indent=2, sort_keys=False, default=_default) + "\n")
 
@@ -102,11 +114,15 @@ def csv_fault(path: str, rows=None, cols=None):
     """why the CSV at path (header + rows) is not whole, or None: it ends with a newline, its
     last line has as many fields as the header (or cols), and it has ``rows`` rows if given.
     A truncated file fails one of these (numpy and pandas would read part of it silently)."""
+    import gzip
+    import zlib
     try:
-        with open(path, "rb") as f:
+        with (gzip.open if path.endswith(".gz") else open)(path, "rb") as f:
             data = f.read()
     except OSError as exc:
-        return f"{type(exc).__name__}: {exc.strerror}"
+        return f"{type(exc).__name__}: {exc.strerror or exc}"
+    except (EOFError, zlib.error) as exc:        # a cut gzip stream
+        return f"truncated ({type(exc).__name__})"
     if not data.endswith(b"\n"):
         return "truncated (no newline at the end)"
     lines = data.rstrip(b"\n").split(b"\n")

@@ -12,6 +12,14 @@ Files (``FILE`` is what the user names):
 * ``FILE.bonds.csv``  CSV ``i, j, breakable`` (sub-particle ids); present only with bonds.
 * ``FILE.json``       sidecar: shape, counts, density, provenance (seed, build parameters ...).
 
+A built slug at rest is stored as its grains (the cache and results/packings):
+``STEM.grains.csv.gz`` (the columns of FILE.grains.csv, gzip) and ``STEM.json``; its
+sub-particles are derived from the shape's layout (grains.subparticle_positions) when it is
+read. The build placed them with the same layout but in another order of operations, so about
+1% of the coordinates differ from the derived ones in their last bit; ``STEM.residual.npz``
+holds those differences (exact, as the difference of two close doubles is), so the stored slug
+reads back bit for bit: a chaotic slug's rerun gives the committed run's numbers.
+
 Writers for the codes' own formats (LIGGGHTS/LAMMPS ``read_data`` files) live here too, so that
 every code starts from the identical state.
 """
@@ -24,10 +32,21 @@ from typing import Any, Dict, List, Optional
 
 import numpy as np
 
-from .grains import body_offsets, quat_to_matrix
-from .io import atomic_write, csv_fault, json_fault
+from .grains import body_offsets, quat_to_matrix, subparticle_positions
+from .io import atomic_write, csv_fault, json_fault, write_gz
 
 COLUMNS = ("id", "grain", "x", "y", "z", "radius", "vx", "vy", "vz")
+GRAIN_COLUMNS = ("grain", "cx", "cy", "cz", "qw", "qx", "qy", "qz")
+STORED = ".grains.csv.gz"       # a stored packing: STEM + STORED, with STEM.json beside it
+
+
+def stem(path: str) -> str:
+    """STEM of a stored packing's path (its sidecar is STEM.json)"""
+    return path[:-len(STORED)] if path.endswith(STORED) else path
+
+
+def sidecar_path(path: str) -> str:
+    return stem(path) + ".json" if path.endswith(STORED) else path + ".json"
 
 
 @dataclass
@@ -75,10 +94,54 @@ class Packing:
                 f"{i},{j},{b}\n" for i, j, b in self.bonds))
         atomic_write(path + ".json", json.dumps(self.sidecar(), indent=2, default=float) + "\n")
 
+    def store(self, stem_: str) -> str:
+        """the packing as its grains (STEM.grains.csv.gz, STEM.json); returns the path read()
+        takes. Only a slug at rest without connectors is stored so (connectors are made from
+        the shape's layout when a case runs: harness/bonds.connect)."""
+        if self.centroids is None or len(self.bonds) or np.any(self.vel):
+            raise ValueError("only a built slug at rest, without connectors, is stored as grains")
+        residual = self.pos - subparticle_positions(self.shape, 2 * self.radius[0],
+                                                    self.centroids, self.quats)
+        if np.abs(residual).max(initial=0.0) > 1e-12:
+            raise ValueError("the sub-particles are not the grains' layout: not stored as grains")
+        text = ",".join(GRAIN_COLUMNS) + "\n" + "".join(
+            f"{g}," + ",".join(map(_num, (*self.centroids[g], *self.quats[g]))) + "\n"
+            for g in range(self.n_grains))
+        path = stem_ + STORED
+        write_gz(path, text)
+        if np.any(residual):
+            with open(stem_ + ".residual.part", "wb") as f:
+                np.savez_compressed(f, residual=residual)
+            os.replace(stem_ + ".residual.part", stem_ + ".residual.npz")
+        atomic_write(stem_ + ".json", json.dumps({**self.sidecar(), "stored": "grains"},
+                                                 indent=2, default=float) + "\n")
+        return path
+
+    @classmethod
+    def _read_stored(cls, path: str, side: dict) -> "Packing":
+        import gzip
+        with gzip.open(path, "rt") as f:
+            g = np.loadtxt(f, delimiter=",", skiprows=1, ndmin=2)
+        cents, quats = g[:, 1:4], g[:, 4:8]
+        shape, d_p = side["shape"], side["d_p"]
+        n_sub = len(body_offsets(shape, d_p))
+        pos = subparticle_positions(shape, d_p, cents, quats)
+        if os.path.exists(stem(path) + ".residual.npz"):
+            with np.load(stem(path) + ".residual.npz") as z:
+                pos = pos + z["residual"]
+        meta = {k: v for k, v in side.items() if k not in (
+            "shape", "n_grains", "n_subparticles", "n_bonds", "density", "mass", "stored")}
+        return cls(grain=np.repeat(np.arange(len(cents)), n_sub), pos=pos,
+                   radius=np.full(len(pos), d_p / 2), vel=np.zeros_like(pos),
+                   density=side["density"], shape=shape, meta=meta, centroids=cents,
+                   quats=quats)
+
     @classmethod
     def read(cls, path: str) -> "Packing":
-        with open(path + ".json") as f:
+        with open(sidecar_path(path)) as f:
             side = json.load(f)
+        if path.endswith(STORED):
+            return cls._read_stored(path, side)
         a = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
         bonds = np.zeros((0, 3), int)
         if os.path.exists(path + ".bonds.csv"):
@@ -98,9 +161,12 @@ class Packing:
         """None if the packing at path reads whole, else (the file at fault, why): its sidecar
         is a JSON object and each CSV has its header, the sidecar's number of rows and no cut
         last line (a truncated file would otherwise load as a smaller packing)."""
-        side, why = json_fault(path + ".json")
+        side, why = json_fault(sidecar_path(path))
         if side is None:
-            return path + ".json", why or "absent"
+            return sidecar_path(path), why or "absent"
+        if path.endswith(STORED):
+            why = csv_fault(path, side.get("n_grains"), len(GRAIN_COLUMNS))
+            return (path, why) if why else None
         files = [(path, side.get("n_subparticles"), len(COLUMNS))]
         if os.path.exists(path + ".grains.csv"):
             files.append((path + ".grains.csv", side.get("n_grains"), 8))

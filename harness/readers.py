@@ -39,10 +39,11 @@ def seen_by(code: str, path: str, v0: float = 100.0) -> dict:
     p = Packing.read(path)
     integrator = "sphere" if p.n_sub == p.n_grains else "rigid"
     with tempfile.TemporaryDirectory(prefix=f"check-{code}-") as work:
-        if code == "yade":
-            out = os.path.join(work, "seen.json")
+        if code == "yade":   # YADE's Python reads the sub-particle CSV (no pandas there)
+            out, pk = os.path.join(work, "seen.json"), os.path.join(work, "packing.csv")
+            p.write(pk)
             codes.run("yade", ["-n", "-x", os.path.join(codes.YADE_SCRIPTS, "packing_check.py"),
-                               os.path.abspath(path), repr(-v0), out], cwd=work,
+                               pk, repr(-v0), out], cwd=work,
                       log_path=os.path.join(work, "log"))
             return json.load(open(out))
         deck_dir = codes.LIGGGHTS_DECKS if code == "liggghts" else codes.LAMMPS_DECKS

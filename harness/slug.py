@@ -36,14 +36,14 @@ from typing import Dict, Optional
 import numpy as np
 
 from . import codes, mapping
-from .grains import body_offsets, matrix_to_quat, quat_to_matrix
+from .grains import body_offsets, matrix_to_quat, quat_to_matrix, subparticle_positions
 from .io import json_fault, keep_aside
-from .packing import Packing
+from .packing import STORED, Packing, sidecar_path, stem
 from .params import GRAIN_SHAPES, Model, ParameterError, make_model
 
 REPO = codes.REPO
 CACHE = os.path.join(REPO, ".cache", "packings")          # every build, by key (not committed)
-COMMITTED = os.path.join(REPO, "results", "packings")     # <scale>/<grain>_seed<N>.csv
+COMMITTED = os.path.join(REPO, "results", "packings")     # <scale>/<grain>_seed<N>.grains.csv.gz (+ .json)
 
 # slug sizes at D = 600 um; the aspect ratio stays the paper's 50 / 12.7
 SCALES = {
@@ -306,10 +306,7 @@ def rigid_fit(m: Model, pos: np.ndarray, grain: np.ndarray):
 
 def expanded(m: Model, cents, quats, scale: float):
     """sub-particle positions after the affine expansion of the centroids by ``scale``."""
-    off = body_offsets(m.grain, m.d_p)
-    R = np.stack([quat_to_matrix(q) for q in quats]) if len(off) > 1 else None
-    rel = np.einsum("nij,kj->nki", R, off) if R is not None else np.zeros((len(cents), 1, 3))
-    return (scale * cents[:, None, :] + rel).reshape(-1, 3)
+    return subparticle_positions(m.grain, m.d_p, scale * np.asarray(cents), quats)
 
 
 def extents(pos: np.ndarray, r: float):
@@ -491,33 +488,34 @@ def export(src: str, out: str) -> None:
     os.replace(tmp, out + ".vtu")
 
 
-PACKING_FILES = ("", ".grains.csv", ".bonds.csv", ".json")   # what Packing.read reads
-
-
 def committed_path(spec: SlugSpec, scale: str) -> str:
-    return os.path.join(COMMITTED, scale, f"{spec.grain}_seed{spec.seed}.csv")
+    return os.path.join(COMMITTED, scale, f"{spec.grain}_seed{spec.seed}{STORED}")
+
+
+def cache_path(spec: SlugSpec) -> str:
+    return os.path.join(CACHE, spec.key(), "packing" + STORED)
 
 
 def find(spec: SlugSpec) -> Optional[str]:
     """an existing packing for spec: the cache, or a committed one built with the same key.
     One that does not read whole (Packing.fault) is named, kept aside and not found: it is
     built again."""
-    path = os.path.join(CACHE, spec.key(), "packing.csv")
-    if os.path.exists(path + ".json"):
+    path = cache_path(spec)
+    if os.path.exists(sidecar_path(path)):
         bad = Packing.fault(path)
         if not bad:
             return path
         keep_aside(os.path.dirname(path), f"{os.path.basename(bad[0])}: {bad[1]}")
     for scale, (D, L) in SCALES.items():
         c = committed_path(spec, scale)
-        if (D, L) == (spec.slug_D, spec.slug_L) and os.path.exists(c + ".json"):
-            side, why = json_fault(c + ".json")
+        if (D, L) == (spec.slug_D, spec.slug_L) and os.path.exists(sidecar_path(c)):
+            side, why = json_fault(sidecar_path(c))
             if side is not None and side.get("key") != spec.key():
                 continue
-            bad = (c + ".json", why) if side is None else Packing.fault(c)
+            bad = (sidecar_path(c), why) if side is None else Packing.fault(c)
             if not bad:
                 return c
-            keep_aside(bad[0], bad[1], also=[c + ext for ext in PACKING_FILES])
+            keep_aside(bad[0], bad[1], also=[c, sidecar_path(c), stem(c) + ".residual.npz"])
     return None
 
 
@@ -526,13 +524,13 @@ def get(spec: SlugSpec, progress=print) -> str:
     found = find(spec)
     if found:
         return found
-    path = os.path.join(CACHE, spec.key(), "packing.csv")
+    path = cache_path(spec)
     pk = build(spec, progress)
     final_dir = os.path.dirname(path)
     tmpdir = final_dir + ".building"   # written whole, then renamed: a killed build leaves no
     shutil.rmtree(tmpdir, ignore_errors=True)   # half-written packing in the cache
     os.makedirs(tmpdir)
-    pk.write(os.path.join(tmpdir, "packing.csv"))
+    pk.store(os.path.join(tmpdir, "packing"))
     shutil.rmtree(final_dir, ignore_errors=True)
     os.replace(tmpdir, final_dir)
     return path

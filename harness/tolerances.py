@@ -84,11 +84,11 @@ RUNS_CSV = "results/error_vs_runtime/runs.csv"
 ERRORS_CSV = "results/error_vs_runtime/errors.csv"
 
 # order parameter S of the random-start Phi = 3 rod packings: the committed sidecars
-S_ROD3 = {"results/packings/smoke/rod3_seed1.csv.json": -0.19798783460788255,
-          "results/packings/study/rod3_seed1.csv.json": -0.19494734570011257,
-          "results/packings/study/rod3_seed2.csv.json": -0.1977817642885711,
-          "results/packings/study/rod3_seed3.csv.json": -0.21384149640857153,
-          "results/packings/paper/rod3_seed1.csv.json": -0.22003174054450986}
+S_ROD3 = {"results/packings/smoke/rod3_seed1.json": -0.19798783460788255,
+          "results/packings/study/rod3_seed1.json": -0.19494734570011257,
+          "results/packings/study/rod3_seed2.json": -0.1977817642885711,
+          "results/packings/study/rod3_seed3.json": -0.21384149640857153,
+          "results/packings/paper/rod3_seed1.json": -0.22003174054450986}
 
 
 def _std(v) -> float:
@@ -200,9 +200,9 @@ _add(Tolerance(
     "smoke",
     "sample std of order_parameter_S over the committed rod3 packings (smoke seed 1, study "
     "seeds 1-3, paper seed 1): " + ", ".join(f"{k}: {v:.4f}" for k, v in S_ROD3.items()),
-    ref=S_ROD3["results/packings/smoke/rod3_seed1.csv.json"],
-    ref_source="results/packings/smoke/rod3_seed1.csv.json: order_parameter_S",
-    measured=S_ROD3["results/packings/smoke/rod3_seed1.csv.json"], spread=_sd))
+    ref=S_ROD3["results/packings/smoke/rod3_seed1.json"],
+    ref_source="results/packings/smoke/rod3_seed1.json: order_parameter_S",
+    measured=S_ROD3["results/packings/smoke/rod3_seed1.json"], spread=_sd))
 
 # --- the momentum balance and the run watch -------------------------------------------------
 _bal = {c: max(v[3] for k, v in MEASURED.items() if k.startswith(c + " "))

@@ -3,13 +3,14 @@ forces.csv) or an unreadable packing (cache or committed) is named in one line, 
 (<name>.corrupt-<time>) and treated as missing: the sweep runs or builds it again, never stops
 with a traceback. No code runs: impact.run_case and slug.build are replaced."""
 import glob
+import gzip
 import json
 import os
 
 import pytest
 
 from harness import slug, sweep
-from harness.packing import Packing, single_grain
+from harness.packing import Packing, sidecar_path, single_grain, stem
 from harness.params import make_model
 
 from test_sweep import runs  # noqa: F401  (the fixture: a fake run_case, results in tmp_path)
@@ -74,30 +75,29 @@ def packings(tmp_path, monkeypatch):
     def fake_build(spec, progress=print):
         built.append(spec)
         m = make_model(grain=spec.grain)
-        return single_grain(spec.grain, m.d_p, m.rho_p, (0, 0, 0), (1, 0, 0, 0), (0, 0, 100.0),
-                            meta={"key": spec.key(), "seed": spec.seed})
+        return single_grain(spec.grain, m.d_p, m.rho_p, (0, 0, 0), (1, 0, 0, 0), (0, 0, 0),
+                            meta={"key": spec.key(), "seed": spec.seed, "d_p": m.d_p})
     monkeypatch.setattr(slug, "build", fake_build)
     return built
 
 
 def _plant(path, spec, grain="rod3"):
     m = make_model(grain=grain)
-    pk = single_grain(grain, m.d_p, m.rho_p, (0, 0, 0), (1, 0, 0, 0), (0, 0, 100.0),
-                      meta={"key": spec.key(), "seed": spec.seed})
-    os.makedirs(os.path.dirname(path), exist_ok=True)
-    pk.write(path)
+    pk = single_grain(grain, m.d_p, m.rho_p, (0, 0, 0), (1, 0, 0, 0), (0, 0, 0),
+                      meta={"key": spec.key(), "seed": spec.seed, "d_p": m.d_p})
+    assert pk.store(stem(path)) == path
     assert Packing.fault(path) is None
 
 
 def test_truncated_cached_packing_is_kept_aside_and_rebuilt(runs, packings, capsys):
     c = sweep.case("yade", "rod3", 45, 1.0, "smoke", seed=7)
-    path = os.path.join(slug.CACHE, c.spec.key(), "packing.csv")
+    path = slug.cache_path(c.spec)
     _plant(path, c.spec)
     _truncate(path, 0.6)
     s = sweep.run([c], **QUIET)[0]
     assert s["status"] == "ok" and packings == [c.spec] and len(runs) == 1
     lines = _unreadable_lines(capsys)
-    assert len(lines) == 1 and "packing.csv: truncated" in lines[0], lines
+    assert len(lines) == 1 and "packing.grains.csv.gz: truncated" in lines[0], lines
     assert len(glob.glob(os.path.dirname(path) + ".corrupt-*")) == 1    # the folder, kept
     assert slug.find(c.spec) == path and Packing.read(path).n_grains == 1
 
@@ -108,17 +108,17 @@ def test_committed_packing_cut_at_a_line_is_kept_aside(packings, capsys):
     spec = slug.spec_for("rod3", "smoke", 1)
     c = slug.committed_path(spec, "smoke")
     _plant(c, spec)
-    with open(c) as f:
+    with gzip.open(c, "rt") as f:
         lines = f.readlines()
-    with open(c, "w") as f:
+    with gzip.open(c, "wt") as f:
         f.writelines(lines[:-1])
     assert slug.find(spec) is None
     (line,) = _unreadable_lines(capsys)
-    assert c in line and "2 rows, not 3" in line
-    assert not os.path.exists(c + ".json")
+    assert c in line and "0 rows, not 1" in line
+    assert not os.path.exists(sidecar_path(c))
     assert sorted(os.path.basename(p).split(".corrupt-")[0]
-                  for p in glob.glob(c + "*.corrupt-*")) == [
-        "rod3_seed1.csv", "rod3_seed1.csv.grains.csv", "rod3_seed1.csv.json"]
+                  for p in glob.glob(stem(c) + "*.corrupt-*")) == [
+        "rod3_seed1.grains.csv.gz", "rod3_seed1.json"]
     assert slug.get(spec, progress=lambda s: None).startswith(slug.CACHE)
     assert packings == [spec]
 
@@ -127,7 +127,7 @@ def test_unreadable_committed_sidecar_is_kept_aside(packings, capsys):
     spec = slug.spec_for("sphere", "smoke", 1)
     c = slug.committed_path(spec, "smoke")
     _plant(c, spec, grain="sphere")
-    _truncate(c + ".json", 0.5)
+    _truncate(sidecar_path(c), 0.5)
     assert slug.find(spec) is None
     (line,) = _unreadable_lines(capsys)
-    assert c + ".json" in line and "JSONDecodeError" in line
+    assert sidecar_path(c) in line and "JSONDecodeError" in line

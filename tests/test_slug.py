@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from harness import readers, slug, tolerances
-from harness.packing import Packing
+from harness.packing import Packing, sidecar_path
 from harness.params import GRAIN_SHAPES
 
 pytestmark = pytest.mark.codes
@@ -23,7 +23,7 @@ def packing(request):
 
 
 def test_volume_fraction_dimensions_overlaps(packing):
-    side = json.load(open(packing + ".json"))
+    side = json.load(open(sidecar_path(packing)))
     assert side["volume_fraction"] == pytest.approx(0.25, rel=TOL)
     assert side["slug_diameter"] == pytest.approx(side["scale_D_target"], rel=TOL)
     assert side["slug_length"] == pytest.approx(side["scale_L_target"], rel=TOL)
