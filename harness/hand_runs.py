@@ -1,12 +1,15 @@
-"""Decks that run by hand: each deck's `index` defaults are the values the harness passes for
-one smoke case, in <decks>/defaults/<deck>.in with the case's input files beside them, and a
-reference made by the hand run itself (LAMMPS' examples/ convention: input + log.*.ref).
+"""Decks and scripts that run by hand: a deck's `index` defaults (a YADE script's default
+parameter table) are the values the harness passes for one smoke case, in
+<decks>/defaults/<deck>.in (yade_scripts/defaults/<script>.table) with the case's input files
+beside them, and a reference made by the hand run itself (LAMMPS' examples/ convention: input
++ log.*.ref).
 
     python -m harness hand-runs            write the defaults and references of every deck
-    liggghts -in liggghts_decks/in.slug_impact       (from the repository root) the hand run
+    liggghts -in liggghts_decks/in.slug_impact       (from the repository root) hand runs
+    yade -n -x yade_scripts/slug_impact.py
 
-The harness passes every variable a default exists for (codes.check_deck_defaults), and the
-defaults are not part of a result's key (sweep.scene_text)."""
+The harness passes every variable a default exists for (codes.check_deck_defaults; a YADE
+table has every column), and the defaults are not part of a result's key (sweep.scene_text)."""
 from __future__ import annotations
 
 import json
@@ -24,13 +27,19 @@ from .io import write_json
 DECKS = {
     "in.slug_impact": ("liggghts", sweep.Case("liggghts", "sphere", 45.0, 1.0, "smoke"),
                        ("forces", "watch", "final")),
+    "slug_impact.py": ("yade", sweep.Case("yade", "sphere", 45.0, 1.0, "smoke"), ("outdir",)),
 }
 
 
 def _dirs(deck: str):
     code = DECKS[deck][0]
-    decks = codes.LAMMPS_DECKS if code == "lammps" else codes.LIGGGHTS_DECKS
+    decks = {"lammps": codes.LAMMPS_DECKS, "liggghts": codes.LIGGGHTS_DECKS,
+             "yade": codes.YADE_SCRIPTS}[code]
     return code, decks, os.path.join(decks, "defaults")
+
+
+def _stem(deck: str) -> str:
+    return deck.replace("in.", "", 1) if deck.startswith("in.") else deck[:-len(".py")]
 
 
 def captured_args(deck: str, work: str) -> dict:
@@ -42,59 +51,100 @@ def captured_args(deck: str, work: str) -> dict:
                             os.path.join(work, "out"), snap_tbar=case.snapshots)
     except codes.Captured as got:
         a = got.args
+        if got.code == "yade":          # the table: a header line and one line of values
+            names, values = (line.split() for line in open(
+                os.path.join(work, os.path.basename(a[-1]))).read().splitlines()[:2])
+            return dict(zip(names, values))
         return {a[i + 1]: a[i + 2] for i in range(len(a) - 2) if a[i] == "-var"}
     raise RuntimeError(f"{deck}: the harness launched no code")
 
 
+def _localised(deck: str, values: dict, work: str, out: str) -> dict:
+    """the harness' values for a hand run: outputs in the working folder, no snapshots, the
+    input files the harness wrote copied beside the defaults"""
+    code, _, _ = _dirs(deck)
+    _, _, outputs = DECKS[deck]
+    stem, got = _stem(deck), {}
+    for k, v in values.items():
+        if k == "deck_dir":
+            continue
+        if k in outputs:
+            v = "." if code == "yade" else f"{stem}.{os.path.basename(v)}"
+        elif k in ("snap_every", "snapSteps"):
+            v = "0" if code != "yade" else "none"       # no snapshots by hand
+        elif k == "snap_dir":
+            v = "."
+        elif os.path.isabs(v) and os.path.isfile(os.path.join(work, os.path.basename(v))):
+            name = f"{stem}.{os.path.basename(v)}"       # an input the harness wrote
+            shutil.copy(os.path.join(work, os.path.basename(v)), os.path.join(out, name))
+            v = name if code == "yade" else "${deck_dir}/defaults/" + name
+        got[k] = v
+    return got
+
+
 def write_defaults(deck: str) -> str:
-    """defaults/<deck>.in and its input files, from the harness' own values for the case"""
-    code, decks, out = _dirs(deck)
-    _, case, outputs = DECKS[deck]
+    """defaults/<deck>.in (a YADE script's defaults/<script>.table) and its input files, from
+    the harness' own values for the deck's case"""
+    code, _, out = _dirs(deck)
+    _, case, _ = DECKS[deck]
     os.makedirs(out, exist_ok=True)
-    stem = deck.replace("in.", "", 1)
     with tempfile.TemporaryDirectory() as work:
-        values = captured_args(deck, work)
-        lines = []
-        for k, v in values.items():
-            if k == "deck_dir":
-                continue
-            if k in outputs:
-                v = f"{stem}.{os.path.basename(v)}"     # the hand run's outputs: its folder
-            elif k == "snap_every":
-                v = "0"                                  # no snapshots by hand
-            elif k == "snap_dir":
-                v = "."
-            elif os.path.isabs(v) and os.path.isfile(os.path.join(work, os.path.basename(v))):
-                name = f"{stem}.{os.path.basename(v)}"    # an input the harness wrote
-                shutil.copy(os.path.join(work, os.path.basename(v)), os.path.join(out, name))
-                v = "${deck_dir}/defaults/" + name
-            lines.append(f"variable {k:<12} index {v}")
-    path = os.path.join(out, f"{stem}.in")
+        values = _localised(deck, captured_args(deck, work), work, out)
+    what = f"the harness' values for {case.scale} {case.name} (python -m harness hand-runs)"
+    if code == "yade":   # YADE's parameter table: no comment lines, the header first
+        path = os.path.join(out, f"{_stem(deck)}.table")
+        text = " ".join(values) + "\n" + " ".join(values.values()) + "\n"
+    else:
+        path = os.path.join(out, f"{_stem(deck)}.in")
+        text = (f"# Hand-run defaults of {deck}: {what};\n# the harness passes each of them "
+                f"with -var\n" + "".join(f"variable {k:<12} index {v}\n"
+                                           for k, v in values.items()))
     with open(path, "w") as f:
-        f.write(f"# Hand-run defaults of {deck}: the harness' values for {case.scale} "
-                f"{case.name}\n# (written by `python -m harness hand-runs`; the harness "
-                f"passes each of them with -var)\n" + "\n".join(lines) + "\n")
+        f.write(text)
     return path
+
+
+def defaults(deck: str) -> dict:
+    """the committed hand-run defaults of a deck (or YADE script), by name"""
+    import re
+    code, _, out = _dirs(deck)
+    if code == "yade":
+        names, values = (line.split() for line in open(
+            os.path.join(out, f"{_stem(deck)}.table")).read().splitlines()[:2])
+        return dict(zip(names, values))
+    text = open(os.path.join(out, f"{_stem(deck)}.in")).read()
+    return dict(re.findall(r"^variable (\w+)\s+index (\S+)", text, re.M))
 
 
 def hand_run(deck: str, cwd: str, log: str = "none") -> subprocess.CompletedProcess:
     """the deck as a user runs it, with only its folder given (cwd: where its outputs go)"""
     code, decks, _ = _dirs(deck)
+    if code == "yade":
+        res = subprocess.run([codes.executable(code), "-n", "-x", os.path.join(decks, deck)],
+                             cwd=cwd, capture_output=True, text=True, env=codes.env_for(code))
+        if log != "none":
+            with open(log, "w") as f:
+                f.write(res.stdout)
+        return res
     cmd = [codes.executable(code), "-in", os.path.join(decks, deck), "-var", "deck_dir", decks,
            "-log", log]
     return subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, env=codes.env_for(code))
 
 
+def _forces(deck: str, cwd: str) -> pd.DataFrame:
+    if DECKS[deck][0] == "yade":
+        return pd.read_csv(os.path.join(cwd, "case.forces.csv"))
+    return pd.read_csv(os.path.join(cwd, f"{_stem(deck)}.forces.txt"), sep=" ", engine="c")
+
+
 def momenta(deck: str, cwd: str) -> dict:
     """the transmitted momenta of a hand run, from its force log (the reference's I0)"""
-    stem = deck.replace("in.", "", 1)
-    forces = pd.read_csv(os.path.join(cwd, f"{stem}.forces.txt"), sep=" ", engine="c")
     ref = reference(deck)
-    return impact.momenta(forces, ref["dt"], ref["I0"])
+    return impact.momenta(_forces(deck, cwd), ref["dt"], ref["I0"])
 
 
 def ref_path(deck: str) -> str:
-    return os.path.join(_dirs(deck)[2], f"{deck.replace('in.', '', 1)}.ref.json")
+    return os.path.join(_dirs(deck)[2], f"{_stem(deck)}.ref.json")
 
 
 def reference(deck: str) -> dict:
@@ -105,19 +155,17 @@ def reference(deck: str) -> dict:
 def write_reference(deck: str) -> dict:
     """run the deck by hand; keep its log (log.<deck>.ref) and its momenta, with the harness'
     own run of the same case beside them"""
-    _, decks, out = _dirs(deck)
+    _, _, out = _dirs(deck)
     _, case, _ = DECKS[deck]
-    stem = deck.replace("in.", "", 1)
     with tempfile.TemporaryDirectory() as work:
-        res = hand_run(deck, work, log=os.path.join(out, f"log.{stem}.ref"))
+        res = hand_run(deck, work, log=os.path.join(out, f"log.{_stem(deck)}.ref"))
         if res.returncode != 0:
             raise codes.CodeError(DECKS[deck][0], f"hand run of {deck} failed", res.stdout)
         harness = impact.run_case(case.code, case.grain, case.alpha, case.scale, case.model,
                                   os.path.join(work, "harness"))
-        forces = pd.read_csv(os.path.join(work, f"{stem}.forces.txt"), sep=" ", engine="c")
         ref = {"deck": deck, "case": f"{case.scale}/{case.name}", "I0": harness["I0"],
                "dt": case.model.dt, "code_version": harness["code_version"],
-               "hand_run": impact.momenta(forces, case.model.dt, harness["I0"]),
+               "hand_run": impact.momenta(_forces(deck, work), case.model.dt, harness["I0"]),
                "harness": {k: harness[k] for k in ("IT_over_I0", "IT_z_over_I0",
                                                     "IT_y_over_I0", "JT_y_over_I0")}}
     write_json(ref_path(deck), ref)

@@ -143,8 +143,8 @@ def chunk_steps(m) -> int:
 KE_TOL = 0.01
 OVERLAP_TOL = 0.4       # of d_p: 80% of the radius (YADE's facet contact ends at the radius)
 BALANCE_TOL = 1e-3
-# LIGGGHTS reads its watch every WATCH_TE contact times, not every step (the reductions over
-# all atoms cost 24-29% of a run). An energy gain only grows, so a sample sees it; an overlap
+# LIGGGHTS and YADE read their watch every WATCH_TE contact times, not every step (LIGGGHTS'
+# reductions over all atoms cost 24-29% of a run, YADE's Python a share of its 13-16%). An energy gain only grows, so a sample sees it; an overlap
 # peaks once per contact, so the sample nearest the peak of a contact lasting T sees at least
 # cos(pi dt_w / 2T) of it (a half sine): the overlap bound is tightened by that factor, and a
 # run that overlapped the target by more than OVERLAP_TOL d_p at any step is still flagged.
@@ -152,7 +152,7 @@ WATCH_TE = 0.5
 
 
 def watch_steps(m) -> int:
-    """steps between two readings of the LIGGGHTS watch at the model's time step"""
+    """steps between two readings of the run watch at the model's time step"""
     return max(1, int(round(WATCH_TE / m.dt_over_te)))
 
 
@@ -163,8 +163,8 @@ def overlap_tol(m, every: int) -> float:
 
 
 def watch_run(code: str, forces: pd.DataFrame, d_p: float, watch: pd.DataFrame = None) -> dict:
-    """the instability indicators of one run from its log (``watch``: LIGGGHTS' sampled
-    one, else the per-step force log): the largest kinetic energy over the first reading's
+    """the instability indicators of one run from its log (``watch``: the sampled watch of
+    LIGGGHTS and YADE, else LAMMPS' per-step force log): the largest kinetic energy over the first reading's
     (the atoms' for LIGGGHTS: the same ratio for rigid bodies), and the deepest sub-particle
     overlap with the target over d_p."""
     w = forces if watch is None else watch
@@ -519,7 +519,7 @@ def _run_case(code, grain, alpha, scale, model, out_dir, max_time_over_L, snap_t
         t_tail = float((p.pos @ n).max() / n[2] / m.v0 + 2 * spec.slug_D / m.v0)
         t_c = contact_time(alpha, m.v0, 2 * p.radius[0])
         timers = {}     # the code's own breakdown of its time, where it prints one
-        watch_log, watch_every = None, 1   # LIGGGHTS: its watch file, read every few steps
+        watch_log, watch_every = None, 1   # the watch file, read every few steps (not LAMMPS)
         snap_every = int(round(SNAP_DTBAR * spec.slug_L / m.v0 / dt)) if snap_tbar else 0
         # YADE writes only the steps of LIGGGHTS' dumps nearest the times asked for
         snap_steps = sorted({snap_every * int(round((t_c + tb * spec.slug_L / m.v0) / dt
@@ -595,10 +595,12 @@ def _run_case(code, grain, alpha, scale, model, out_dir, max_time_over_L, snap_t
                 script = "bonded_impact.py"
                 p.write(pk)  # with FILE.bonds.csv
                 v.update(mapping.yade_bond_values(m), bonds=pk + ".bonds.csv")
+            watch_every = watch_steps(m)
             row = {"description": "case", "packing": pk, "halves": halves, **v, "vz": -m.v0,
                    "nx": n[0], "ny": n[1], "nz": n[2], "vTol": V_TOL * m.v0, "hw": W / 2,
                    "hl": Lt / 2, "tTail": t_tail, "impTol": IMP_TOL * I0, "dt": dt,
                    "chunk": chunk, "maxChunks": max_chunks, "outdir": work,
+                   "watchEvery": watch_every,
                    "snapSteps": ":".join(map(str, snap_steps)) or "none"}
             table = os.path.join(work, "case.table")
             with open(table, "w") as f:
@@ -615,6 +617,7 @@ def _run_case(code, grain, alpha, scale, model, out_dir, max_time_over_L, snap_t
             if m.bonded:
                 bond_state = pd.read_csv(os.path.join(work, "case.bonds.csv"))
             forces = pd.read_csv(os.path.join(work, "case.forces.csv"))
+            watch_log = pd.read_csv(os.path.join(work, "case.watch.csv"))
             fin = pd.read_csv(os.path.join(work, "case.final.csv"))
             p_final = (fin[["vx", "vy", "vz"]].to_numpy() * fin[["mass"]].to_numpy()).sum(axis=0)
             n_atoms = n_final = p.n_sub  # YADE loses nothing: there is no box

@@ -1,7 +1,6 @@
 """Decks run by hand (harness/hand_runs.py): their defaults are the harness' own values for
 their smoke case, and the hand run reproduces its committed reference and the harness' run."""
 import os
-import re
 
 import pytest
 
@@ -15,11 +14,11 @@ def test_defaults_are_the_harness_values(deck, tmp_path):
     """params is the one source of truth: a changed parameter model makes the committed
     defaults stale (rewrite them with `python -m harness hand-runs`)"""
     got = hand_runs.captured_args(deck, str(tmp_path))
-    text = open(os.path.join(hand_runs._dirs(deck)[2], deck.replace("in.", "", 1) + ".in")).read()
-    defaults = dict(re.findall(r"^variable (\w+)\s+index (\S+)", text, re.M))
+    defaults = hand_runs.defaults(deck)
     assert set(defaults) == set(got) - {"deck_dir"}
+    inputs = {k for k, v in got.items() if os.path.isabs(v)}   # files, outputs: localised
     for k, v in defaults.items():
-        if "/" not in v and k not in ("snap_every", "snap_dir") + hand_runs.DECKS[deck][2]:
+        if k not in inputs | {"snap_every", "snap_dir", "snapSteps"}:
             assert v == got[k], k
 
 

@@ -6,6 +6,8 @@ integrate exactly. No gravity.
 Parameters come as a YADE parameter table, one case per line (yade-batch style):
 
     yade -n -x yade_scripts/slug_impact.py case.table
+    yade -n -x yade_scripts/slug_impact.py      (by hand: defaults/slug_impact.table, a smoke
+                                                 case; outputs in the working folder)
 
   description  case name; outputs go to <outdir>/<description>.forces.csv and .final.csv
   packing      code-neutral packing CSV (harness/packing.py), already placed above the target
@@ -18,6 +20,7 @@ Parameters come as a YADE parameter table, one case per line (yade-batch style):
                slope) approaches faster than vTol, or, once t > tTail (the slug's tail
                arrived), on the impulse alone
   dt chunk maxChunks outdir
+  watchEvery   steps between two readings of the run watch (kinetic energy, deepest overlap)
   snapSteps    figures 5 and 7 only: at these steps (colon-separated), each sub-particle's grain,
                position and its grain's velocity go to <outdir>/snap.<step>.csv; "none": none
 """
@@ -25,10 +28,8 @@ import csv
 import os
 import sys
 
-from yade import utils
-
 sys.path.insert(0, os.path.dirname(os.path.abspath(sys.argv[0])))  # yade -x: argv[0] is this
-from common import contact_law, load_grains, table_cases  # noqa: E402
+from common import contact_law, load_grains, load_halves, run_impact, table_cases  # noqa: E402
 
 
 def write_snapshot(path, grains):
@@ -46,53 +47,14 @@ def write_snapshot(path, grains):
 def run_case(p):
     O.reset()
     gmat, wmat = contact_law(p)
-    halves = {"b": [], "u": []}
-    with open(p["halves"]) as f:
-        for line in f:
-            h, *v = line.split()
-            v = [float(x) for x in v]
-            halves[h].append(O.bodies.append(utils.facet(
-                [v[0:3], v[3:6], v[6:9]], material=wmat, fixed=True)))
+    halves = load_halves(p["halves"], wmat)
     grains = load_grains(p["packing"], gmat, Vector3(0, 0, p["vz"]))
-    facets = halves["b"] + halves["u"]
-    n = Vector3(p["nx"], p["ny"], p["nz"])
-    rows = []
-    finished = False
     snaps = set() if p["snapSteps"] == "none" else {int(k) for k in p["snapSteps"].split(":")}
-    for chunk in range(int(p["maxChunks"])):
-        for _ in range(int(p["chunk"])):
-            O.step()
-            fb = sum((O.forces.f(i) for i in halves["b"]), Vector3.Zero)
-            fu = sum((O.forces.f(i) for i in halves["u"]), Vector3.Zero)
-            # watched for instability (harness/impact.py): kinetic energy every step, and the
-            # deepest overlap of a sub-particle with the target (its facets' contacts) every
-            # 5th step (a contact lasts about 10; the Python loop every step costs +50%)
-            deepest = max([i.geom.penetrationDepth for f in facets
-                           for i in O.interactions.withBody(f) if i.isReal] or [0.0]) \
-                if O.iter % 5 == 0 else 0.0
-            rows.append((O.iter, fb[0], fb[1], fb[2], fu[0], fu[1], fu[2],
-                         utils.kineticEnergy(), deepest))
-            if O.iter in snaps:
-                write_snapshot(os.path.join(p["outdir"], "snap.%d.csv" % O.iter), grains)
-        t = Vector3(0, p["nz"], -p["ny"])
-        approach = max([-(O.bodies[b].state.vel.dot(n)) for b in grains
-                        if abs(O.bodies[b].state.pos[0]) < p["hw"]
-                        and abs(O.bodies[b].state.pos.dot(t)) < p["hl"]
-                        and O.bodies[b].state.pos.dot(n) > 0] or [0.0])
-        load = sum(abs(v) for r in rows[-int(p["chunk"]):] for v in r[1:7]) * O.dt
-        if load < p["impTol"] and (approach < p["vTol"] or O.time > p["tTail"]):
-            finished = True
-            break
-    out = os.path.join(p["outdir"], p["description"])
-    with open(out + ".forces.csv", "w") as f:
-        w = csv.writer(f)
-        w.writerow(["step", "fbx", "fby", "fbz", "fux", "fuy", "fuz", "ke", "overlap"])
-        w.writerows(rows)
-    with open(out + ".final.csv", "w") as f:
-        w = csv.writer(f)
-        w.writerow(["mass", "vx", "vy", "vz"])
-        w.writerows((O.bodies[b].state.mass, *O.bodies[b].state.vel) for b in grains)
-    print("IMPACT OVER" if finished else "NOT FINISHED", p["description"], flush=True)
+
+    def snapshot():
+        if O.iter in snaps:
+            write_snapshot(os.path.join(p["outdir"], "snap.%d.csv" % O.iter), grains)
+    run_impact(p, halves, grains, on_step=snapshot if snaps else None)
 
 
 def main():
