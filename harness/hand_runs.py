@@ -27,6 +27,8 @@ from .io import write_json
 DECKS = {
     "in.slug_impact": ("liggghts", sweep.Case("liggghts", "sphere", 45.0, 1.0, "smoke"),
                        ("forces", "watch", "final")),
+    "in.slug_impact_multisphere": ("liggghts", sweep.Case("liggghts-ms", "rod3", 45.0, 1.0,
+                                                           "smoke"), ("forces", "watch", "final")),
     "slug_impact.py": ("yade", sweep.Case("yade", "sphere", 45.0, 1.0, "smoke"), ("outdir",)),
 }
 
