@@ -1,0 +1,55 @@
+/* bond_style beam/plastic: the paper's connector (one elastic-perfectly plastic beam between
+   two spheres, failing at a plastic strain eps_f), with its four springs derived from one
+   elastic energy of the two spheres' positions and orientations (total form), so that an
+   elastic connector conserves energy at any rotation. See lammps_plugin/README.md. */
+#ifndef LMP_BOND_BEAM_PLASTIC_H
+#define LMP_BOND_BEAM_PLASTIC_H
+
+#include "bond.h"
+
+namespace LAMMPS_NS {
+
+class FixBeamPlasticState;
+
+class BondBeamPlastic : public Bond {
+ public:
+  BondBeamPlastic(class LAMMPS *);
+  ~BondBeamPlastic() override;
+  void compute(int, int) override;
+  void settings(int, char **) override;
+  void coeff(int, char **) override;
+  void init_style() override;
+  double equilibrium_distance(int) override;
+  void write_restart(FILE *) override;
+  void read_restart(FILE *) override;
+  void write_restart_settings(FILE *) override;
+  void read_restart_settings(FILE *) override;
+  double single(int, double, int, int, double &) override;
+  double memory_usage() override;
+
+  struct Out {
+    double F[3];     // force on the lower-tag sphere (minus it on the other)
+    double T1[3];    // torque on the lower-tag sphere
+    double T2[3];    // torque on the higher-tag sphere
+    double energy;   // elastic energy
+    double N;        // axial force (tension > 0)
+    double V;        // shear force magnitude
+    double Mb;       // bending moment magnitude
+    double Mt;       // twisting moment (signed)
+  };
+
+ protected:
+  double *ka, *ks, *kb, *kt, *Ny, *Mp, *Tp, *epsf, *Lb, *db;
+  int log_every;
+  FixBeamPlasticState *fix_state;
+
+  void allocate();
+  void ensure_fix();
+  void init_state(int i1, int i2, double *st);
+  // forces, torques and energy of one connector; updates st (plastic parts) in place
+  void evaluate(int type, int i1, int i2, double *st, Out &o);
+};
+
+}    // namespace LAMMPS_NS
+
+#endif

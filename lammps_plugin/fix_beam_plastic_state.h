@@ -1,0 +1,75 @@
+/* Per-bond state of bond style beam/plastic, stored per atom and per bond slot so that it
+   travels with the atoms (sorting, migration, restart). Created by the bond style; not meant
+   to be given in an input script. See lammps_plugin/README.md. */
+#ifndef LMP_FIX_BEAM_PLASTIC_STATE_H
+#define LMP_FIX_BEAM_PLASTIC_STATE_H
+
+#include "fix.h"
+
+#include <utility>
+#include <vector>
+
+namespace LAMMPS_NS {
+
+class FixBeamPlasticState : public Fix {
+ public:
+  // values kept per bond slot
+  enum {
+    FLAG = 0,      // 0: not yet initialised (set at the bond's first evaluation), 1: live
+    R0 = 1,        // reference length at creation
+    A1 = 2,        // bond axis at creation in the frame of the lower-tag sphere (3)
+    A2 = 5,        // bond axis at creation in the frame of the higher-tag sphere (3)
+    QC = 8,        // stress-free relative orientation q1^-1 q2 (plastic rotation included) (4)
+    UP = 12,       // plastic stretch u_p
+    THP = 13,      // accumulated plastic bending rotation theta_p
+    PHP = 14,      // accumulated plastic twist phi_p
+    EPS = 15,      // plastic strain eps_p at the last evaluation
+    NV = 16
+  };
+  static constexpr int NLOG = 7;    // columns of the broken-bond log
+
+  FixBeamPlasticState(class LAMMPS *, int, char **);
+  ~FixBeamPlasticState() override;
+  int setmask() override;
+  void init() override;
+  void setup_pre_exchange() override;
+  void pre_exchange() override;
+  void setup_pre_force(int) override;
+  void pre_force(int) override;
+  void end_of_step() override;
+  double compute_scalar() override;
+  double compute_vector(int) override;
+
+  void grow_arrays(int) override;
+  void copy_arrays(int, int, int) override;
+  void set_arrays(int) override;
+  int pack_exchange(int, double *) override;
+  int unpack_exchange(int, double *) override;
+  int pack_restart(int, double *) override;
+  void unpack_restart(int, int) override;
+  int size_restart(int) override;
+  int maxsize_restart() override;
+  void write_restart(FILE *) override;
+  void restart(char *) override;
+  double memory_usage() override;
+
+  double *slot(int i, int m) { return state[i] + m * NV; }
+  int find_slot(int i, tagint partner) const;
+  // a connector failed: drop it from both spheres' bond lists (where owned), log it once,
+  // and let the pair style see the two spheres again
+  void break_bond(int i1, int i2, const double *st, double L, double d);
+
+ private:
+  int nslot;          // bond slots per atom (atom->bond_per_atom at creation)
+  double **state;     // [atom][nslot * NV]
+  bigint nbroken_local;    // bonds this rank logged as broken (all time)
+  double eps_broken_max;   // largest eps_p among them
+  std::vector<double> pending;    // log rows since the last output
+  int nmax_local;
+  std::vector<std::pair<tagint, tagint>> new_broken, broken_since_exchange;
+  void remove_slot(int i, int m);
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
