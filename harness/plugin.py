@@ -131,7 +131,10 @@ def single_grain_impact(m, quat, work: str, gap_over_dp: float = 0.1,
     import numpy as np
     from dataclasses import replace
     from . import bonds, mapping
-    from .impact import frame, target_size
+    try:   # the target's frame and size (harness/run/scene.py; harness/impact.py before it)
+        from .run.scene import frame, target_size
+    except ImportError:
+        from .run.scene import frame, target_size
     from .packing import single_grain
     p = bonds.connect(single_grain(m.shape, m.d_p, m.rho_p, [0, 0, 0], quat, [0, 0, -m.v0]))
     n, t = frame(m.alpha)

@@ -1,0 +1,204 @@
+"""The beam/plastic LAMMPS plugin (lammps_plugin/, docs/bond-mapping.md section 8): each check
+a number against a closed form. The springs of a vibrating pair; energy of a free rod vibrating
+in bending at finite rotation; a cantilevered connector past yield in each mode (the reaction
+is the yield level, the plastic part grows as the elastic-perfectly plastic closed form, and a
+cycle accumulates it as YADE's BondWatch does); failure at eps_f; single grains on the target."""
+import math
+import os
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from harness import plugin
+from harness.grains import quat_between
+from harness.params import make_model
+
+pytestmark = pytest.mark.codes
+
+
+@pytest.fixture(scope="module", autouse=True)
+def built():
+    return plugin.ensure_built()
+
+
+def _model(failure="plastic", **values):
+    return make_model(grain="rod3-bonded", options={"bond_failure": failure}, **values)
+
+
+# ------------------------------------------------------------------------------------------
+@pytest.mark.parametrize("mode", ["axial", "bending", "twist", "shear"])
+def test_plugin_springs_are_the_beams(mode):
+    # a free pair vibrating in one mode at 1e-6 (L or rad): the spring read back from the
+    # frequency, central-difference dispersion removed, is the beam's. Measured 2e-10 - 8e-10
+    # (the rotations come from the quaternion's logarithm: no acos floor, so the amplitude can
+    # be small enough that the connector's own nonlinearity, ~16 theta^2, is below 1e-11)
+    r = plugin.pair_stiffness(_model("elastic"), mode)
+    assert abs(r["rel_error"]) < 1e-9, r
+
+
+# ------------------------------------------------------------------------------------------
+def _rod(amp, steps, tmp_path):
+    m = _model("elastic")
+    v = plugin.bond_values(m)
+    out = str(tmp_path / "energy.txt")
+    plugin.run_deck("in.plugin_rod", {
+        "d_p": m.d_p, "density": m.rho_p, "dt": m.dt, "nsteps": steps, "amp": amp, "every": 1,
+        "out": out, **{k: v[k] for k in ("b_ka", "b_ks", "b_kb", "b_kt")}}, str(tmp_path))
+    return m, pd.read_csv(out, sep=r"\s+", comment="#")
+
+
+def test_plugin_rod_conserves_energy_at_finite_rotation(tmp_path):
+    # the rod of yade_scripts/bond_rod_vibration.py (same start: end spheres spinning at
+    # +-0.05 sqrt(2 k_b/I_p), the middle one at half that about the axis), elastic connectors,
+    # 40,000 steps at t_e/40, where YADE's connector law gains x60. Total energy (translation,
+    # rotation, elastic) read every step: its mean over each 2000 steps stays within 1e-4 of
+    # the first window's (measured 7e-6: no drift); each step's value within velocity
+    # Verlet's own bound (omega_max dt)^2/4 of the start (the integrator's phase error of the
+    # stiffest mode: measured 1.0e-2 against 2.3e-2, the same at 2e-3 rad, so not the
+    # connector's); the bending rotation reaches 0.05 rad or more (measured 0.064)
+    m, d = _rod(0.05, 40000, tmp_path)
+    e = d.e_total.to_numpy()
+    e0 = e[0]
+    assert len(e) == 40001 and np.isfinite(e).all()
+    w = 2000
+    means = e[: len(e) // w * w].reshape(-1, w).mean(axis=1)
+    assert np.abs(means - means[0]).max() < 1e-4 * e0
+    assert np.abs(e - e0).max() < (m.bond_omega_max * m.dt) ** 2 / 4 * e0
+    assert d.bend.max() >= 0.05
+    # nothing is gained: the kinetic energy never exceeds the total (YADE: x60 its start)
+    assert (d.ke_trans + d.ke_rot).max() <= e.max()
+
+
+# ------------------------------------------------------------------------------------------
+# the cantilever: sphere 1 held, sphere 2 moved along a prescribed path in one mode
+# ------------------------------------------------------------------------------------------
+MODES = {  # mode: (spring, yield level, yields in compression too, plastic column, weight in eps_p)
+    "pull": ("k_axial", "N_y", False, "u_p", lambda b: 1.0 / b.L),
+    "bend": ("k_bend", "M_p", True, "theta_p", lambda b: b.d / (2 * b.L)),
+    "twist": ("k_twist", "T_p", True, "phi_p", lambda b: b.d / (2 * math.sqrt(3) * b.L)),
+}
+REACTION = {"pull": "fx1", "bend": "tz1", "twist": "tx1"}
+
+
+def _cantilever(m, mode, amp, nload, path, tmp_path):
+    out = str(tmp_path / f"{mode}_{path}.txt")
+    plugin.run_deck("in.plugin_cantilever", {
+        "d_p": m.d_p, "density": m.rho_p, "mode": mode, "amp": amp, "nload": nload,
+        "path": path, "out": out, **plugin.bond_values(m)}, str(tmp_path))
+    return pd.read_csv(out, sep=r"\s+", comment="#")
+
+
+def elastic_perfectly_plastic(s, k, Y, both_sides):
+    """force and accumulated plastic magnitude along the path s of a 1D elastic-perfectly
+    plastic spring (yield Y; tension only unless both_sides), with YADE's accumulation: every
+    plastic increment's magnitude adds"""
+    p, acc, F, A = 0.0, 0.0, [], []
+    for x in s:
+        trial = k * (x - p)
+        if trial > Y:
+            acc += (x - Y / k) - p
+            p = x - Y / k
+        elif both_sides and trial < -Y:
+            acc += p - (x + Y / k)
+            p = x + Y / k
+        F.append(k * (x - p))
+        A.append(acc)
+    return np.array(F), np.array(A)
+
+
+@pytest.mark.parametrize("mode", ["pull", "bend", "twist"])
+def test_plugin_cantilever_carries_the_yield_level(mode, tmp_path):
+    # path 0 -> A -> -A -> 0 with A three times the yield displacement/rotation. The reaction
+    # on the held sphere is min(k s_e, yield level) all along: exactly N_y, M_p, T_p while
+    # yielding (tension only for the axial mode: compression stays elastic), and the plastic
+    # part accumulates as the closed form (YADE's rule: the magnitude of every plastic
+    # increment adds; the axial one is the net tensile stretch). Measured: reaction to 1e-14
+    # of the yield level, plastic parts to 1e-15 of A; other components of the reaction 0.
+    m = _model()
+    b = m.beam
+    spring, level, both, col, weight = MODES[mode]
+    k, Y = getattr(b, spring), getattr(b, level)
+    amp = 3 * Y / k
+    d = _cantilever(m, mode, amp, 120, "cycle", tmp_path)
+    F, A = elastic_perfectly_plastic(d.s.to_numpy(), k, Y, both)
+    react = d[REACTION[mode]].to_numpy()
+    assert np.abs(react - F).max() < 1e-9 * Y
+    assert np.abs(A - d[col]).max() < 1e-9 * amp
+    yielding = (np.abs(F) if both else F) >= Y * (1 - 1e-12)
+    assert yielding.sum() >= 20 and np.abs(np.abs(react[yielding]) / Y - 1).max() < 1e-9
+    # the other two plastic parts stay zero, and eps_p is this one's share
+    others = [c for c in ("u_p", "theta_p", "phi_p") if c != col]
+    assert (d[others].abs().to_numpy() < 1e-12 * amp).all()
+    assert np.abs(d.eps_p - d[col] * weight(b)).max() < 1e-12
+    # the other reaction components vanish (pure modes: bending about the bond's midpoint
+    # leaves no chord shear)
+    rest = [c for c in ("fx1", "fy1", "fz1", "tx1", "ty1", "tz1") if c != REACTION[mode]]
+    scale = {"fx1": Y / k * b.k_axial, "tx1": b.T_p, "ty1": b.M_p, "tz1": b.M_p}
+    for c in rest:
+        assert np.abs(d[c]).max() < 1e-9 * scale.get(c, b.N_y), c
+    if mode == "pull":   # compression never yields
+        assert d.fx1.min() == pytest.approx(F.min(), rel=1e-12) and F.min() < -Y
+
+
+@pytest.mark.parametrize("mode", ["pull", "bend"])
+def test_plugin_fails_at_eps_f(mode, tmp_path):
+    # monotone quasi-static pull and bend to 1.2 times the closed-form failure value
+    # s_f = eps_f / weight + yield displacement (pull: eps_f L + N_y/k_a; bend:
+    # 2 eps_f L/d + M_p/k_b), 400 increments: the connector breaks at the first increment past
+    # s_f, with eps_p within one increment (0.3%) above eps_f, and carries nothing afterwards.
+    # Measured: eps_p at failure 1.0020 eps_f (pull), 1.0020 (bend)
+    m = _model()
+    b = m.beam
+    spring, level, both, col, weight = MODES[mode]
+    s_f = b.eps_f / weight(b) + getattr(b, level) / getattr(b, spring)
+    n = 400
+    d = _cantilever(m, mode, 1.2 * s_f, n, "up", tmp_path)
+    k = int(np.argmax(d.broken.to_numpy() > 0))
+    assert d.broken.iloc[k] == 1 and d.broken.iloc[-1] == 1
+    assert d.s.iloc[k - 1] < s_f <= d.s.iloc[k]
+    eps_at = d.eps_at_break.iloc[k]
+    assert b.eps_f <= eps_at < 1.01 * b.eps_f
+    assert eps_at == pytest.approx(b.eps_f + weight(b) * (d.s.iloc[k] - s_f), rel=1e-9)
+    after = d.iloc[k + 1:]
+    assert (after[["fx1", "fy1", "fz1", "tx1", "ty1", "tz1"]].abs().to_numpy() == 0).all()
+
+
+# ------------------------------------------------------------------------------------------
+_AX = np.array([1.0, 1.0, 0.3]) / np.linalg.norm([1.0, 1.0, 0.3])
+ORIENT = {"rod3": quat_between([1, 0, 0], [0, 1, 1]),      # as tests/test_bonded.py
+          "cube8": np.r_[math.cos(math.radians(17.5)), math.sin(math.radians(17.5)) * _AX]}
+
+
+@pytest.mark.parametrize("grain", ["rod3", "cube8"])
+def test_plugin_grain_intact_slow_broken_fast(grain, tmp_path):
+    # plastic connectors with eps_f = eps_y (0.1%, the most fragile of the paper's range) on
+    # the 45 deg target: at 5 m/s the grain stays whole and elastic (no plastic strain at
+    # all); at 100 m/s a rod loses both connectors, a cube exactly its four beams (the
+    # breakable edges along its body x; the 8 others are elastic and unbreakable): two flakes
+    slow = plugin.single_grain_impact(
+        make_model(grain=grain + "-bonded", v0=5.0, alpha=45.0, eps_f=1e-3,
+                   options={"bond_failure": "plastic"}), ORIENT[grain], str(tmp_path))
+    assert slow["n_bonds_broken"] == 0 and slow["psi"] == 0.0 and slow["max_eps_live"] == 0.0
+    fast = plugin.single_grain_impact(
+        make_model(grain=grain + "-bonded", v0=100.0, alpha=45.0, eps_f=1e-3,
+                   options={"bond_failure": "plastic"}), ORIENT[grain], str(tmp_path))
+    assert fast["psi"] == 1.0 and fast["n_broken_counted"] == fast["n_bonds_broken"]
+    assert fast["broken_breakable"]
+    if grain == "rod3":
+        assert (fast["n_bonds_initial"], fast["n_bonds_broken"]) == (2, 2)
+        assert fast["fragments_per_grain"] == {"3": 1}
+    else:
+        assert (fast["n_bonds_initial"], fast["n_bonds_breakable"]) == (12, 4)
+        assert fast["n_bonds_broken"] == 4 and fast["fragments_per_grain"] == {"2": 1}
+    # every connector failed on reaching eps_f (one step of a 100 m/s impact overshoots:
+    # measured up to 1.29 eps_f)
+    eps = np.array([r[6] for r in fast["broken"]])
+    assert ((eps >= 1e-3) & (eps < 2e-3)).all()
+
+
+def test_plugin_refuses_what_it_cannot_run(tmp_path):
+    # brittle is bpm/rotational's rule, not this connector's
+    from harness.params import ParameterError
+    with pytest.raises(ParameterError, match="brittle"):
+        plugin.bond_values(_model("brittle"))
