@@ -3,6 +3,8 @@
 #   Debian packages  yade (2023.02a), liggghts (3.8.0), python3-venv where missing
 #   .venv/           the harness' Python environment with the pinned PyPI packages of
 #                    pyproject.toml, including lammps[mpi] (LAMMPS 22 Jul 2025 with BPM)
+#   .venv/lammps_plugin/beam_plastic.so   the beam/plastic bond style (lammps_plugin/), built
+#                    against the wheel's headers, again only when its sources change
 set -euo pipefail
 cd "$(dirname "$0")"
 
@@ -12,6 +14,9 @@ command -v liggghts >/dev/null 2>&1 || apt_pkgs+=(liggghts)
 # LIGGGHTS under MPI (NP=N): Debian's Open MPI launcher (liggghts pulls it in via mpi-default-bin)
 [ -x /usr/bin/mpirun ] || apt_pkgs+=(openmpi-bin)
 python3 -c "import venv, ensurepip" >/dev/null 2>&1 || apt_pkgs+=(python3-venv)
+# the LAMMPS plugin (lammps_plugin/build.sh) is compiled here
+command -v g++ >/dev/null 2>&1 || apt_pkgs+=(g++)
+command -v make >/dev/null 2>&1 || apt_pkgs+=(make)
 if [ ${#apt_pkgs[@]} -gt 0 ]; then
     echo "install: apt-get install ${apt_pkgs[*]}"
     sudo=""
@@ -29,4 +34,14 @@ if [ ! -f "$stamp" ]; then
     .venv/bin/python -m pip install -q -r .venv/requirements.txt
     rm -f .venv/.installed-*
     touch "$stamp"
+fi
+
+# the beam/plastic LAMMPS plugin: stamp = hash of its sources (harness/plugin.source_hash)
+plugin_src=$(LC_ALL=C ls lammps_plugin/*.h lammps_plugin/*.cpp lammps_plugin/*.sh | LC_ALL=C sort)
+plugin_stamp=".venv/lammps_plugin/.built-$(cat $plugin_src | sha1sum | cut -c1-12)"
+if [ ! -f "$plugin_stamp" ] || [ ! -f .venv/lammps_plugin/beam_plastic.so ]; then
+    echo "install: build the beam/plastic LAMMPS plugin into .venv/lammps_plugin"
+    lammps_plugin/build.sh .venv/lammps_plugin >/dev/null
+    rm -f .venv/lammps_plugin/.built-*
+    touch "$plugin_stamp"
 fi
