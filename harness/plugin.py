@@ -74,11 +74,11 @@ def bond_values(m, breakable: bool = True) -> dict:
     return out
 
 
-def run_deck(deck: str, values: dict, work: str, timeout: float = 600, np: int = 1):
+def run_deck(deck: str, values: dict, work: str, timeout: float = 600, ranks: int = 1):
     """run one of lammps_decks/ with the plugin; returns codes.RunResult"""
     args = ["-in", os.path.join(codes.LAMMPS_DECKS, deck), "-echo", "none", "-log", "none"]
     return codes.run("lammps", args + codes.var_args({"plugin": ensure_built(), **values}),
-                     cwd=work, log_path=os.path.join(work, "log"), timeout=timeout, np=np)
+                     cwd=work, log_path=os.path.join(work, "log"), timeout=timeout, np=ranks)
 
 
 # ------------------------------------------------------------------------------------------
@@ -121,13 +121,13 @@ def pair_stiffness(m, mode: str, steps_per_period: int = 400, periods: int = 4) 
 # one bonded grain on the target (lammps_decks/in.plugin_grain)
 # ------------------------------------------------------------------------------------------
 def single_grain_impact(m, quat, work: str, gap_over_dp: float = 0.1,
-                        time_over_contact: float = 3.0) -> dict:
+                        time_over_contact: float = 3.0, ranks: int = 1) -> dict:
     """one grain of the model (bonded shape, m.v0, m.alpha) at orientation quat (lab frame),
     its lowest sphere gap_over_dp d_p above the plate, falling along -z (lab) onto the target
     inclined at alpha, run for time_over_contact times the time to cross the grain's size at
     the normal speed, plus 40 t_e. Returns the broken connectors and the grain's pieces:
     n_bonds_initial, n_bonds_breakable, n_bonds_broken, psi, fragments_per_grain, broken
-    (the log rows), max_eps_live"""
+    (the log rows), max_eps_live, final (id, velocity of every sphere). ranks: MPI ranks"""
     import numpy as np
     from dataclasses import replace
     from . import bonds, mapping
@@ -159,8 +159,11 @@ def single_grain_impact(m, quat, work: str, gap_over_dp: float = 0.1,
         "skin": 0.3 * m.d_p, "ghost_cut": 4 * r, "hw": W / 2, "hl": Lt / 2,
         "lj12": 1.0 if m.options["bond_contact"] == "sum" else 0.0,
         "bonds_out": out["bonds.dump"], "final": out["final.dump"],
-        **bond_values(m), **mapping.lammps_vars(m)}, work)
+        **bond_values(m), **mapping.lammps_vars(m)}, work, ranks=ranks)
     rows = read_broken(out["bonds.dump"])
+    with open(out["final.dump"]) as f:
+        final = np.array([[float(x) for x in line.split()] for line in f.read().splitlines()[9:]
+                          if line.strip()])
     broken = {(min(int(a), int(b)) - 1, max(int(a), int(b)) - 1) for a, b, *_ in rows}
     intact = [(min(i, j), max(i, j)) not in broken for i, j, _ in p.bonds]
     pieces = bonds.fragment_counts(p, intact)
@@ -174,7 +177,7 @@ def single_grain_impact(m, quat, work: str, gap_over_dp: float = 0.1,
             "broken_breakable": all(p.bonds[k, 2] == 1 for k in range(len(p.bonds))
                                     if not intact[k]),
             "broken": rows, "max_eps_live": float(got.group(2)), "nsteps": nsteps,
-            "cpu_s": res.cpu_s}
+            "cpu_s": res.cpu_s, "final": final, "log": res.log}
 
 
 def read_broken(path: str) -> list:

@@ -202,3 +202,44 @@ def test_plugin_refuses_what_it_cannot_run(tmp_path):
     from harness.params import ParameterError
     with pytest.raises(ParameterError, match="brittle"):
         plugin.bond_values(_model("brittle"))
+
+
+def test_plugin_state_survives_a_restart(tmp_path):
+    # a yielding free rod: 2 x 3000 steps in one run, against 3000, write_restart, and 3000
+    # more from the restart file in another process (the connectors' reference frames and
+    # plastic parts travel in the restart file): the same final state, bit for bit
+    m = _model(eps_f=1.0)
+    common = {"d_p": m.d_p, "density": m.rho_p, "dt": m.dt, "nsteps": 3000,
+              "restart": str(tmp_path / "rod.restart"), **plugin.bond_values(m)}
+    out = {}
+    for stage in ("straight", "first", "second"):
+        final = str(tmp_path / f"{stage}.dump")
+        res = plugin.run_deck("in.plugin_restart", {**common, "stage": stage, "final": final},
+                              str(tmp_path))
+        if stage != "first":
+            with open(final) as f:
+                out[stage] = (f.read().splitlines()[9:], res.log.split("STATE")[-1].split())
+    assert out["straight"] == out["second"]
+    n_broken, eps_max, u_p, theta_p, phi_p = map(float, out["second"][1][:5])
+    assert n_broken == 0 and theta_p > 1e-2 and phi_p > 1e-3   # it did yield
+
+
+@pytest.mark.skipif((os.cpu_count() or 1) < 2, reason="needs two cores")
+def test_plugin_two_ranks_break_the_same_connectors(tmp_path):
+    # the cube at 100 m/s with eps_f = 1%, split over two MPI ranks (connectors straddle them;
+    # the spheres migrate as the grain moves): the same connector breaks at the same step with
+    # the same plastic strain (to 1e-9: the ranks add forces in another order), and the
+    # spheres end with the same velocities (measured: 2e-10 m/s of 100, eps_p to 3e-15)
+    m = make_model(grain="cube8-bonded", v0=100.0, alpha=45.0, eps_f=1e-2,
+                   options={"bond_failure": "plastic"})
+    os.makedirs(tmp_path / "np1")
+    os.makedirs(tmp_path / "np2")
+    one = plugin.single_grain_impact(m, ORIENT["cube8"], str(tmp_path / "np1"))
+    two = plugin.single_grain_impact(m, ORIENT["cube8"], str(tmp_path / "np2"), ranks=2)
+    key = sorted(((int(r[0]), int(r[1]), int(r[2])), r[3:]) for r in one["broken"])
+    key2 = sorted(((int(r[0]), int(r[1]), int(r[2])), r[3:]) for r in two["broken"])
+    assert len(key) >= 1 and [k for k, _ in key] == [k for k, _ in key2]
+    for (_, a), (_, b) in zip(key, key2):
+        assert np.allclose(a, b, rtol=1e-9, atol=1e-15)
+    assert np.abs(one["final"][:, 1:] - two["final"][:, 1:]).max() < 1e-9 * m.v0
+    assert "1 by 2 by 1 MPI processor grid" in two["log"] or "2 by 1 by 1" in two["log"]
