@@ -1,4 +1,4 @@
-/* bond_style beam/plastic (see bond_beam_plastic.h and lammps_plugin/README.md).
+/* bond_style beam/plastic (see bond_beam_plastic.h and docs/bond-mapping.md, section 8).
 
    Sphere 1 is the lower tag of a bond, sphere 2 the higher; R_k their orientations
    (atom->quat, body -> lab), x_k their centres. At the bond's first evaluation its state

@@ -1,7 +1,7 @@
 /* bond_style beam/plastic: the paper's connector (one elastic-perfectly plastic beam between
    two spheres, failing at a plastic strain eps_f), with its four springs derived from one
    elastic energy of the two spheres' positions and orientations (total form), so that an
-   elastic connector conserves energy at any rotation. See lammps_plugin/README.md. */
+   elastic connector conserves energy at any rotation. See docs/bond-mapping.md, section 8. */
 #ifndef LMP_BOND_BEAM_PLASTIC_H
 #define LMP_BOND_BEAM_PLASTIC_H
 

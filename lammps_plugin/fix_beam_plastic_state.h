@@ -1,6 +1,6 @@
 /* Per-bond state of bond style beam/plastic, stored per atom and per bond slot so that it
    travels with the atoms (sorting, migration, restart). Created by the bond style; not meant
-   to be given in an input script. See lammps_plugin/README.md. */
+   to be given in an input script. See docs/bond-mapping.md, section 8. */
 #ifndef LMP_FIX_BEAM_PLASTIC_STATE_H
 #define LMP_FIX_BEAM_PLASTIC_STATE_H
 

@@ -113,8 +113,9 @@ def test_plugin_cantilever_carries_the_yield_level(mode, tmp_path):
     # on the held sphere is min(k s_e, yield level) all along: exactly N_y, M_p, T_p while
     # yielding (tension only for the axial mode: compression stays elastic), and the plastic
     # part accumulates as the closed form (YADE's rule: the magnitude of every plastic
-    # increment adds; the axial one is the net tensile stretch). Measured: reaction to 1e-14
-    # of the yield level, plastic parts to 1e-15 of A; other components of the reaction 0.
+    # increment adds; the axial one is the net tensile stretch). Measured: reaction to 7e-14
+    # of the yield level (pull; bend, twist 3e-15), plastic parts to 2e-14 of A; the other
+    # components of the reaction 0.
     m = _model()
     b = m.beam
     spring, level, both, col, weight = MODES[mode]
@@ -141,13 +142,13 @@ def test_plugin_cantilever_carries_the_yield_level(mode, tmp_path):
         assert d.fx1.min() == pytest.approx(F.min(), rel=1e-12) and F.min() < -Y
 
 
-@pytest.mark.parametrize("mode", ["pull", "bend"])
+@pytest.mark.parametrize("mode", ["pull", "bend", "twist"])
 def test_plugin_fails_at_eps_f(mode, tmp_path):
-    # monotone quasi-static pull and bend to 1.2 times the closed-form failure value
+    # monotone quasi-static pull, bend and twist to 1.2 times the closed-form failure value
     # s_f = eps_f / weight + yield displacement (pull: eps_f L + N_y/k_a; bend:
-    # 2 eps_f L/d + M_p/k_b), 400 increments: the connector breaks at the first increment past
+    # 2 eps_f L/d + M_p/k_b; twist: 2 sqrt3 eps_f L/d + T_p/k_t), 400 increments: the connector breaks at the first increment past
     # s_f, with eps_p within one increment (0.3%) above eps_f, and carries nothing afterwards.
-    # Measured: eps_p at failure 1.0020 eps_f (pull), 1.0020 (bend)
+    # Measured: eps_p at failure 1.0020 eps_f in each mode
     m = _model()
     b = m.beam
     spring, level, both, col, weight = MODES[mode]
