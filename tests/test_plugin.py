@@ -244,3 +244,23 @@ def test_plugin_two_ranks_break_the_same_connectors(tmp_path):
         assert np.allclose(a, b, rtol=1e-9, atol=1e-15)
     assert np.abs(one["final"][:, 1:] - two["final"][:, 1:]).max() < 1e-9 * m.v0
     assert "1 by 2 by 1 MPI processor grid" in two["log"] or "2 by 1 by 1" in two["log"]
+
+
+def test_plugin_broken_connector_gives_the_contact_back(tmp_path):
+    # two bonded spheres approaching at 1 m/s each, sphere 2 spun at 0.25 of the bending
+    # frequency (about 0.25 rad: far past M_p/k_b) with eps_f = 1e-3: the connector breaks in
+    # bending within the first steps; the contact law, off for the bonded pair (special lj 0),
+    # acts from the next step: the undamped, frictionless contact sends sphere 1 back at
+    # about its speed (measured -0.980 m/s: the connector acted for the steps before it
+    # broke), and the spheres end apart (measured 1.008 d_p)
+    m = _model(eps_f=1e-3)
+    I_p = m.m_p * m.d_p ** 2 / 10
+    w_b = math.sqrt(2 * m.beam.k_bend / I_p)
+    out = str(tmp_path / "contact.txt")
+    t_c = math.pi / math.sqrt(m.Kn / (m.m_p / 2))    # undamped contact time
+    plugin.run_deck("in.plugin_contact", {
+        "d_p": m.d_p, "density": m.rho_p, "dt": m.dt, "nsteps": int(3 * t_c / m.dt),
+        "v": 1.0, "spin": 0.25 * w_b, "kn": m.Kn, "out": out, **plugin.bond_values(m)},
+        str(tmp_path))
+    n_broken, v1, sep = map(float, open(out).read().split())
+    assert n_broken == 1 and v1 < -0.95 and sep > m.d_p * 0.99
