@@ -47,7 +47,8 @@ import time
 import numpy as np
 import pandas as pd
 
-from . import impact, sweep
+from . import sweep
+from .run import impact
 from .io import atomic_write, out_path
 
 OUT = os.path.join(sweep.codes.REPO, "results", "bench")
@@ -55,7 +56,7 @@ ALPHA, MU = 45.0, 1.0
 BONDED = "rod3-bonded"
 RANKS_SCALE, RANKS_GRAINS = "study", ("sphere", "rod3")
 STACKS = (2, 4)                  # the paper's sphere slug, 2 and 4 times as long
-# the "tune" part: study-scale rods, each setting against the default (impact.TUNING)
+# the "tune" part: study-scale rods, each setting against the default (run/runners.TUNING)
 TUNE_SCALE, TUNE_GRAIN = "study", "rod3"
 TUNE = {"liggghts": [{"skin_over_dp": 0.1}, {"skin_over_dp": 0.2}, {"skin_over_dp": 0.5},
                      {"binsize_over_dp": 1.3}, {"binsize_over_dp": 4.0},

@@ -130,7 +130,8 @@ def cmd_packings(args) -> int:
 
 def cmd_run(args) -> int:
     import os
-    from . import impact, slug
+    from . import slug
+    from .run import impact
     model = _model(args, grain=args.grain).with_values(alpha=args.alpha)  # validates alpha too
     impact.validate_case(args.code, args.grain, args.alpha, model)
     slug.spec_for(model.shape, args.scale, model.seed)      # validates before anything runs

@@ -150,7 +150,7 @@ def errors(runs: pd.DataFrame) -> pd.DataFrame:
 
 
 def logging_errors(cs, res) -> pd.DataFrame:
-    """what logging the force every k steps would cost (harness/impact.sampling_errors: the
+    """what logging the force every k steps would cost (harness/run/impulse.sampling_errors: the
     instantaneous force every k steps, held k dt, against the every-step sum)."""
     rows = []
     for c, s in zip(cs, res):

@@ -24,7 +24,8 @@ from concurrent.futures import ThreadPoolExecutor
 import numpy as np
 import pandas as pd
 
-from . import codes, fracture, impact, sweep
+from . import codes, fracture, sweep
+from .run import impact
 from .io import out_path, read_table, write_table
 
 OUT = os.path.join(codes.REPO, "results", "experiments")

@@ -204,7 +204,7 @@ def flow(fig: str, scale: str) -> str:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     from matplotlib.collections import EllipseCollection
-    from . import impact
+    from .run import scene
     cases = sweep.FIGURE_CASES[fig](scale)
     d = out_dir(fig, scale)
     os.makedirs(os.path.join(d, "vtk"), exist_ok=True)
@@ -227,7 +227,7 @@ def flow(fig: str, scale: str) -> str:
         v0 = s["parameters"]["values"]["v0"]
         r = s["parameters"]["derived"]["d_p"] / 2
         D = s["parameters"]["values"]["D"]
-        n, t = impact.frame(c.alpha)
+        n, t = scene.frame(c.alpha)
         for j, snap_meta in enumerate(s["snapshots"]):
             snap = pd.read_csv(os.path.join(c.out_dir, snap_meta["file"]))
             vtu = os.path.join(d, "vtk", f"{c.name}_tbar{snap_meta['tbar_asked']:.2f}.vtu")
@@ -245,7 +245,7 @@ def flow(fig: str, scale: str) -> str:
             ec.set_array(vmag)
             ax.add_collection(ec)
             # the target: its trace in the y-z plane
-            W, Lt = impact.target_size(c.alpha)
+            W, Lt = scene.target_size(c.alpha)
             ends = np.array([t * -Lt / 2, t * Lt / 2]) * 1e3
             ax.plot(ends[:, 1], ends[:, 2], "k-", lw=2)
             ax.set_xlim(-25, 25)

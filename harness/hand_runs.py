@@ -20,7 +20,8 @@ import tempfile
 
 import pandas as pd
 
-from . import codes, impact, sweep
+from . import codes, sweep
+from .run import impact, impulse
 from .io import write_json
 
 # deck -> (code, the case it runs by hand, the outputs it writes into the working folder)
@@ -142,7 +143,7 @@ def _forces(deck: str, cwd: str) -> pd.DataFrame:
 def momenta(deck: str, cwd: str) -> dict:
     """the transmitted momenta of a hand run, from its force log (the reference's I0)"""
     ref = reference(deck)
-    return impact.momenta(_forces(deck, cwd), ref["dt"], ref["I0"])
+    return impulse.momenta(_forces(deck, cwd), ref["dt"], ref["I0"])
 
 
 def ref_path(deck: str) -> str:
@@ -167,7 +168,7 @@ def write_reference(deck: str) -> dict:
                                   os.path.join(work, "harness"))
         ref = {"deck": deck, "case": f"{case.scale}/{case.name}", "I0": harness["I0"],
                "dt": case.model.dt, "code_version": harness["code_version"],
-               "hand_run": impact.momenta(_forces(deck, work), case.model.dt, harness["I0"]),
+               "hand_run": impulse.momenta(_forces(deck, work), case.model.dt, harness["I0"]),
                "harness": {k: harness[k] for k in ("IT_over_I0", "IT_z_over_I0",
                                                     "IT_y_over_I0", "JT_y_over_I0")}}
     write_json(ref_path(deck), ref)

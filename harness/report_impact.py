@@ -21,7 +21,8 @@ import jinja2
 import numpy as np
 import pandas as pd
 
-from . import figures_impact as fi, impact, paper, params, sweep
+from . import figures_impact as fi, paper, params, sweep
+from .run import scene
 from .io import atomic_write, out_path
 from .report_verification import TEMPLATES, _md
 
@@ -201,7 +202,7 @@ def write(scale: str, seeds) -> str:
         verdicts=cmp.verdict.value_counts().to_dict(), trends=paper.TRENDS,
         cube_ratio=paper.CUBE_OVER_SPHERE_FRICTION, ours_ratio=_cube_ratio(agg),
         fig6_mu=sweep.FIG6_MU, fig8_mu=sweep.FIG8_MU, snap=sweep.SNAP_TBAR,
-        multisphere=_md(msd) if len(msd) else "(not run)", stretch=impact.MS_STRETCH,
+        multisphere=_md(msd) if len(msd) else "(not run)", stretch=scene.MS_STRETCH,
         ms_summary=(f"Within noise: {int((msd.verdict == 'agree within noise').sum())} of "
                     f"{len(msd)} rows; the largest difference {_largest(msd)}.")
         if len(msd) else "",

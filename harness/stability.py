@@ -6,7 +6,7 @@ Stiff and extreme variants of the paper's scene (45 deg target, mu_T = 1, smoke-
 run in YADE and LIGGGHTS (bonded rods with stiff elastic connectors, Kb_bar 10 to 1000: YADE
 and LAMMPS) at time steps from a tenth of the critical step to twice it, the
 step set on purpose above the harness' safe bound (the explicit override). Each run ends ok,
-unstable (the run watch of harness/impact.py: NaN, kinetic energy gain, overlap above
+unstable (the run watch of harness/run/watch.py: NaN, kinetic energy gain, overlap above
 0.4 d_p, momentum balance) or failed (a crash); a variant the model refuses before any code
 runs is listed as refused. Writes
 
@@ -184,7 +184,7 @@ def plot(df: pd.DataFrame, drift: pd.DataFrame, refused: List[dict], path: str) 
     ax.legend(fontsize=5.5, ncol=2)
     fig.suptitle("Stability: 45 deg target, mu_T = 1 (mu_T = 2 where marked), smoke-scale "
                  "slug of spheres (connectors: of Phi = 3 rods, elastic, YADE and LAMMPS); "
-                 "status by the run watch of harness/impact.py", fontsize=9)
+                 "status by the run watch of harness/run/watch.py", fontsize=9)
     fig.tight_layout()
     fig.savefig(path, dpi=120)
     plt.close(fig)

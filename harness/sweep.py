@@ -19,7 +19,8 @@ from concurrent.futures import ThreadPoolExecutor, as_completed
 from dataclasses import dataclass, field
 from typing import Callable, Iterable, List, Optional, Tuple
 
-from . import codes, impact, slug
+from . import codes, slug
+from .run import impact
 from .io import csv_fault, keep_aside, read_json, write_json
 from .params import make_model
 

@@ -26,7 +26,7 @@ import sys
 from dataclasses import dataclass
 from typing import Dict, Optional, Tuple
 
-from . import impact
+from .run import watch
 
 MEASURED_ON = "2026-12-15"
 # "<code> <grain> <alpha> <mu_T> <seed>": (I_T/I0, I_T^z/I0, I_T^y/I0, momentum balance error)
@@ -213,10 +213,10 @@ _add(Tolerance("balance.yade", 1e-12, "momentum balance error / I0, YADE", "smok
 _add(Tolerance("balance.liggghts", 1e-4, "momentum balance error / I0, LIGGGHTS", "smoke",
                f"floor: the velocity-dependent force recomputed at each chunk's start (largest "
                f"of the 21 LIGGGHTS runs in {TABLE_SRC}: {_bal['liggghts']:.2g})"))
-_add(Tolerance("balance.watch", impact.BALANCE_TOL, "momentum balance error / I0, any code",
-               "all", "harness/impact.py: BALANCE_TOL (a run beyond it is not a result)"))
-_add(Tolerance("watch.kinetic_energy", impact.KE_TOL, "kinetic energy gain / initial", "all",
-               "harness/impact.py: KE_TOL (a run that gains more is reported unstable)"))
+_add(Tolerance("balance.watch", watch.BALANCE_TOL, "momentum balance error / I0, any code",
+               "all", "harness/run/watch.py: BALANCE_TOL (a run beyond it is not a result)"))
+_add(Tolerance("watch.kinetic_energy", watch.KE_TOL, "kinetic energy gain / initial", "all",
+               "harness/run/watch.py: KE_TOL (a run that gains more is reported unstable)"))
 
 
 # ------------------------------------------------------------------------------------------
@@ -254,6 +254,7 @@ def measure() -> None:
     """run the MEASURED cases again (smoke scale, about 5 minutes on one core) and print them"""
     import tempfile
     from .params import make_model
+    from .run import impact
     with tempfile.TemporaryDirectory() as tmp:
         for g, a, mu in MEASURED_SCENES:
             for seed in SEEDS:

@@ -113,7 +113,7 @@ def test_tuning_verdicts():
 
 
 def test_bad_tuning_refused():
-    from harness import impact
+    from harness.run import runners as impact
     from harness.params import ParameterError
     with pytest.raises(ParameterError, match="skin_over_dp"):
         impact.tuning_values({"skin_over_dp": 5.0})
@@ -145,7 +145,7 @@ def test_profile_table_reads_engine_times():
 
 def test_liggghts_timers_summed_over_chunks():
     """the breakdown LIGGGHTS prints after each run command, summed over the chunks"""
-    from harness import impact
+    from harness.run import runners as impact
     one = ("Loop time of 0.5 on 1 procs for 100 steps with 437 atoms\n\n"
            "Pair  time (%) = 0.1 (20)\nNeigh time (%) = 0.05 (10)\n"
            "Comm  time (%) = 0.01 (2)\nOutpt time (%) = 0.001 (0.2)\n"

@@ -6,7 +6,8 @@ import math
 import numpy as np
 import pytest
 
-from harness import bond_checks, impact
+from harness import bond_checks
+from harness.run import impact
 from harness.grains import quat_between
 from harness.packing import single_grain
 from harness.params import ParameterError, make_model

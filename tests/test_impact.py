@@ -9,7 +9,8 @@ import sys
 
 import pytest
 
-from harness import impact, tolerances
+from harness import tolerances
+from harness.run import impact, watch
 from harness.params import make_model
 
 pytestmark = pytest.mark.codes
@@ -127,7 +128,7 @@ def test_too_large_step_is_caught(code, tmp_path):
                    allow_unsafe_dt=True)
     s = impact.run_case(code, "sphere", 90.0, "smoke", m, str(tmp_path))
     assert s["status"] == "unstable" and "kinetic energy" in s["reason"], s["reason"]
-    assert s["ke_max_over_ke0"] > 1 + impact.KE_TOL and "log_tail" in s
+    assert s["ke_max_over_ke0"] > 1 + watch.KE_TOL and "log_tail" in s
 
 
 @pytest.mark.parametrize("code", ["yade", "liggghts"])
@@ -138,7 +139,7 @@ def test_deep_overlap_is_caught(code, tmp_path):
     m = make_model(alpha=90.0, Kn=make_model().Kn / 100)
     s = impact.run_case(code, "sphere", 90.0, "smoke", m, str(tmp_path))
     assert s["status"] == "unstable" and "overlapped the target" in s["reason"], s["reason"]
-    assert s["max_target_overlap_over_dp"] > impact.OVERLAP_TOL
+    assert s["max_target_overlap_over_dp"] > watch.OVERLAP_TOL
 
 
 def test_paper_spring_stays_within_the_watch(tmp_path_factory):

@@ -13,7 +13,8 @@ import os
 import numpy as np
 import pytest
 
-from harness import codes, impact, sweep, tolerances
+from harness import codes, sweep, tolerances
+from harness.run import impact, watch
 from harness.params import ParameterError
 
 from test_bonded import one_grain
@@ -39,8 +40,8 @@ def test_two_ranks_give_the_momenta_of_one(code, grain, alpha, tmp_path):
     tolerances.check(f"ranks.{code}.{grain}.IT_over_I0", two["IT_over_I0"] - one["IT_over_I0"])
     zy = [s["IT_z_over_I0"] - s["IT_y_over_I0"] for s in (one, two)]
     tolerances.check(f"ranks.{code}.{grain}.IT_z_minus_y_over_I0", zy[1] - zy[0])
-    # the balance closes in each (impact.BALANCE_TOL), whatever the ranks
-    assert two["momentum_balance_error"] <= impact.BALANCE_TOL
+    # the balance closes in each (watch.BALANCE_TOL), whatever the ranks
+    assert two["momentum_balance_error"] <= watch.BALANCE_TOL
 
 
 @TWO_CORES

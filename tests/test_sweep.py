@@ -9,7 +9,8 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from harness import codes, impact, report_impact, sweep
+from harness import codes, report_impact, sweep
+from harness.run import impact, impulse, watch
 from harness.figures_impact import aggregate
 
 
@@ -77,8 +78,8 @@ def test_time_series_is_exact_where_it_is_sampled():
     n = 2503
     f = pd.DataFrame({"step": np.arange(1, n + 1), **{k: rng.normal(size=n) for k in (
         "fbx", "fby", "fbz", "fux", "fuy", "fuz")}})
-    ts = impact.time_series(f, 1e-7, 2.0, max_rows=100)
-    m = impact.momenta(f, 1e-7, 2.0)
+    ts = impulse.time_series(f, 1e-7, 2.0, max_rows=100)
+    m = impulse.momenta(f, 1e-7, 2.0)
     assert len(ts) <= 101
     assert ts.iTz_over_I0.iloc[-1] == pytest.approx(m["IT_z_over_I0"], rel=1e-12)
     assert ts.iTy_over_I0.iloc[-1] == pytest.approx(m["IT_y_over_I0"], rel=1e-12)
@@ -151,13 +152,13 @@ def test_a_deck_default_the_harness_does_not_pass_is_refused(tmp_path):
 
 def test_liggghts_watch_sampling_keeps_the_overlap_bound():
     m = sweep.case("liggghts", "sphere", 45, 1.0, "smoke").model
-    every = impact.watch_steps(m)
-    assert every == round(impact.WATCH_TE / m.dt_over_te) == 5
+    every = watch.watch_steps(m)
+    assert every == round(watch.WATCH_TE / m.dt_over_te) == 5
     # a half-sine overlap of the target contact's duration, sampled at the worst phase (the
     # peak midway between two readings), is seen at exactly the tightened bound's fraction
     T, dt = m.contact_time("target"), m.dt
     t = np.arange(0.0, T, every * dt) + (T / 2 - every * dt / 2) % (every * dt)
     seen = np.sin(np.pi * t / T).max()
-    assert seen == pytest.approx(impact.overlap_tol(m, every) / impact.OVERLAP_TOL, rel=1e-9)
-    assert impact.overlap_tol(m, 1) < impact.OVERLAP_TOL      # every step: nearly the bound
-    assert impact.overlap_tol(m, 1) > 0.99 * impact.OVERLAP_TOL
+    assert seen == pytest.approx(watch.overlap_tol(m, every) / watch.OVERLAP_TOL, rel=1e-9)
+    assert watch.overlap_tol(m, 1) < watch.OVERLAP_TOL      # every step: nearly the bound
+    assert watch.overlap_tol(m, 1) > 0.99 * watch.OVERLAP_TOL

@@ -10,7 +10,8 @@ import re
 import pandas as pd
 import pytest
 
-from harness import impact, tolerances
+from harness import tolerances
+from harness.run import watch
 from harness.tolerances import TABLE
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -85,5 +86,5 @@ def test_packing_S_values_are_the_committed_ones():
 
 
 def test_watch_rows_are_the_harness_constants():
-    assert TABLE["balance.watch"].value == impact.BALANCE_TOL
-    assert TABLE["watch.kinetic_energy"].value == impact.KE_TOL
+    assert TABLE["balance.watch"].value == watch.BALANCE_TOL
+    assert TABLE["watch.kinetic_energy"].value == watch.KE_TOL

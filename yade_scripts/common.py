@@ -106,7 +106,7 @@ def load_halves(path, material):
 def run_impact(p, halves, bodies, on_step=None, watch_extra=None):
     """step until the impact is over (see slug_impact.py), then write <description>.forces.csv
     (both halves' forces, every step), .watch.csv (kinetic energy and the deepest target
-    overlap every watchEvery steps, for harness/impact.py's run watch; watch_extra() adds one
+    overlap every watchEvery steps, for harness/run/watch.py; watch_extra() adds one
     column) and .final.csv (mass and velocity of every body); on_step() after each step"""
     facets = halves["b"] + halves["u"]
     n = Vector3(p["nx"], p["ny"], p["nz"])

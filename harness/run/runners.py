@@ -1,0 +1,285 @@
+"""One runner per code: each takes the same prepared scene (:class:`Setup`), launches its code
+on it and returns the same record (:class:`Run`): the per-step forces on the two halves, the
+sampled watch, the slug's final momentum where the balance closes, and the provenance."""
+from __future__ import annotations
+
+import os
+import re
+from dataclasses import dataclass, field, replace
+from typing import Optional
+
+import numpy as np
+import pandas as pd
+
+from .. import codes, mapping
+from .scene import MS_STRETCH, frame, half_triangles, multisphere_scene, target_size
+from .watch import watch_steps
+
+V_TOL = 0.01            # impact over when no grain approaches faster than V_TOL v0 ...
+IMP_TOL = 1e-6          # ... and the target took less than IMP_TOL I0 in a chunk ...
+TIMEOUT_S = 6 * 3600
+# execution settings that change how fast a code finds its contacts, not what it computes
+# (make bench, "tune": the speed each buys and the momenta against the seed spread); not
+# part of a result's key. LIGGGHTS/LAMMPS: neighbour skin and bin size in d_p; YADE: the
+# collider's verletDist (negative: a fraction of the smallest radius; YADE's default -0.5).
+TUNING = {"skin_over_dp": (0.3, 0.02, 2.0), "binsize_over_dp": (2.6, 0.5, 10.0),
+          "verlet_dist": (-0.5, -2.0, -0.02)}
+
+
+def tuning_values(tuning=None) -> dict:
+    """the execution settings with the defaults filled in; unknown names and values outside
+    their range are refused before anything runs"""
+    from ..params import ParameterError
+    out = {k: v[0] for k, v in TUNING.items()}
+    for k, v in (tuning or {}).items():
+        if k not in TUNING:
+            raise ParameterError(f"tuning {k!r}: allowed {', '.join(TUNING)}")
+        lo, hi = TUNING[k][1:]
+        if not lo <= float(v) <= hi:
+            raise ParameterError(f"tuning {k} = {v}: outside the allowed range [{lo}, {hi}]")
+        out[k] = float(v)
+    return out
+
+
+@dataclass
+class Setup:
+    """a case ready to run: the placed packing, its target files and the run's bounds"""
+    code: str
+    grain: str
+    alpha: float
+    m: object                 # params.Model
+    spec: object              # slug.SlugSpec (or scene.GivenSpec)
+    p: object                 # packing.Packing, placed and moving
+    stl: dict                 # the halves' STL files
+    box: list
+    work: str
+    I0: float
+    chunk: int
+    max_chunks: int
+    t_tail: float
+    snap_every: int
+    snap_steps: list
+    np_: int
+    tune: dict
+    yade_wrapper: Optional[str] = None
+
+
+@dataclass
+class Run:
+    """what every runner returns"""
+    forces: pd.DataFrame              # step, fbx .. fuz: each half's force, every step
+    watch: Optional[pd.DataFrame]     # step, ke, gapmin | overlap (None: in forces)
+    watch_every: int
+    p_final: Optional[np.ndarray]     # the slug's momentum at step_b (None: unknown)
+    step_b: int                       # where the momentum balance closes
+    n_atoms: int                      # sub-particles run
+    n_final: int                      # ... still in the box at the end
+    finished: bool                    # ended by the end test
+    version: str
+    res: codes.RunResult
+    I0: float
+    t_tail: float
+    timers: dict = field(default_factory=dict)
+    bond_state: Optional[pd.DataFrame] = None
+    summary: dict = field(default_factory=dict)   # fields of the code's own
+
+
+_TIMER = re.compile(r"^(\w+)\s+time \(%\) = (\S+)", re.M)
+
+
+def liggghts_timers(log: str) -> dict:
+    """LIGGGHTS' own breakdown of its loop time (the table after each run command), summed
+    over the chunks: seconds in the pair forces, neighbour lists, communication, output and
+    "Other" (LIGGGHTS 3.8 has no Modify line: the fixes, i.e. rigid bodies, walls and the
+    averaging, count there); {} when the log has none"""
+    out = {}
+    for name, sec in _TIMER.findall(log):
+        out[name] = out.get(name, 0.0) + float(sec)
+    return out
+
+
+def last_whole_chunk(log: str, n_atoms: int):
+    """(step, slug momentum) of the last chunk line of a LIGGGHTS/LAMMPS run loop
+    (impact_run.in: step atoms vmax lavg px py pz) with every atom still in the box, where the
+    momentum balance closes; (0, None) when there is none"""
+    chunks = [tuple(map(float, x.split())) for x in re.findall(
+        r"^\s*(\d+\s+\d+\s+\S+\s+\S+\s+\S+\s+\S+\s+\S+)\s*$", log, re.M)]
+    whole = [c for c in chunks if int(c[1]) == n_atoms]
+    return (int(whole[-1][0]), np.array(whole[-1][4:7])) if whole else (0, None)
+
+
+def run_liggghts(s: Setup) -> Run:
+    """rigid grains (fix rigid from the shared packing) or LIGGGHTS' own multisphere bodies
+    (liggghts-ms, from its own insertion) in liggghts_decks/"""
+    m, p, work = s.m, s.p, s.work
+    ms = s.code == "liggghts-ms"
+    n, _ = frame(s.alpha)
+    W, Lt = target_size(s.alpha)
+    files = {k: os.path.join(work, k) for k in ("forces.txt", "watch.txt", "final.dump")}
+    every = watch_steps(m)
+    if ms:
+        scene = multisphere_scene(s.grain, s.alpha, s.spec, m, work, s.box)
+        scene.pop("box")
+        deck, integrator = "in.slug_impact_multisphere", "multisphere"
+    else:
+        scene = {"data": os.path.join(work, "slug.data"), "t_tail": s.t_tail}
+        p.write_lammps_data(scene["data"], s.box, style="hybrid granular molecular", ntypes=2)
+        deck = "in.slug_impact"
+        integrator = "sphere" if p.n_sub == p.n_grains else "rigid"
+    args = ["-in", os.path.join(codes.LIGGGHTS_DECKS, deck), "-echo", "none",
+            "-log", "none"] + codes.var_args({
+                "deck_dir": codes.LIGGGHTS_DECKS, "integrator": integrator,
+                "half_b": s.stl["b"], "half_u": s.stl["u"], "dt": m.dt,
+                "skin": s.tune["skin_over_dp"] * 2 * p.radius[0],
+                "binsize": s.tune["binsize_over_dp"] * 2 * p.radius[0],
+                "chunk": s.chunk, "max_chunks": s.max_chunks, "nx": n[0], "ny": n[1],
+                "nz": n[2], "v_tol": V_TOL * m.v0, "hw": W / 2, "hl": Lt / 2,
+                "imp_tol": IMP_TOL * s.I0, "snap_every": s.snap_every, "snap_dir": work,
+                "forces": files["forces.txt"], "watch": files["watch.txt"],
+                "watch_every": every, "final": files["final.dump"], **scene,
+                **mapping.liggghts_vars(m)})
+    # multisphere: its own insertion, which MPI would change (docs/code-facts.md): one rank
+    res = codes.run("liggghts", args, cwd=work, log_path=os.path.join(work, "log"),
+                    timeout=TIMEOUT_S, np=1 if ms else s.np_)
+    n_atoms, scale_p, I0, extra = p.n_sub, 1.0, s.I0, {}
+    if ms:
+        # what the insertion made: the slug's mass and I0 follow from the grain count
+        got = re.search(r"INSERTED (\S+) ATOMS, MASS (\S+)", res.log)
+        n_atoms = int(float(got.group(1))) if got else 0
+        n_ins = n_atoms // (p.n_sub // p.n_grains)
+        I0 = n_ins * m.m_grain * m.v0
+        # every atom of a multisphere body carries the same mass, so the atoms' mean
+        # velocity is the bodies' and mass(all) vcm(all) scales to the momentum
+        scale_p = n_ins * m.m_grain / float(got.group(2)) if got else float("nan")
+        extra = {"packing": f"LIGGGHTS fix insert/pack, seed {scene['seed']}",
+                 "packing_key": None,
+                 "multisphere": {"grains_wanted": s.spec.model.n_grains, "grains_inserted": n_ins,
+                                 "insertion_stretch": MS_STRETCH,
+                                 "volume_fraction": s.spec.volume_fraction * n_ins
+                                 / s.spec.model.n_grains / MS_STRETCH}}
+    forces = pd.read_csv(files["forces.txt"], sep=" ", engine="c")  # fix print: single spaces
+    watch = pd.read_csv(files["watch.txt"], sep=" ", engine="c")
+    fin = np.loadtxt(files["final.dump"], skiprows=9, ndmin=2)
+    # the balance closes at the last chunk with every grain still in the box
+    step_b, p_slug = last_whole_chunk(res.log, n_atoms)
+    # the run's own banner (probing the executable again costs 0.4 s a run)
+    got_v = re.search(r"\(Version ([^,)]+)", res.log)
+    return Run(forces=forces, watch=watch, watch_every=every,
+               p_final=scale_p * p_slug if p_slug is not None else None, step_b=step_b,
+               n_atoms=n_atoms, n_final=len(fin), finished="IMPACT OVER" in res.log,
+               version=got_v.group(1) if got_v else codes.version("liggghts"), res=res,
+               I0=I0, t_tail=scene["t_tail"], timers=liggghts_timers(res.log), summary=extra)
+
+
+def run_yade(s: Setup) -> Run:
+    """rigid grains as clumps (yade_scripts/slug_impact.py) or bonded sub-particles
+    (yade_scripts/bonded_impact.py), from a parameter table"""
+    m, p, work = s.m, s.p, s.work
+    n, _ = frame(s.alpha)
+    W, Lt = target_size(s.alpha)
+    pk = os.path.join(work, "slug.csv")
+    p.write(pk)                      # with FILE.bonds.csv for bonded grains
+    halves = os.path.join(work, "halves.txt")
+    with open(halves, "w") as f:
+        for h, tris in half_triangles(s.alpha).items():
+            for tri in tris:
+                f.write(h + " " + " ".join(repr(float(c)) for v in tri for c in v) + "\n")
+    v = mapping.yade_values(m)
+    script = "slug_impact.py"
+    if m.bonded:   # every sub-particle a sphere, connectors between them
+        script = "bonded_impact.py"
+        v.update(mapping.yade_bond_values(m), bonds=pk + ".bonds.csv")
+    every = watch_steps(m)
+    row = {"description": "case", "packing": pk, "halves": halves, **v, "vz": -m.v0,
+           "nx": n[0], "ny": n[1], "nz": n[2], "vTol": V_TOL * m.v0, "hw": W / 2,
+           "hl": Lt / 2, "tTail": s.t_tail, "impTol": IMP_TOL * s.I0, "dt": m.dt,
+           "chunk": s.chunk, "maxChunks": s.max_chunks, "outdir": work, "watchEvery": every,
+           "snapSteps": ":".join(map(str, s.snap_steps)) or "none"}
+    table = os.path.join(work, "case.table")
+    with open(table, "w") as f:
+        f.write(" ".join(row) + "\n" + " ".join(
+            str(x) if isinstance(x, str) else repr(float(x)) for x in row.values()) + "\n")
+    scene = [os.path.join(codes.YADE_SCRIPTS, script), table]
+    if s.tune["verlet_dist"] != TUNING["verlet_dist"][0]:   # the bench's tuning only
+        scene = [os.path.join(codes.YADE_SCRIPTS, "tuned.py"),
+                 f"verletDist={s.tune['verlet_dist']!r}"] + scene
+    if s.yade_wrapper:                                               # experiments only
+        scene = [os.path.join(codes.YADE_SCRIPTS, s.yade_wrapper)] + scene
+    res = codes.run("yade", ["-n", "-x"] + scene, cwd=work,
+                    log_path=os.path.join(work, "log"), timeout=TIMEOUT_S, np=s.np_)
+    forces = pd.read_csv(os.path.join(work, "case.forces.csv"))
+    fin = pd.read_csv(os.path.join(work, "case.final.csv"))
+    return Run(forces=forces, watch=pd.read_csv(os.path.join(work, "case.watch.csv")),
+               watch_every=every,
+               p_final=(fin[["vx", "vy", "vz"]].to_numpy() * fin[["mass"]].to_numpy()).sum(0),
+               step_b=int(forces.step.max()), n_atoms=p.n_sub, n_final=p.n_sub,  # no box
+               finished="IMPACT OVER" in res.log, version=codes.version("yade"), res=res,
+               I0=s.I0, t_tail=s.t_tail, bond_state=pd.read_csv(os.path.join(work, "case.bonds.csv"))
+               if m.bonded else None)
+
+
+def run_lammps(s: Setup) -> Run:
+    """bonded grains in LAMMPS (lammps_decks/in.bonded_impact), in the target's frame (rows of
+    R: x, t, n), forces and momenta rotated back"""
+    m, p, work, dt = s.m, s.p, s.work, s.m.dt
+    n, t = frame(s.alpha)
+    R = np.vstack([[1.0, 0.0, 0.0], t, n])
+    q = replace(p, pos=p.pos @ R.T, vel=p.vel @ R.T)
+    W, Lt = target_size(s.alpha)
+    r = float(p.radius.max())
+    # LAMMPS aborts when one sphere of a live bond leaves the box: grains (molecules) outside
+    # the keep block are deleted after every chunk, and the box has room for a chunk's flight
+    fly = 2.0 * m.v0 * s.chunk * dt
+    keep_lo = np.minimum(q.pos.min(axis=0), [-W / 2, -Lt / 2, 0.0]) - 8 * r
+    keep_hi = np.maximum(q.pos.max(axis=0), [W / 2, Lt / 2, 0.0]) + 8 * r
+    data = os.path.join(work, "slug.data")
+    q.write_lammps_data(data, list(zip(keep_lo - fly, keep_hi + fly)), style="bpm/sphere")
+    files = {k: os.path.join(work, k) for k in ("forces.txt", "final.dump", "bonds.dump")}
+    args = ["-in", os.path.join(codes.LAMMPS_DECKS, "in.bonded_impact"), "-echo", "none",
+            "-log", "none"] + codes.var_args({
+                "deck_dir": codes.LAMMPS_DECKS, "data": data, "dt": dt,
+                "skin": s.tune["skin_over_dp"] * 2 * r,
+                "ghost_cut": 2 * 2 * r, "hw": W / 2, "hl": Lt / 2, "chunk": s.chunk,
+                **{f"keep_{a}{e}": v[k] for e, v in (("lo", keep_lo), ("hi", keep_hi))
+                   for k, a in enumerate("xyz")},
+                "max_chunks": s.max_chunks, "v_tol": V_TOL * m.v0, "imp_tol": IMP_TOL * s.I0,
+                "t_tail": s.t_tail, "forces": files["forces.txt"],
+                "final": files["final.dump"], "bonds_out": files["bonds.dump"],
+                **mapping.lammps_bond_vars(m), **mapping.lammps_vars(m)})
+    res = codes.run("lammps", args, cwd=work, log_path=os.path.join(work, "log"),
+                    timeout=TIMEOUT_S, np=s.np_)
+    forces = pd.read_csv(files["forces.txt"], sep=r"\s+", engine="c")
+    for h in ("b", "u"):   # to the lab frame
+        cols = [f"f{h}{c}" for c in "xyz"]
+        forces[cols] = forces[cols].to_numpy() @ R
+    with open(files["final.dump"]) as f:   # every grain may have left the box
+        rows = f.read().splitlines()[9:]
+    fin = np.array([[float(v) for v in x.split()] for x in rows if x.strip()]).reshape(-1, 5)
+    step_b, p_slug = last_whole_chunk(res.log, p.n_sub)
+    got_v = re.search(r"LAMMPS \(([^)]+)\)", res.log)
+    return Run(forces=forces, watch=None, watch_every=1,
+               p_final=p_slug @ R if p_slug is not None else None, step_b=step_b,
+               n_atoms=p.n_sub, n_final=len(fin), finished="IMPACT OVER" in res.log,
+               version="LAMMPS " + (got_v.group(1) if got_v else codes.version("lammps")),
+               res=res, I0=s.I0, t_tail=s.t_tail,
+               bond_state=_lammps_bond_state(p, files["bonds.dump"]))
+
+
+def _lammps_bond_state(p, path: str) -> pd.DataFrame:
+    """the connectors broken during the run (bond_style store/local), as atom-id pairs"""
+    broken = set()
+    if os.path.exists(path):
+        with open(path) as f:
+            for block in f.read().split("ITEM: ENTRIES")[1:]:
+                for x in block.splitlines()[1:]:
+                    if x.startswith("ITEM"):
+                        break
+                    a, b = (int(float(v)) - 1 for v in x.split()[:2])
+                    broken.add((min(a, b), max(a, b)))
+    return pd.DataFrame({"i": p.bonds[:, 0], "j": p.bonds[:, 1], "breakable": p.bonds[:, 2],
+                         "intact": [int((min(i, j), max(i, j)) not in broken)
+                                    for i, j, _ in p.bonds]})
+
+
+RUNNERS = {"liggghts": run_liggghts, "liggghts-ms": run_liggghts, "yade": run_yade,
+           "lammps": run_lammps}
