@@ -13,7 +13,7 @@ CORES := $(shell nproc 2>/dev/null || echo 1)
 JOBS ?= $(shell n=$$(( $(CORES) / $(NP) )); [ $$n -ge 1 ] && echo $$n || echo 1)
 export DEM_NP := $(NP)
 SWEEP = $(HARNESS) sweep --scale $(SCALE) --seeds $(SEEDS) --jobs $(JOBS) --keep-going
-FIGS = $(PY) -m harness.figures_impact --scale $(SCALE) --seeds $(SEEDS)
+FIGS = $(HARNESS) figures --scale $(SCALE) --seeds $(SEEDS)
 
 .PHONY: install test test-all check-results verify packings packing-figures fig5 fig6 fig7 fig8 report \
         scale-check fig9 fig11 fig12 figA1 fracture-report exp-cumulative-axial bond-checks stability error-vs-runtime bench clean
@@ -21,7 +21,7 @@ FIGS = $(PY) -m harness.figures_impact --scale $(SCALE) --seeds $(SEEDS)
 # fracture figures: FSCALE=smoke (default, committed: a bonded slug at vbar0 = 0.113 lasts
 # 4x longer than a rigid one at 100 m/s, at half the step, with YADE's connector watch in Python)
 FSCALE ?= smoke
-FRACTURE = $(PY) -m harness.fracture --scale $(FSCALE) --jobs $(JOBS)
+FRACTURE = $(HARNESS) fracture --scale $(FSCALE) --jobs $(JOBS)
 
 install:
 	@./install.sh
@@ -52,8 +52,8 @@ packings: install
 
 ## sections through the slugs and rod orientation statistics -> results/packings/
 packing-figures: install
-	$(PY) -m harness.figures_packing paper
-	$(PY) -m harness.figures_packing smoke
+	$(HARNESS) packing-figures paper
+	$(HARNESS) packing-figures smoke
 
 ## Fig. 6 (normal target: I_T/I0, J_T^y/I0 against Phi) -> results/fig6/
 fig6: install
@@ -77,7 +77,7 @@ fig7: install
 ## the cross-code report of Figs. 6 and 8 -> results/report.md (runs what is not cached)
 report: install
 	$(SWEEP) fig6 fig8
-	$(PY) -m harness.report_impact --scale $(SCALE) --seeds $(SEEDS)
+	$(HARNESS) report --scale $(SCALE) --seeds $(SEEDS)
 
 ## the same scenes (45 deg, mu_T = 1, spheres and Phi = 3 rods) at smoke, study and paper scale,
 ## both codes; the report's "Scale" section reads them (paper scale: about 30 min here)
@@ -102,26 +102,26 @@ figA1: install
 ## the fracture report (both codes, every difference, the paper's statements checked) from the
 ## tables of fig9, fig11 and figA1 -> results/fracture_report.md (runs nothing)
 fracture-report: install
-	$(PY) -m harness.report_fracture
+	$(HARNESS) fracture-report
 
 ## experiment: YADE's rods of Fig. 9 (vbar0 0.226) with compressive yield, the contact beside
 ## the connector and a cumulative axial plastic strain -> results/experiments/cumulative_axial/
 exp-cumulative-axial: install
-	$(PY) -m harness.experiments cumulative-axial --jobs $(JOBS)
+	$(HARNESS) experiment cumulative-axial --jobs $(JOBS)
 
 ## the connector's four springs read back from a vibrating bonded pair, YADE and LAMMPS
 bond-checks: install
-	$(PY) -m harness.bond_checks
+	$(HARNESS) bond-checks
 
 ## stiff and extreme variants at dt from 0.1 to 2 x the critical step, both codes
 ## -> results/stability/ (smoke-scale spheres; about 20 min)
 stability: install
-	$(PY) -m harness.stability --jobs $(JOBS)
+	$(HARNESS) stability --jobs $(JOBS)
 
 ## work-precision: dt/t_e 1/5-1/80 at smoke and study scale, both codes, four scenes
 ## -> results/error_vs_runtime/ (about 1.5 h here)
 error-vs-runtime: install
-	$(PY) -m harness.error_runtime --jobs $(JOBS)
+	$(HARNESS) error-vs-runtime --jobs $(JOBS)
 
 ## cost per case in each code (smoke, study, paper; sphere, rod3, cube8, bonded rod3; medians
 ## of 3 repeats), 2 ranks, tuning, grain-count series, profile -> results/bench/; timings: run it on an
@@ -129,7 +129,7 @@ error-vs-runtime: install
 ## the dearest runs)
 BENCH_ARGS ?=
 bench: install
-	$(PY) -m harness.bench $(BENCH_ARGS)
+	$(HARNESS) bench $(BENCH_ARGS)
 
 clean:
 	rm -rf .pytest_cache harness/__pycache__ tests/__pycache__

@@ -1,6 +1,6 @@
 """``make bench``: what a case costs in each code -> results/bench/.
 
-    python -m harness.bench [--parts cost ranks tune grains profile] [--scales smoke study paper]
+    python -m harness bench [--parts cost ranks tune grains profile] [--scales smoke study paper]
                             [--grains sphere rod3 cube8 rod3-bonded] [--repeats 3]
                             [--paper-repeats 1] [--max-case-s S]
 

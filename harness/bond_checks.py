@@ -3,7 +3,7 @@ back from the vibration of a free bonded pair (axial omega^2 = 2 k_a/m, bending 
 twist 2 k_t/I_p, chord shear k_s (2/m + L^2/(2 I_p)), I_p = m d_p^2/10) against the beam
 formulas of harness/bonds.py.
 
-    python -m harness.bond_checks [--grain rod3-bonded]
+    python -m harness bond-checks [--grain rod3-bonded]
 """
 from __future__ import annotations
 

@@ -268,10 +268,36 @@ def build_parser() -> argparse.ArgumentParser:
     cr = sub.add_parser("check-results", help="regenerate every committed figure, table and "
                         "report from committed data into a temporary folder and compare")
     cr.set_defaults(func=lambda args: __import__("harness.check_results").check_results.main())
+    for name, (module, what) in STUDIES.items():   # their own options: python -m harness NAME -h
+        sub.add_parser(name, help=f"{what} ({module}; its options: {name} -h)", add_help=False)
     return ap
 
 
+# the studies, figures and reports: each module keeps its own command line, reached here as
+# `python -m harness NAME ARGS...` (the Makefile's targets call these)
+STUDIES = {
+    "figures": ("harness.figures_impact", "Figs. 5-8 from the cached runs of a scale"),
+    "report": ("harness.report_impact", "the cross-code report of Figs. 6 and 8"),
+    "fracture": ("harness.fracture", "Figs. 9, 11, 12, A1: the bonded cases and their figures"),
+    "fracture-report": ("harness.report_fracture", "the fracture report"),
+    "stability": ("harness.stability", "the stability map of the codes"),
+    "error-vs-runtime": ("harness.error_runtime", "error against run time"),
+    "bench": ("harness.bench", "cost per case in each code"),
+    "experiment": ("harness.experiments", "experiments on a reading of the paper"),
+    "bond-checks": ("harness.bond_checks", "the connector's springs read back in each code"),
+    "packing-figures": ("harness.figures_packing", "sections and orientations of the slugs"),
+    "tolerances": ("harness.tolerances", "the declared tolerances (--measure: measure again)"),
+}
+
+
 def main(argv=None) -> int:
+    argv = list(sys.argv[1:] if argv is None else argv)
+    if argv and argv[0] in STUDIES:
+        import importlib
+        mod = importlib.import_module(STUDIES[argv[0]][0])
+        if argv[0] == "packing-figures":      # main(scale)
+            return mod.main(*argv[1:2])
+        return mod.main(argv[1:])
     ap = build_parser()
     args = ap.parse_args(argv)
     try:

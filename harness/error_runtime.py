@@ -1,7 +1,7 @@
 """``make error-vs-runtime``: how accurate a number is for the time it costs ->
 results/error_vs_runtime/.
 
-    python -m harness.error_runtime [--scales smoke study] [--jobs N]
+    python -m harness error-vs-runtime [--scales smoke study] [--jobs N]
 
 For a representative set of scenes, in YADE and LIGGGHTS, on one packing per scale: the time
 step is swept (dt/t_e = 1/5 ... 1/80) and the error of I_T/I0 and (I_T^z - I_T^y)/I0 is taken

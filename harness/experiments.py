@@ -1,7 +1,7 @@
 """Experiments that test a reading of the paper without changing the figures' scenes ->
 results/experiments/<name>/.
 
-    python -m harness.experiments cumulative-axial [--jobs N]
+    python -m harness experiment cumulative-axial [--jobs N]
 
 cumulative-axial: why does our psi fall two orders of magnitude faster with eps_f than the
 paper's? Hypothesis (results/fracture_report.md, reason 1): our connector's axial plastic strain

@@ -1,6 +1,6 @@
 """Figures 5-8 of the paper from the sweep's runs (results/runs/<scale>/), both codes on each.
 
-    python -m harness.figures_impact fig6 [fig8 fig5 fig7] [--scale study]
+    python -m harness figures fig6 [fig8 fig5 fig7] [--scale study]
 
 writes results/<fig>/<fig>.png, the data behind it as results/<fig>/data.csv (one row per
 code, grain and mu_T: mean and standard deviation over the packing seeds run) and

@@ -1,7 +1,7 @@
 """Grains that fracture (section 4 and the appendix): the cases of Figs. 9, 11, 12 and A1, their
 tables and figures -> results/fig9, fig11, fig12, figA1.
 
-    python -m harness.fracture fig9 fig11 fig12 figA1 [--scale smoke] [--jobs N]
+    python -m harness fracture fig9 fig11 fig12 figA1 [--scale smoke] [--jobs N]
 
 Figs. 9 and 11 (rods Phi = 3, cubes n = 8; 45 deg target, mu_T = 1): I_T/I0 and psi against the
 plastic failure strain eps_f, at three impact velocities vbar0 = v0 / sqrt(Y_b/rho_p). The paper

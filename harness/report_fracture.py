@@ -2,7 +2,7 @@
 its yardstick and cause, and each of the paper's statements of section 4.2 and the appendix
 checked against our numbers -> results/fracture_report.md (and fracture_report.csv).
 
-    python -m harness.report_fracture          (make fracture-report; reads results/fig*/)
+    python -m harness fracture-report          (make fracture-report; reads results/fig*/)
 
 It runs nothing: the tables of `make fig9 fig11 figA1` are its input, so it can be regenerated
 while a sweep is in progress (missing cases are listed as missing).

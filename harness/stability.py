@@ -1,6 +1,6 @@
 """``make stability``: where the codes stop being trustworthy -> results/stability/.
 
-    python -m harness.stability [--jobs N] [--grains sphere rod3]
+    python -m harness stability [--jobs N] [--grains sphere rod3]
 
 Stiff and extreme variants of the paper's scene (45 deg target, mu_T = 1, smoke-scale slug)
 run in YADE and LIGGGHTS (bonded rods with stiff elastic connectors, Kb_bar 10 to 1000: YADE

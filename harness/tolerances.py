@@ -15,7 +15,7 @@ Every check is ``|got - ref| <= value`` (:func:`within`, :func:`check`). The rul
 
 Smoke-scale seed spreads that results/ does not hold are in MEASURED below: I_T/I0, I_T^z/I0,
 I_T^y/I0 of impact.run_case at smoke scale, t_e/10, one core, packings 1-3, measured on
-2026-12-15 (``python -m harness.tolerances --measure`` runs them again and prints the same
+2026-12-15 (``python -m harness tolerances --measure`` runs them again and prints the same
 numbers); where results/error_vs_runtime/runs.csv has the same runs its numbers are these
 (tests/test_tolerances.py checks it).
 """
@@ -274,8 +274,14 @@ def table_text() -> str:
                      for t in TABLE.values())
 
 
-if __name__ == "__main__":
-    if "--measure" in sys.argv[1:]:
+def main(argv=None) -> int:
+    """the table; with --measure, the smoke runs behind MEASURED again"""
+    if "--measure" in (sys.argv[1:] if argv is None else argv):
         measure()
     else:
         print(table_text())
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
