@@ -144,10 +144,21 @@ def test_cli_refuses_bad_bonded_runs_before_anything_runs(argv, match, tmp_path,
 
 
 def _rod_vibration(amp, dt_over_te, tmp_path, steps=40000):
+    """the free rod3-bonded rod of yade_scripts/bond_rod_vibration.py, its values from the
+    parameter model (elastic connectors)"""
     import os
-    from harness import codes
+    from harness import codes, mapping
+    from harness.params import make_model
+    m = make_model(grain="rod3-bonded", options={"bond_failure": "elastic"},
+                   dt_over_te=dt_over_te)
+    v = mapping.yade_bond_values(m)
+    row = {"description": "rod", "d_p": m.d_p, "density": m.rho_p, "dt": m.dt,
+           "steps": steps, "amp": amp, **{k: v[k] for k in ("kaB", "ksB", "krB", "ktB")}}
+    table = tmp_path / "rod.table"
+    table.write_text(" ".join(row) + "\n" + " ".join(
+        x if isinstance(x, str) else repr(float(x)) for x in row.values()) + "\n")
     script = os.path.join(codes.YADE_SCRIPTS, "bond_rod_vibration.py")
-    res = codes.run("yade", ["-n", "-x", script, str(amp), str(dt_over_te), str(steps)],
+    res = codes.run("yade", ["-n", "-x", script, str(table)],
                     cwd=str(tmp_path), log_path=str(tmp_path / "log"), timeout=600)
     out = res.log
     return float(out.split("KE_MAX_OVER_KE0")[-1].split()[0])
@@ -155,9 +166,18 @@ def _rod_vibration(amp, dt_over_te, tmp_path, steps=40000):
 
 def test_yade_connectors_conserve_energy_at_small_rotations(tmp_path):
     # a free bonded rod vibrating in bending at 2e-3 rad (the plastic connector's largest elastic
-    # rotation: M_p / k_b) never regains more than its initial energy: the regime the plastic
-    # and brittle runs stay in
-    assert _rod_vibration(0.002, 0.025, tmp_path) <= 1.0 + 1e-6
+    # rotation: M_p / k_b) never regains more than its initial energy at t_e/80 (80,000 steps,
+    # the same time as 40,000 at t_e/40)
+    assert _rod_vibration(0.002, 0.0125, tmp_path, steps=80000) <= 1.0 + 1e-6
+
+
+def test_yade_connectors_gain_energy_at_the_bonded_step_known_limitation(tmp_path):
+    # at the bonded runs' t_e/40 the same rod gains energy even at 2e-3 rad with the model's
+    # own springs (measured 2026-12-15: x1.030 over 40,000 steps, x1.008 at 5e-4 rad; with a
+    # shear spring retyped as 0.2805 k_a instead of the model's 0.280549 k_a the gain vanished,
+    # which is how an earlier version of this test passed): a step effect of YADE's incremental
+    # law (none at t_e/80). If this fails, YADE's connectors may conserve energy: revisit.
+    assert 1.01 < _rod_vibration(0.002, 0.025, tmp_path) < 1.1
 
 
 def test_yade_connectors_gain_energy_at_large_rotations_known_limitation(tmp_path):

@@ -17,11 +17,11 @@ import os
 import sys
 
 from yade import utils
-from yade.wrapper import O, CohFrictPhys
+from yade.wrapper import O
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(sys.argv[0])))
 from common import contact_law, table_cases  # noqa: E402
-from bonds import HUGE  # noqa: E402
+from bonds import connector  # noqa: E402
 from yade.wrapper import Ig2_Sphere_Sphere_ScGeom6D, Law2_ScGeom6D_CohFrictPhys_CohesionMoment  # noqa
 
 
@@ -37,12 +37,7 @@ def run_case(p):
     r = p["d_p"] / 2
     a = O.bodies.append(utils.sphere((0, 0, 0), r, material=gmat))
     b = O.bodies.append(utils.sphere((p["d_p"], 0, 0), r, material=gmat))
-    inter = utils.createInteraction(a, b)
-    inter.phys = CohFrictPhys(kn=p["kaB"], ks=p["ksB"], kr=p["krB"], ktw=p["ktB"],
-                              momentRotationLaw=True, cohesionBroken=False, fragile=False,
-                              normalAdhesion=HUGE, shearAdhesion=HUGE, unpMax=-1.0,
-                              tangensOfFrictionAngle=0.0, cohesionDisablesFriction=True,
-                              maxRollPl=-1.0, maxTwistPl=-1.0)
+    connector(a, b, p)
     w = p["amp"]
     if p["mode"] == "axial":
         O.bodies[a].state.vel, O.bodies[b].state.vel = (-w / 2, 0, 0), (w / 2, 0, 0)

@@ -35,6 +35,38 @@ def read_bonds(path):
         return [(int(r["i"]), int(r["j"]), int(r["breakable"])) for r in csv.DictReader(f)]
 
 
+def connector(a, b, p, tension=HUGE):
+    """the connector between bodies a and b: an interaction whose physics is the beam's four
+    springs (table columns kaB, ksB, krB, ktB), yielding in tension at ``tension`` (C++)"""
+    inter = utils.createInteraction(a, b)
+    inter.phys = CohFrictPhys(
+        kn=p["kaB"], ks=p["ksB"], kr=p["krB"], ktw=p["ktB"], momentRotationLaw=True,
+        cohesionBroken=False, fragile=False, normalAdhesion=tension,
+        shearAdhesion=HUGE, unpMax=-1.0, tangensOfFrictionAngle=0.0,
+        cohesionDisablesFriction=True, maxRollPl=-1.0, maxTwistPl=-1.0)
+    return inter
+
+
+def cap_moments(bd, ph, Mp, Tp):
+    """perfectly plastic bending and twist: |M_b| capped at M_p and |M_t| at T_p, the excess
+    given back as torque (the law applied -M to id1, +M to id2) so the capped moment acts this
+    step, the plastic rotations accumulated in bd[6] (theta_p) and bd[7] (phi_p)"""
+    Mb, Mt = ph.moment_bending, ph.moment_twist
+    mb, mt = Mb.norm(), Mt.norm()
+    excess = Vector3.Zero
+    if mb > Mp:
+        bd[6] += (mb - Mp) / ph.kr
+        excess = Mb * (1.0 - Mp / mb)
+        ph.moment_bending = Mb * (Mp / mb)
+    if mt > Tp:
+        bd[7] += (mt - Tp) / ph.ktw
+        excess = excess + Mt * (1.0 - Tp / mt)
+        ph.moment_twist = Mt * (Tp / mt)
+    if excess != Vector3.Zero:
+        O.forces.addT(bd[0], excess)
+        O.forces.addT(bd[1], -excess)
+
+
 class BondWatch:
     """creates the connectors and applies the plasticity and failure YADE's law lacks"""
 
@@ -44,13 +76,7 @@ class BondWatch:
         self.bonds = []     # [id1, id2, i, j, breakable, interaction, theta_p, phi_p, alive]
         for i, j, brk in rows:
             a, b = body_of[i], body_of[j]
-            inter = utils.createInteraction(a, b)
-            tension = p["Ny"] if (self.mode == "plastic" and brk) else HUGE
-            inter.phys = CohFrictPhys(
-                kn=p["kaB"], ks=p["ksB"], kr=p["krB"], ktw=p["ktB"], momentRotationLaw=True,
-                cohesionBroken=False, fragile=False, normalAdhesion=tension,
-                shearAdhesion=HUGE, unpMax=-1.0, tangensOfFrictionAngle=0.0,
-                cohesionDisablesFriction=True, maxRollPl=-1.0, maxTwistPl=-1.0)
+            inter = connector(a, b, p, p["Ny"] if (self.mode == "plastic" and brk) else HUGE)
             self.bonds.append([a, b, i, j, brk, inter, 0.0, 0.0, True])
         self.watched = [bd for bd in self.bonds if bd[4] and self.mode != "elastic"]
         self.n_broken = 0
@@ -67,19 +93,7 @@ class BondWatch:
             ph = bd[5].phys
             Mb, Mt = ph.moment_bending, ph.moment_twist
             if self.mode == "plastic":
-                mb, mt = Mb.norm(), Mt.norm()
-                excess = Vector3.Zero
-                if mb > Mp:
-                    bd[6] += (mb - Mp) / ph.kr
-                    excess = Mb * (1.0 - Mp / mb)
-                    ph.moment_bending = Mb * (Mp / mb)
-                if mt > Tp:
-                    bd[7] += (mt - Tp) / ph.ktw
-                    excess = excess + Mt * (1.0 - Tp / mt)
-                    ph.moment_twist = Mt * (Tp / mt)
-                if excess != Vector3.Zero:   # the law applied -M to id1, +M to id2
-                    O.forces.addT(bd[0], excess)
-                    O.forces.addT(bd[1], -excess)
+                cap_moments(bd, ph, Mp, Tp)
                 eps = (-ph.unp / L + bd[6] * d / (2 * L)
                        + bd[7] * d / (2 * math.sqrt(3.0) * L))
                 if eps >= p["epsF"]:

@@ -22,11 +22,11 @@ import os
 import sys
 
 from yade.wrapper import O
-from yade.minieigenHP import Vector3
 
 HERE = os.path.dirname(os.path.abspath(sys.argv[0]))
 sys.path.insert(0, HERE)
 import bonds  # noqa: E402
+import wrapping  # noqa: E402
 
 ACC = {}    # id(bond entry) -> [cumulative |d unp|, unp last step]
 
@@ -56,20 +56,7 @@ def step(self):
             O.forces.addF(bd[1], fc)
         acc[0] += abs(ph.unp - acc[1])
         acc[1] = ph.unp
-        Mb, Mt = ph.moment_bending, ph.moment_twist
-        mb, mt = Mb.norm(), Mt.norm()
-        excess = Vector3.Zero
-        if mb > Mp:
-            bd[6] += (mb - Mp) / ph.kr
-            excess = Mb * (1.0 - Mp / mb)
-            ph.moment_bending = Mb * (Mp / mb)
-        if mt > Tp:
-            bd[7] += (mt - Tp) / ph.ktw
-            excess = excess + Mt * (1.0 - Tp / mt)
-            ph.moment_twist = Mt * (Tp / mt)
-        if excess != Vector3.Zero:
-            O.forces.addT(bd[0], excess)
-            O.forces.addT(bd[1], -excess)
+        bonds.cap_moments(bd, ph, Mp, Tp)
         eps = acc[0] / L + bd[6] * d / (2 * L) + bd[7] * d / (2 * math.sqrt(3.0) * L)
         if eps >= p["epsF"]:
             self.breaks(bd)
@@ -77,7 +64,4 @@ def step(self):
 
 if True:   # (yade -x runs this file as __main__)
     bonds.BondWatch.step = step
-    script = os.path.abspath(sys.argv[1])
-    sys.argv = [script] + sys.argv[2:]
-    __file__ = script
-    exec(compile(open(script).read(), script, "exec"))
+    wrapping.run_scene(sys.argv[1:], globals())
