@@ -24,7 +24,8 @@ STEPS_PER_PERIOD = 400
 PERIODS = 4
 
 
-def _expected_omega(m, mode: str) -> float:
+def expected_omega(m, mode: str) -> float:
+    """the beam's angular frequency of one mode of a free pair of sub-particles"""
     b = m.beam
     I_p = m.m_p * m.d_p ** 2 / 10.0
     if mode == "shear":
@@ -44,11 +45,32 @@ def _period(t: np.ndarray, y: np.ndarray) -> float:
     return float((tc[-1] - tc[0]) / (len(tc) - 1))
 
 
+def pair_timing(m, mode: str, steps_per_period: int = STEPS_PER_PERIOD,
+                periods: int = PERIODS):
+    """(omega of the beam's mode, a step resolving it, the steps of the record)"""
+    w0 = expected_omega(m, mode)
+    return w0, 2 * math.pi / w0 / steps_per_period, steps_per_period * periods + 10
+
+
+def read_back(m, mode: str, path: str, dt: float, w0: float) -> dict:
+    """the spring of one mode from a free pair's record (step, separation, spin_x, spin_y,
+    vrel_y), the integrator's dispersion removed: central differences oscillate at W with
+    sin(W dt/2) = w dt/2 (W above w by (w dt)^2/24)"""
+    b = m.beam
+    d = pd.read_csv(path, sep=r"[,\s]+", engine="python")
+    y = {"axial": d.separation, "bending": d.spin_y, "twist": d.spin_x,
+         "shear": d.vrel_y}[mode].to_numpy()
+    w = 2 * math.pi / _period(d.step.to_numpy() * dt, y)
+    w_exact = 2 / dt * math.sin(w * dt / 2)
+    k_beam = {"axial": b.k_axial, "bending": b.k_bend, "twist": b.k_twist,
+              "shear": b.k_shear}[mode]
+    return {"mode": mode, "k_beam": k_beam, "k_measured": k_beam * (w_exact / w0) ** 2,
+            "rel_error": (w_exact / w0) ** 2 - 1}
+
+
 def pair_stiffness(code: str, m, mode: str) -> dict:
     """the spring of one mode measured in one code, and the beam formula's value"""
-    w0 = _expected_omega(m, mode)
-    dt = 2 * math.pi / w0 / STEPS_PER_PERIOD
-    nsteps = STEPS_PER_PERIOD * PERIODS + 10
+    w0, dt, nsteps = pair_timing(m, mode)
     b = m.beam
     # amplitudes 1e-4 L and 1e-3 rad: linear, and resolved by LAMMPS, whose bending and twist
     # angles come from acos of a quaternion product (below ~1e-7 rad they round to zero)
@@ -75,17 +97,7 @@ def pair_stiffness(code: str, m, mode: str) -> dict:
                       cwd=work, log_path=os.path.join(work, "log"))
         else:
             raise ValueError(f"code {code!r}: allowed yade, lammps")
-        d = pd.read_csv(out, sep=r"[,\s]+", engine="python")
-    y = {"axial": d.separation, "bending": d.spin_y, "twist": d.spin_x,
-         "shear": d.vrel_y}[mode].to_numpy()
-    w = 2 * math.pi / _period(d.step.to_numpy() * dt, y)
-    # central differences oscillate at W with sin(W dt/2) = w dt/2 (W above w by (w dt)^2/24)
-    w_exact = 2 / dt * math.sin(w * dt / 2)
-    k_beam = {"axial": b.k_axial, "bending": b.k_bend, "twist": b.k_twist,
-              "shear": b.k_shear}[mode]
-    return {"code": code, "mode": mode, "k_beam": k_beam,
-            "k_measured": k_beam * (w_exact / w0) ** 2,
-            "rel_error": (w_exact / w0) ** 2 - 1}
+        return {"code": code, **read_back(m, mode, out, dt, w0)}
 
 
 def main(argv=None) -> int:

@@ -91,14 +91,9 @@ PAIR_AMPLITUDE = {"axial": 1e-6, "shear": 1e-6, "bending": 1e-6, "twist": 1e-6}
 
 
 def pair_stiffness(m, mode: str, steps_per_period: int = 400, periods: int = 4) -> dict:
-    """the spring of one mode read back from a free pair, the integrator's dispersion removed
-    (central differences oscillate at W with sin(W dt/2) = w dt/2)"""
-    import pandas as pd
-    from .bond_checks import _expected_omega, _period
-    w0 = _expected_omega(m, mode)
-    dt = 2 * math.pi / w0 / steps_per_period
-    nsteps = steps_per_period * periods + 10
-    b = m.beam
+    """the spring of one mode read back from a free pair (harness/bond_checks.read_back)"""
+    from .bond_checks import pair_timing, read_back
+    w0, dt, nsteps = pair_timing(m, mode, steps_per_period, periods)
     amp = PAIR_AMPLITUDE[mode] * (m.d_p if mode in ("axial", "shear") else 1.0) * w0
     with tempfile.TemporaryDirectory(prefix="plugin-pair-") as work:
         out = os.path.join(work, "pair.csv")
@@ -106,15 +101,7 @@ def pair_stiffness(m, mode: str, steps_per_period: int = 400, periods: int = 4) 
         run_deck("in.plugin_pair", {"d_p": m.d_p, "density": m.rho_p, "dt": dt,
                                     "nsteps": nsteps, "mode": mode, "amp": amp, "out": out,
                                     **{k: v[k] for k in ("b_ka", "b_ks", "b_kb", "b_kt")}}, work)
-        d = pd.read_csv(out, sep=r"[,\s]+", engine="python")
-    y = {"axial": d.separation, "bending": d.spin_y, "twist": d.spin_x,
-         "shear": d.vrel_y}[mode].to_numpy()
-    w = 2 * math.pi / _period(d.step.to_numpy() * dt, y)
-    w_exact = 2 / dt * math.sin(w * dt / 2)
-    k_beam = {"axial": b.k_axial, "bending": b.k_bend, "twist": b.k_twist,
-              "shear": b.k_shear}[mode]
-    return {"mode": mode, "k_beam": k_beam, "k_measured": k_beam * (w_exact / w0) ** 2,
-            "rel_error": (w_exact / w0) ** 2 - 1}
+        return read_back(m, mode, out, dt, w0)
 
 
 # ------------------------------------------------------------------------------------------
