@@ -24,12 +24,17 @@ def _model_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--allow-unsafe-dt", action="store_true",
                    help=f"run a time step above {params.DT_SAFETY} x the critical step "
                    "(stability studies only)")
+    p.add_argument("--allow-unstable", action="store_true",
+                   help="run a bonded case measured unstable (YADE: elastic connectors, or "
+                   "plastic ones above vbar0 = 0.226; harness/params.measured_unstable), which "
+                   "is otherwise refused (stability studies only)")
 
 
 def _model(args, grain="sphere") -> params.Model:
     values, options = params.parse_sets(args.set)
     return params.make_model(grain=grain, options=options,
-                             allow_unsafe_dt=args.allow_unsafe_dt, **values)
+                             allow_unsafe_dt=args.allow_unsafe_dt,
+                             allow_unstable=args.allow_unstable, **values)
 
 
 def _dt_ladder(args, verification) -> tuple:
@@ -249,7 +254,8 @@ def build_parser() -> argparse.ArgumentParser:
     rn.add_argument("--code", required=True, choices=("yade", "liggghts", "liggghts-ms", "lammps"),
                     help="liggghts-ms: LIGGGHTS fix multisphere bodies from its own insertion "
                          "(rods and cubes), not the shared packing; lammps: bonded grains "
-                         "(bpm/rotational)")
+                         "(bpm/rotational, or the beam/plastic plugin: option lammps_bond, "
+                         "the default for bond_failure=plastic)")
     rn.add_argument("--grain", required=True, choices=params.ALL_GRAINS,
                     help="*-bonded: sub-particles joined by the paper's beam connectors "
                          "(section 4); their values and options (Kb_bar, eps_f, vbar0, "

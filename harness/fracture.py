@@ -13,8 +13,12 @@ and the rigid grain at the same v0 and step (YADE and LIGGGHTS) is marked.
 Fig. 12: (I_T^z - I_T^y)/I0 of the same runs.
 Fig. A1 (appendix): elastic connectors, rods, v0 / sqrt(K_n/(d_p rho_p)) = 0.13; (I_T^z - I_T^y)/I0
 against d_p/d_b for three Kb_bar (the paper names only Kb_bar = 10: 1 and 100 are ours), in
-LAMMPS (YADE's elastic connectors are unstable in a slug: only the paper's point is run there,
-as the record), with the rigid grain as the asymptote.
+LAMMPS (YADE's elastic connectors are unstable in a slug: only the paper's point is listed
+there, as the record), with the rigid grain as the asymptote.
+YADE's bonded slugs measured unstable (elastic connectors at any speed; plastic ones above vbar0 =
+0.226: harness/params.measured_unstable) are refused before launch: their cases stay in the
+tables with status "refused" and the reason (Figs. 9, 11, 12: YADE's elastic limit at the three
+vbar0; Fig. A1: YADE's Kb_bar = 10 point), and nothing runs for them.
 """
 from __future__ import annotations
 
@@ -29,7 +33,7 @@ import pandas as pd
 
 from . import sweep
 from .io import RESULTS, atomic_write, out_path, read_table
-from .params import BONDED_DT_OVER_TE, make_model
+from .params import BONDED_DT_OVER_TE, make_model, measured_unstable
 
 REPO = sweep.codes.REPO
 VBAR0 = (0.113, 0.170, 0.226)              # 0.226: the paper; 0.113, 0.170: ours
@@ -84,8 +88,8 @@ def a1_cases(scale: str) -> List[sweep.Case]:
         for r in A1_DP_OVER_DB:   # a step override skips the refusal in sweep.Case: check here
             make_model(grain="rod3-bonded", Kb_bar=kb, dp_over_db=r, dt_over_te=dt)
         # LAMMPS at every point; YADE's elastic connectors gain energy in a slug at any step
-        # (results/stability: unstable down to 0.25 dt_crit), so YADE runs only the paper's
-        # point, as the record of it
+        # (results/stability: unstable down to 0.25 dt_crit), so YADE lists only the paper's
+        # point, as the record of it (refused before launch now: params.measured_unstable)
         out += [_bonded("lammps", "rod3", scale, v0, "elastic", Kb_bar=kb, dp_over_db=r,
                         dt_over_te=dt) for r in A1_DP_OVER_DB]
         if kb == 10.0:
@@ -127,10 +131,31 @@ def same_run(case: sweep.Case, source: sweep.Case, s: dict, out_dir=None, source
     return out
 
 
+def refused(case: sweep.Case) -> dict | None:
+    """the summary of a case refused before launch (params.measured_unstable: a YADE slug
+    measured unstable), or None when it runs"""
+    why = measured_unstable(case.code, case.model)
+    return None if why is None else {"code": case.code, "grain": case.grain,
+                                     "alpha_deg": case.alpha, "scale": case.scale,
+                                     "case_key": case.key(), "status": "refused",
+                                     "reason": why}
+
+
 def run_cases(cases: List[sweep.Case], jobs: int, progress=print) -> List[dict]:
     """sweep.run, except that a plastic case whose group already has a run with no broken
     connector at a smaller eps_f is not run again (same_run). The plastic groups go in waves
-    of their next two eps_f (two, so that two workers stay busy)."""
+    of their next two eps_f (two, so that two workers stay busy). A refused case (refused())
+    is not run: its summary says why."""
+    out = {c: refused(c) for c in cases}
+    for c, s in out.items():
+        if s is not None:
+            progress(f"fracture: {c.name}: refused ({s['reason']})")
+    runs = [c for c in cases if out[c] is None]
+    res = dict(zip(runs, _run_cases(runs, jobs, progress))) if runs else {}
+    return [out[c] or res[c] for c in cases]
+
+
+def _run_cases(cases: List[sweep.Case], jobs: int, progress=print) -> List[dict]:
     groups = _plastic_groups(cases)
     in_groups = {c for g in groups for c in g}
     sweep.run([c for c in cases if c not in in_groups] + [g[0] for g in groups if g],
@@ -276,8 +301,8 @@ def _cases_and_summaries(fig: str, a):
     for c in cases:       # every case validates before anything runs
         c.model, c.spec
     if a.cached_only:
-        return cases, [sweep.cached(c, failed=True) or {"status": "not run", "reason": ""}
-                       for c in cases]
+        return cases, [refused(c) or sweep.cached(c, failed=True)
+                       or {"status": "not run", "reason": ""} for c in cases]
     return cases, run_cases(cases, a.jobs, progress=lambda s: print(s, flush=True))
 
 

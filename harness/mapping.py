@@ -88,17 +88,30 @@ def yade_bond_values(m: Model) -> dict:
 LAMMPS_INTACT_FACTOR = 100.0
 
 
+# the deck of each LAMMPS bond style (the option lammps_bond)
+LAMMPS_BOND_DECK = {"bpm": "in.bonded_impact", "plugin": "in.bonded_impact_plugin"}
+
+
 def lammps_bond_vars(m: Model) -> dict:
-    """-var overrides of lammps_decks/in.bonded_impact: bpm/rotational's springs (K_r axial,
-    K_s shear, K_t twist, K_b bending: that order) and breaking thresholds (F_r, F_s, tau_t,
-    tau_b: the yield levels, the eps_f -> 0 limit of the paper's connector)"""
-    fail = m.options["bond_failure"]
-    if fail == "plastic":
-        raise ParameterError("option bond_failure = plastic cannot run in LAMMPS: bpm/rotational "
-                             "is elastic up to a force/torque threshold, with no plastic strain;"
-                             " allowed for lammps: brittle, elastic")
-    b = m.beam
+    """-var overrides of the bonded deck of the option lammps_bond (LAMMPS_BOND_DECK; params:
+    plugin for bond_failure = plastic, bpm for brittle and elastic unless chosen):
+
+    * bpm (lammps_decks/in.bonded_impact): bpm/rotational's springs (K_r axial, K_s shear,
+      K_t twist, K_b bending: that order) and breaking thresholds (F_r, F_s, tau_t, tau_b: the
+      yield levels, the eps_f -> 0 limit of the paper's connector), or never breaking;
+    * plugin (lammps_decks/in.bonded_impact_plugin): the beam/plastic plugin's bond_coeff
+      values (harness/plugin.bond_values: plastic, or elastic and unbreakable; the cube's
+      intact edges always are); the runner adds the built plugin's path (-var plugin)."""
+    fail, style = m.options["bond_failure"], m.options["lammps_bond"]
     overlay = m.options["bond_contact"] == "sum"
+    if style == "plugin":
+        from .plugin import bond_values
+        return {**bond_values(m), "lj12": 1.0 if overlay else 0.0}
+    if fail == "plastic":   # params refuses the pair; kept for models built without it
+        raise ParameterError("option bond_failure = plastic cannot run in LAMMPS bpm/rotational: "
+                             "it is elastic up to a force/torque threshold, with no plastic "
+                             "strain; allowed: lammps_bond = plugin")
+    b = m.beam
     return {"b_kr": b.k_axial, "b_ks": b.k_shear, "b_kt": b.k_twist, "b_kb": b.k_bend,
             "b_fr": b.N_y, "b_fs": b.V_p, "b_tt": b.T_p, "b_tb": b.M_p,
             "intact_factor": LAMMPS_INTACT_FACTOR, "break": "no" if fail == "elastic" else "yes",

@@ -114,7 +114,7 @@ BOND_OPTIONS: Dict[str, Dict[str, str]] = {
     },
     "bond_failure": {
         "plastic": "elastic-perfectly plastic in tension (N_y), bending (M_p) and twist (T_p); "
-        "fails at plastic strain eps_f (YADE only)",
+        "fails at plastic strain eps_f (YADE's BondWatch; LAMMPS: the beam/plastic plugin)",
         "brittle": "elastic to failure, fails at the yield levels when F_r/N_y + |F_s|/V_p + "
         "|M_b|/M_p + |M_t|/T_p >= 1 (LAMMPS bpm/rotational's criterion; both codes): the "
         "eps_f -> 0 limit of the paper's connector",
@@ -126,7 +126,22 @@ BOND_OPTIONS: Dict[str, Dict[str, str]] = {
         "sum": "connector and contact law act together (the paper, section 2.1; LAMMPS "
         "overlay/pair yes only)",
     },
+    # LAMMPS only; its default follows bond_failure (LAMMPS_BOND_DEFAULT), not the first listed
+    "lammps_bond": {
+        "plugin": "LAMMPS runs the connectors with our beam/plastic plugin (lammps_plugin/, "
+        "docs/bond-mapping.md section 8): plastic as YADE's BondWatch, or elastic (never "
+        "failing); the default for bond_failure = plastic",
+        "bpm": "LAMMPS runs the connectors with bond_style bpm/rotational: brittle (its linear "
+        "failure rule) or elastic; the default for bond_failure = brittle, elastic",
+    },
 }
+# the LAMMPS bond style each failure model gets unless lammps_bond is given; a summary's record
+# leaves lammps_bond out where it is this default and the code is not LAMMPS (Model.record), so
+# that the keys of cases that never chose it stay as they were
+LAMMPS_BOND_DEFAULT = {"plastic": "plugin", "brittle": "bpm", "elastic": "bpm"}
+LAMMPS_BOND_ALLOWED = {"plastic": ("plugin",), "brittle": ("bpm",), "elastic": ("bpm", "plugin")}
+_WHY_NOT_LAMMPS_BOND = {"plastic": "bpm/rotational has no plastic strain",
+                        "brittle": "the plugin has no brittle rule: that is bpm/rotational's"}
 # the paper's step bound t_e/10 sits above half the bond's critical step (rods: 0.61 of it),
 # and t_e/20 (0.31 of it) is not enough either: measured, a YADE smoke slug of bonded rods gains
 # kinetic energy (x1000 after 45,000 steps) at t_e/20 and is stable at t_e/40, once grains spin
@@ -137,6 +152,56 @@ BONDED_DT_OVER_TE = 0.025
 
 # a time step is refused above this fraction of the critical step (see dt_critical)
 DT_SAFETY = 0.5
+
+# Bonded slugs YADE was measured unstable on (the run watch: kinetic energy above its start, or
+# NaN), refused before launch (measured_unstable; run.impact.validate_case, the CLI, the
+# fracture sweep) unless run on purpose (allow_unstable: the stability study). Measured:
+# * elastic connectors: unstable at every step tried, 0.25-2 dt_crit, Kb_bar 10-1000, v0 = 100
+#   m/s (results/stability/runs.csv), at t_e/40 at vbar0 = 0.226 (results/fig9/fig9.csv) and
+#   v0 = 101.89 m/s (results/figA1/figA1.csv): CohFrictPhys' moments gain energy at finite
+#   rotations (docs/bond-mapping.md section 3; tests/test_bonded.py, the free rod). Cases that
+#   ended ok (fig9 rods at vbar0 0.113, 0.170; fig11 cubes) did not reach those rotations.
+# * plastic connectors: stable at t_e/40 up to vbar0 = 0.226 (every plastic case of
+#   results/fig9, fig11: rods 20.0 m/s, cubes 23.5 m/s); unstable at t_e/20 at vbar0 = 0.17
+#   (docs/bond-mapping.md section 6), and at t_e/40 at v0 = 100 m/s (issue 14: the plain
+#   default run, 583 of 874 connectors broken, kinetic energy above its start; 177 m/s was
+#   reported unstable too, not in results/).
+# One grain on its own was measured stable in every mode (tests/test_bonded.py, 5-100 m/s), so
+# the rule is for slugs. Brittle connectors: stable (fig9, results/error_vs_runtime to t_e/20).
+YADE_PLASTIC_VBAR0_STABLE = 0.226
+YADE_PLASTIC_DT_OVER_TE_STABLE = BONDED_DT_OVER_TE
+_ALTERNATIVE = ("run it with --code lammps (LAMMPS conserves the connectors' energy: "
+                "bpm/rotational, or the beam/plastic plugin, lammps_bond=plugin)")
+
+
+def measured_unstable(code: str, m: "Model", slug: bool = True) -> str | None:
+    """why this case was measured unstable and is refused (None: it is not): YADE's bonded
+    slugs with elastic connectors, or plastic ones above vbar0 = YADE_PLASTIC_VBAR0_STABLE or
+    above dt = t_e/40 (see above); a model made with allow_unstable is never refused"""
+    if code != "yade" or not m.bonded or not slug or m.allow_unstable:
+        return None
+    fail = m.options["bond_failure"]
+    if fail == "elastic":
+        return ("bond_failure = elastic is refused for code yade in a slug: YADE's elastic "
+                "connectors were measured unstable at every step (moments gaining energy at "
+                "finite rotations; results/stability, docs/bond-mapping.md sections 3, 9); "
+                + _ALTERNATIVE)
+    if fail == "plastic":
+        vb = m.vbar0
+        if vb > YADE_PLASTIC_VBAR0_STABLE * (1 + 1e-4):
+            return (f"bond_failure = plastic at vbar0 = {vb:.4g} (v0 = {m.v0:g} m/s) is refused "
+                    f"for code yade in a slug: YADE's plastic connectors were measured stable "
+                    f"up to vbar0 = {YADE_PLASTIC_VBAR0_STABLE} (v0 = "
+                    f"{YADE_PLASTIC_VBAR0_STABLE * m.v_yield:.3g} m/s for {m.grain}) and "
+                    f"unstable at 100 m/s (results/fig9, fig11; docs/bond-mapping.md section "
+                    f"9); allowed for "
+                    f"yade: vbar0 <= {YADE_PLASTIC_VBAR0_STABLE}, or " + _ALTERNATIVE)
+        if m.dt_over_te > YADE_PLASTIC_DT_OVER_TE_STABLE * (1 + 1e-9):
+            return (f"bond_failure = plastic at dt_over_te = {m.dt_over_te:g} is refused for "
+                    f"code yade in a slug: YADE's plastic connectors were measured unstable at "
+                    f"t_e/20 and stable at t_e/40 (docs/bond-mapping.md section 6); allowed for "
+                    f"yade: dt_over_te <= {YADE_PLASTIC_DT_OVER_TE_STABLE}, or " + _ALTERNATIVE)
+    return None
 
 
 def base_shape(grain: str) -> str:
@@ -167,6 +232,8 @@ class Model:
     options: Mapping[str, str]
     grain: str = "sphere"
     allow_unsafe_dt: bool = False
+    # run a case measured unstable (measured_unstable) on purpose: the stability study only
+    allow_unstable: bool = False
 
     def __getattr__(self, name: str) -> Any:  # values as attributes: m.Kn, m.e ...
         values = object.__getattribute__(self, "values")
@@ -363,13 +430,19 @@ class Model:
             out["v_yield"], out["vbar0"] = self.v_yield, self.vbar0
         return out
 
-    def record(self) -> Dict[str, Any]:
-        return {"values": dict(self.values), "options": dict(self.options),
-                "derived": self.derived()}
+    def record(self, code: str | None = None) -> Dict[str, Any]:
+        """values, options and derived numbers; lammps_bond only where it says something: for
+        code lammps, or where it is not the default of the failure model (LAMMPS_BOND_DEFAULT)"""
+        opts = dict(self.options)
+        if (code != "lammps" and "lammps_bond" in opts
+                and opts["lammps_bond"] == LAMMPS_BOND_DEFAULT[opts["bond_failure"]]):
+            del opts["lammps_bond"]
+        return {"values": dict(self.values), "options": opts, "derived": self.derived()}
 
     def with_values(self, **kw) -> "Model":
         return make_model(grain=self.grain, options=dict(self.options),
-                          allow_unsafe_dt=self.allow_unsafe_dt, **{**self.values, **kw})
+                          allow_unsafe_dt=self.allow_unsafe_dt, allow_unstable=self.allow_unstable,
+                          **{**self.values, **kw})
 
 
 def _coerce(name: str, raw: Any) -> Any:
@@ -387,7 +460,8 @@ def _coerce(name: str, raw: Any) -> Any:
 
 
 def make_model(grain: str = "sphere", options: Mapping[str, str] | None = None,
-               allow_unsafe_dt: bool = False, **values: Any) -> Model:
+               allow_unsafe_dt: bool = False, allow_unstable: bool = False,
+               **values: Any) -> Model:
     """Validated model. Unknown names, out-of-range values, unknown options and a time step
     above ``DT_SAFETY`` times the critical step raise :class:`ParameterError`.
 
@@ -426,7 +500,17 @@ def make_model(grain: str = "sphere", options: Mapping[str, str] | None = None,
             raise ParameterError(f"option {k} = {v!r} is not allowed; allowed: "
                                  f"{', '.join(options_known[k])}")
         opts[k] = v
-    m = Model(values=vals, options=opts, grain=grain, allow_unsafe_dt=allow_unsafe_dt)
+    if bonded:
+        fail = opts["bond_failure"]
+        if "lammps_bond" not in (options or {}):
+            opts["lammps_bond"] = LAMMPS_BOND_DEFAULT[fail]
+        elif opts["lammps_bond"] not in LAMMPS_BOND_ALLOWED[fail]:
+            raise ParameterError(
+                f"option lammps_bond = {opts['lammps_bond']!r} cannot run bond_failure = {fail}"
+                f" ({_WHY_NOT_LAMMPS_BOND[fail]}); allowed with bond_failure = {fail}: "
+                f"{', '.join(LAMMPS_BOND_ALLOWED[fail])}")
+    m = Model(values=vals, options=opts, grain=grain, allow_unsafe_dt=allow_unsafe_dt,
+              allow_unstable=allow_unstable)
     if vbar0 is not None:
         if not bonded:
             raise ParameterError(f"parameter vbar0 (v0 / sqrt(Y_b / rho_p)) needs connectors; "
@@ -436,7 +520,8 @@ def make_model(grain: str = "sphere", options: Mapping[str, str] | None = None,
         vb = _coerce("v0", vbar0)
         if not vb > 0:
             raise ParameterError(f"parameter vbar0 = {vb!r} is outside its allowed range (0, inf)")
-        return make_model(grain, opts, allow_unsafe_dt, **{**vals, "v0": vb * m.v_yield})
+        return make_model(grain, opts, allow_unsafe_dt, allow_unstable,
+                          **{**vals, "v0": vb * m.v_yield})
     if opts["damping"] == "match_e" and m.clipped and vals["e"] < cl.E_MIN_CLIPPED:
         raise ParameterError(f"parameter e = {vals['e']} cannot be reached by a clipped linear "
                              f"dashpot; allowed range with normal_force=clipped and damping=match_e:"

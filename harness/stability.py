@@ -68,6 +68,17 @@ BONDED_VARIANTS: List[Tuple[str, float, Dict[str, float]]] = [
 ]
 
 
+class MeasuredCase(sweep.Case):
+    """a case run to measure its stability: YADE's elastic connectors are refused in slugs
+    elsewhere (params.measured_unstable, whose source this study is); here they run on
+    purpose (allow_unstable). Same name, folder and key as the plain case."""
+
+    @property
+    def model(self):
+        from dataclasses import replace
+        return replace(super().model, allow_unstable=True)
+
+
 def bonded_cases() -> List[sweep.Case]:
     out = []
     for label, mu, ov in BONDED_VARIANTS:
@@ -76,7 +87,7 @@ def bonded_cases() -> List[sweep.Case]:
         ratio = m.dt_critical / m.t_e
         for f in STIFF_FACTORS:
             o = tuple(sorted({**ov, "dt_over_te": float(f"{f * ratio:.6g}")}.items()))
-            out += [sweep.Case(code, BONDED_GRAIN, ALPHA, mu, SCALE, 1, (), o, BONDED_OPTIONS)
+            out += [MeasuredCase(code, BONDED_GRAIN, ALPHA, mu, SCALE, 1, (), o, BONDED_OPTIONS)
                     for code in BONDED_CODES]
     return out
 

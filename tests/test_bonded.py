@@ -21,8 +21,10 @@ ORIENT = {"rod3": quat_between([1, 0, 0], [0, 1, 1]),
           "cube8": np.r_[math.cos(math.radians(17.5)), math.sin(math.radians(17.5)) * _AX]}
 
 
-def one_grain(code, grain, tmp_path, v0, failure="brittle", **values):
+def one_grain(code, grain, tmp_path, v0, failure="brittle", lammps_bond=None, **values):
     opts = {"bond_failure": failure} if grain.endswith("bonded") else {}
+    if lammps_bond:
+        opts["lammps_bond"] = lammps_bond
     m = make_model(grain=grain, v0=v0, alpha=45.0, options=opts, **values)
     p = single_grain(m.shape, m.d_p, m.rho_p, [0, 0, 0], ORIENT[m.shape], [0, 0, -v0])
     s = impact.run_case(code, grain, 45.0, "single", m, str(tmp_path / f"{code}_{grain}"),
@@ -72,6 +74,44 @@ def test_codes_agree_on_one_bonded_grain(grain, failure, v0, tol, tmp_path):
     assert lm["IT_over_I0"] == pytest.approx(y["IT_over_I0"], rel=tol)
 
 
+@pytest.mark.parametrize("grain, v0, eps_f, broken, tol", [
+    # plastic connectors, YADE (CohFrictPhys + BondWatch) against the beam/plastic plugin
+    # through in.bonded_impact, at eps_f where connectors break and where none does; the
+    # tolerances are the brittle check's above (rod 5e-3, cube 1e-2). Measured |dI_T|/I_T:
+    # rod 20 m/s (vbar0 0.226): 2.1e-3, 1.7e-3, 1.7e-3; rod 100 m/s: 2.3e-3, 3.1e-3;
+    # cube 50 m/s: 3.3e-3, 7.3e-3; cube 100 m/s: 5e-6, 6.5e-3, 6.5e-3. Not asserted, measured
+    # (docs/bond-mapping.md section 9): they differ by 2-7% where a connector bends plastically
+    # through 0.17-0.66 rad without failing (rod at 50 and 100 m/s, eps_f >= 0.1: the two
+    # laws' rotation measures differ at second order) and for the cube at 100 m/s, eps_f = 1e-3
+    # (5.7%: the same 4 beams fail, YADE's flakes stay on the plate 0.3 us longer)
+    ("rod3", 20.0, 1e-3, 1, 5e-3), ("rod3", 20.0, 1e-2, 0, 5e-3), ("rod3", 20.0, 1.0, 0, 5e-3),
+    ("rod3", 100.0, 1e-3, 2, 5e-3), ("rod3", 100.0, 1e-2, 1, 5e-3),
+    ("cube8", 50.0, 1e-3, 4, 1e-2), ("cube8", 50.0, 1e-2, 0, 1e-2),
+    ("cube8", 100.0, 1e-4, 4, 1e-2), ("cube8", 100.0, 1e-2, 1, 1e-2),
+    ("cube8", 100.0, 0.1, 0, 1e-2)])
+def test_yade_and_the_plugin_agree_on_one_plastic_grain(grain, v0, eps_f, broken, tol, tmp_path):
+    y = one_grain("yade", grain + "-bonded", tmp_path, v0, "plastic", eps_f=eps_f)
+    lm = one_grain("lammps", grain + "-bonded", tmp_path, v0, "plastic", eps_f=eps_f)
+    assert lm["parameters"]["options"]["lammps_bond"] == "plugin"   # the default for plastic
+    assert y["n_bonds_broken"] == lm["n_bonds_broken"] == lm["plugin_broken_count"] == broken
+    assert y["psi"] == lm["psi"]
+    assert lm["IT_over_I0"] == pytest.approx(y["IT_over_I0"], rel=tol)
+
+
+@pytest.mark.parametrize("grain, v0, tol", [
+    # two LAMMPS implementations of the same springs: the plugin's elastic mode (lammps_bond =
+    # plugin) against bpm/rotational. Measured 1e-6 and 8e-6 at 5 m/s, 4e-5 and 1.7e-4 at 100
+    # m/s (rod, cube): round-off and the two rotation measures at second order
+    ("rod3", 5.0, 1e-4), ("cube8", 5.0, 1e-4), ("rod3", 100.0, 1e-3), ("cube8", 100.0, 1e-3)])
+def test_plugin_elastic_mode_agrees_with_bpm(grain, v0, tol, tmp_path):
+    bpm = one_grain("lammps", grain + "-bonded", tmp_path / "bpm", v0, "elastic")
+    plg = one_grain("lammps", grain + "-bonded", tmp_path / "plugin", v0, "elastic", "plugin")
+    assert bpm["parameters"]["options"]["lammps_bond"] == "bpm"     # the default for elastic
+    assert plg["parameters"]["options"]["lammps_bond"] == "plugin"
+    assert bpm["n_bonds_broken"] == plg["n_bonds_broken"] == 0
+    assert plg["IT_over_I0"] == pytest.approx(bpm["IT_over_I0"], rel=tol)
+
+
 @pytest.mark.parametrize("grain", ["rod3", "cube8"])
 def test_stiff_connectors_give_the_rigid_grain(grain, tmp_path):
     # Kb_bar = 1000 at the step it needs (t_e/200) against the rigid clump at the same step:
@@ -95,13 +135,64 @@ def test_plastic_connectors_yield_then_fail(tmp_path):
 
 @pytest.mark.parametrize("code, grain, opts, match", [
     ("liggghts", "rod3-bonded", {}, "no breakable bond"),
-    ("lammps", "rod3-bonded", {"bond_failure": "plastic"}, "plastic"),
+    ("lammps", "rod3-bonded", {"bond_failure": "plastic", "lammps_bond": "bpm"},
+     r"bpm/rotational has no plastic strain\); allowed with bond_failure = plastic: plugin"),
+    ("lammps", "rod3-bonded", {"bond_failure": "brittle", "lammps_bond": "plugin"},
+     "allowed with bond_failure = brittle: bpm"),
+    ("lammps", "rod3-bonded", {"lammps_bond": "abaqus"}, "allowed: plugin, bpm"),
     ("yade", "rod3-bonded", {"bond_contact": "sum"}, "one interaction per pair"),
+    ("yade", "rod3-bonded", {"bond_failure": "elastic", "lammps_bond": "plugin"},
+     "chooses LAMMPS' bond style"),
+    # measured unstable in a slug (params.measured_unstable): the default 100 m/s plastic run,
+    # elastic connectors at any speed
+    ("yade", "rod3-bonded", {}, "measured stable up to vbar0 = 0.226.*--code lammps"),
+    ("yade", "cube8-bonded", {"bond_failure": "elastic"}, "elastic.*--code lammps"),
     ("lammps", "rod3", {}, "bonded grains")])
 def test_refused_before_any_code_runs(code, grain, opts, match):
-    m = make_model(grain=grain, alpha=45.0, options=opts)
     with pytest.raises(ParameterError, match=match):
-        impact.validate_case(code, grain, 45.0, m)
+        impact.validate_case(code, grain, 45.0, make_model(grain=grain, alpha=45.0, options=opts))
+
+
+def test_lammps_runs_the_plastic_connectors_with_the_plugin():
+    # plastic: the plugin (bpm/rotational has no plasticity); brittle, elastic: bpm unless
+    # chosen; the choice is in the LAMMPS summary's options, and out of the key's record
+    # where it is the default (YADE's and the committed cases' keys unchanged)
+    from harness import mapping
+    m = make_model(grain="rod3-bonded", alpha=45.0)
+    impact.validate_case("lammps", "rod3-bonded", 45.0, m)
+    v = mapping.lammps_bond_vars(m)
+    assert m.options["lammps_bond"] == "plugin"
+    assert v["b_epsf"] == m.eps_f and v["b_ny"] == m.beam.N_y and v["b_ka"] == m.beam.k_axial
+    assert "lammps_bond" not in m.record()["options"]
+    assert m.record("lammps")["options"]["lammps_bond"] == "plugin"
+    for fail in ("brittle", "elastic"):
+        mb = make_model(grain="rod3-bonded", options={"bond_failure": fail})
+        assert mb.options["lammps_bond"] == "bpm" and "b_kr" in mapping.lammps_bond_vars(mb)
+    me = make_model(grain="rod3-bonded", options={"bond_failure": "elastic",
+                                                  "lammps_bond": "plugin"})
+    v = mapping.lammps_bond_vars(me)
+    assert v["b_epsf"] == v["b_ny"] == "inf"
+    assert me.record()["options"]["lammps_bond"] == "plugin"   # chosen: in the key
+    assert mapping.LAMMPS_BOND_DECK == {"bpm": "in.bonded_impact",
+                                        "plugin": "in.bonded_impact_plugin"}
+
+
+def test_yade_refusal_is_for_slugs_and_the_measured_range():
+    # one grain was measured stable (the tests above); plastic slugs at vbar0 <= 0.226 and
+    # t_e/40 (every plastic case of Figs. 9, 11), brittle slugs at any speed, are run
+    from harness.params import measured_unstable
+    fast = make_model(grain="rod3-bonded", alpha=45.0)
+    assert measured_unstable("yade", fast) and not measured_unstable("yade", fast, slug=False)
+    assert not measured_unstable("lammps", fast)
+    for g in ("rod3-bonded", "cube8-bonded"):
+        assert not measured_unstable("yade", make_model(grain=g, vbar0=0.226))
+        assert measured_unstable("yade", make_model(grain=g, vbar0=0.25))
+    assert "t_e/40" in measured_unstable("yade", make_model(grain="rod3-bonded", vbar0=0.17,
+                                                            dt_over_te=0.05))
+    assert not measured_unstable("yade", make_model(grain="rod3-bonded",
+                                                    options={"bond_failure": "brittle"}))
+    assert not measured_unstable("yade", make_model(
+        grain="rod3-bonded", options={"bond_failure": "elastic"}, allow_unstable=True))
 
 
 @pytest.mark.parametrize("code", ["yade", "lammps"])
@@ -121,8 +212,18 @@ def test_too_large_step_for_the_connectors_is_caught(code, tmp_path):
 def test_fracture_cases_validate_and_have_their_own_folders(fig):
     from harness import fracture
     cases = fracture.FIGURE_CASES[fig]("smoke")
-    for c in cases:
-        impact.validate_case(c.code, c.grain, c.alpha, c.model)   # nothing is refused later
+    refused = [c for c in cases if fracture.refused(c)]
+    for c in cases:   # nothing else is refused later
+        if c not in refused:
+            impact.validate_case(c.code, c.grain, c.alpha, c.model)
+    # the refused ones: YADE's elastic connectors (measured unstable in slugs), each listed
+    # with its reason, the same the run would give
+    assert refused and all(c.code == "yade" and dict(c.options)["bond_failure"] == "elastic"
+                           for c in refused)
+    assert len(refused) == (1 if fig == "figA1" else 3)
+    for c in refused:
+        with pytest.raises(ParameterError, match="--code lammps"):
+            impact.validate_case(c.code, c.grain, c.alpha, c.model)
     assert len({c.out_dir for c in cases}) == len(cases)
     # the stated velocities: vbar0 = v0 / sqrt(Y_b / rho_p), the paper's 0.226 among them
     if fig != "figA1":
@@ -132,7 +233,10 @@ def test_fracture_cases_validate_and_have_their_own_folders(fig):
 
 @pytest.mark.parametrize("argv, match", [
     (["--code", "liggghts", "--grain", "rod3-bonded"], "no breakable bond"),
-    (["--code", "lammps", "--grain", "cube8-bonded"], "plastic"),
+    (["--code", "lammps", "--grain", "cube8-bonded", "--set", "lammps_bond=bpm"],
+     "bpm/rotational has no plastic strain"),
+    (["--code", "lammps", "--grain", "cube8-bonded", "--set", "lammps_bond=x"],
+     "allowed: plugin, bpm"),
     (["--code", "yade", "--grain", "rod3", "--set", "eps_f=0.5"], "connectors"),
     (["--code", "yade", "--grain", "rod3-bonded", "--set", "vbar0=0.2", "--set", "v0=20"],
      "both given")])

@@ -91,3 +91,22 @@ def test_shards_partition_the_cases():
     assert cli.shard("1/3") == (1, 3)
     assert sorted(c.name for p in parts for c in p) == sorted(c.name for c in cases)
     assert not set(parts[0]) & set(parts[1])
+
+
+@pytest.mark.parametrize("args,needles", [
+    # the plain default bonded run (v0 = 100 m/s, plastic connectors): YADE was measured
+    # unstable there (harness/params.measured_unstable); refused with the reason and the
+    # alternative, nothing written, no code launched
+    ([], ["measured stable up to vbar0 = 0.226", "unstable at 100 m/s", "--code lammps"]),
+    (["--set", "vbar0=0.3"], ["vbar0 = 0.3", "--code lammps"]),
+    (["--set", "vbar0=0.17", "--set", "dt_over_te=0.05"], ["t_e/40", "--code lammps"]),
+    (["--set", "bond_failure=elastic", "--set", "v0=5"],
+     ["elastic connectors were measured unstable", "--code lammps"]),
+])
+def test_yade_bonded_runs_measured_unstable_are_refused(tmp_path, args, needles):
+    out = tmp_path / "out"
+    r = harness("run", "--code", "yade", "--grain", "rod3-bonded", "--alpha", "45",
+                "--out", str(out), *args)
+    assert r.returncode == 2, r.stderr
+    assert all(n in r.stderr for n in needles), r.stderr
+    assert not out.exists()

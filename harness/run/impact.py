@@ -34,10 +34,12 @@ def chunk_steps(m) -> int:
     return max(1, int(round(CHUNK_TE / m.dt_over_te)))
 
 
-def validate_case(code: str, grain: str, alpha: float, m) -> None:
-    """every check a case passes before any code runs (ParameterError names what is wrong)"""
+def validate_case(code: str, grain: str, alpha: float, m, slug: bool = True) -> None:
+    """every check a case passes before any code runs (ParameterError names what is wrong);
+    slug: the case runs a slug (False: one given grain), for the cases measured unstable in
+    slugs (params.measured_unstable)"""
     from .. import mapping
-    from ..params import ParameterError
+    from ..params import LAMMPS_BOND_DEFAULT, ParameterError, measured_unstable
     if m.grain != grain:
         # the model's sub-particle size, mass and time step are the grain's (section 2.1)
         raise ParameterError(f"parameter grain: the model is for {m.grain!r}, the case for "
@@ -59,8 +61,15 @@ def validate_case(code: str, grain: str, alpha: float, m) -> None:
         mapping.yade_values(m)
         if m.bonded:
             mapping.yade_bond_values(m)
+            if m.options["lammps_bond"] != LAMMPS_BOND_DEFAULT[m.options["bond_failure"]]:
+                raise ParameterError(f"option lammps_bond = {m.options['lammps_bond']} chooses "
+                                     "LAMMPS' bond style; code yade has one connector law "
+                                     "(allowed for yade: leave lammps_bond out)")
     elif code == "lammps":
         mapping.lammps_bond_vars(m)
+    why = measured_unstable(code, m, slug)
+    if why:
+        raise ParameterError(why)
 
 
 def fracture_summary(p, bond_state: pd.DataFrame) -> dict:
@@ -114,7 +123,7 @@ def run_case(code: str, grain: str, alpha: float, scale: str, model, out_dir: st
                                           "faster than 2 v0 (LAMMPS aborted: bond atoms "
                                           "missing): the run blew up")
         s = {"code": code, "grain": grain, "alpha_deg": alpha, "scale": scale,
-             "seed": model.seed, "parameters": model.record(), "status": status,
+             "seed": model.seed, "parameters": model.record(code), "status": status,
              "reason": reason, "log_tail": exc.log_tail, **(extra or {})}
         os.makedirs(out_dir, exist_ok=True)
         write_json(os.path.join(out_dir, "summary.json"), s)
@@ -165,7 +174,7 @@ def _run_case(code, grain, alpha, scale, model, out_dir, max_time_over_L, snap_t
     tune = tune or tuning_values()
     t_case = time.perf_counter()
     m = model
-    validate_case(code, grain, alpha, m)
+    validate_case(code, grain, alpha, m, slug=packing is None or packing.n_grains > 1)
     with tempfile.TemporaryDirectory(prefix=f"impact-{code}-") as work:
         s, src = setup(code, grain, alpha, scale, m, work, packing, max_time_over_L,
                        snap_tbar, np_, tune, yade_wrapper)
@@ -181,7 +190,7 @@ def _run_case(code, grain, alpha, scale, model, out_dir, max_time_over_L, snap_t
     status, reason, tol_overlap = verdict(m, r, watch, tail, balance)
     summary = {
         "code": code, "code_version": r.version, "grain": grain, "alpha_deg": alpha,
-        "scale": scale, "parameters": m.record(), "seed": s.spec.seed, "packing": src,
+        "scale": scale, "parameters": m.record(code), "seed": s.spec.seed, "packing": src,
         "packing_key": s.spec.key(), "dt": dt, "dt_over_te": m.dt_over_te,
         "steps": int(f.step.max()), "n_grains": r.n_atoms // (s.p.n_sub // s.p.n_grains),
         "n_subparticles": r.n_atoms,

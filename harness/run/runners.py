@@ -219,8 +219,9 @@ def run_yade(s: Setup) -> Run:
 
 
 def run_lammps(s: Setup) -> Run:
-    """bonded grains in LAMMPS (lammps_decks/in.bonded_impact), in the target's frame (rows of
-    R: x, t, n), forces and momenta rotated back"""
+    """bonded grains in LAMMPS (lammps_decks/in.bonded_impact with bpm/rotational, or
+    in.bonded_impact_plugin with the beam/plastic plugin: the option lammps_bond), in the
+    target's frame (rows of R: x, t, n), forces and momenta rotated back"""
     m, p, work, dt = s.m, s.p, s.work, s.m.dt
     n, t = frame(s.alpha)
     R = np.vstack([[1.0, 0.0, 0.0], t, n])
@@ -235,7 +236,16 @@ def run_lammps(s: Setup) -> Run:
     data = os.path.join(work, "slug.data")
     q.write_lammps_data(data, list(zip(keep_lo - fly, keep_hi + fly)), style="bpm/sphere")
     files = {k: os.path.join(work, k) for k in ("forces.txt", "final.dump", "bonds.dump")}
-    args = ["-in", os.path.join(codes.LAMMPS_DECKS, "in.bonded_impact"), "-echo", "none",
+    # bpm/rotational (in.bonded_impact) or the beam/plastic plugin (in.bonded_impact_plugin)
+    style = m.options["lammps_bond"]
+    deck = mapping.LAMMPS_BOND_DECK[style]
+    bond = mapping.lammps_bond_vars(m)
+    extra = {"lammps_bond": style, "lammps_deck": deck}
+    if style == "plugin":
+        from .. import plugin
+        bond["plugin"] = plugin.ensure_built()
+        extra["plugin_source_hash"] = plugin.source_hash()
+    args = ["-in", os.path.join(codes.LAMMPS_DECKS, deck), "-echo", "none",
             "-log", "none"] + codes.var_args({
                 "deck_dir": codes.LAMMPS_DECKS, "data": data, "dt": dt,
                 "skin": s.tune["skin_over_dp"] * 2 * r,
@@ -245,9 +255,12 @@ def run_lammps(s: Setup) -> Run:
                 "max_chunks": s.max_chunks, "v_tol": V_TOL * m.v0, "imp_tol": IMP_TOL * s.I0,
                 "t_tail": s.t_tail, "forces": files["forces.txt"],
                 "final": files["final.dump"], "bonds_out": files["bonds.dump"],
-                **mapping.lammps_bond_vars(m), **mapping.lammps_vars(m)})
+                **bond, **mapping.lammps_vars(m)})
     res = codes.run("lammps", args, cwd=work, log_path=os.path.join(work, "log"),
                     timeout=TIMEOUT_S, np=s.np_)
+    got = re.search(r"^PLUGIN BROKEN (\S+)", res.log, re.M)
+    if got:   # the plugin's own count (the log's rows are the result: the same number)
+        extra["plugin_broken_count"] = int(float(got.group(1)))
     forces = pd.read_csv(files["forces.txt"], sep=r"\s+", engine="c")
     for h in ("b", "u"):   # to the lab frame
         cols = [f"f{h}{c}" for c in "xyz"]
@@ -262,11 +275,13 @@ def run_lammps(s: Setup) -> Run:
                n_atoms=p.n_sub, n_final=len(fin), finished="IMPACT OVER" in res.log,
                version="LAMMPS " + (got_v.group(1) if got_v else codes.version("lammps")),
                res=res, I0=s.I0, t_tail=s.t_tail,
-               bond_state=_lammps_bond_state(p, files["bonds.dump"]))
+               bond_state=_lammps_bond_state(p, files["bonds.dump"]), summary=extra)
 
 
 def _lammps_bond_state(p, path: str) -> pd.DataFrame:
-    """the connectors broken during the run (bond_style store/local), as atom-id pairs"""
+    """the connectors broken during the run, as atom-id pairs: the first two columns of the
+    dump local of bpm's store/local (id1 id2 time) or of the plugin's log (id1 id2 step
+    u_p/L theta_p phi_p eps_p)"""
     broken = set()
     if os.path.exists(path):
         with open(path) as f:
