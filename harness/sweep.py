@@ -9,6 +9,7 @@ written last and atomically, so a killed case leaves nothing that looks finished
 """
 from __future__ import annotations
 
+import glob
 import hashlib
 import json
 import os
@@ -35,7 +36,10 @@ PY_COMMENT = re.compile(r"^\s*#")
 
 
 def scene_text(path: str) -> str:
-    """the part of a deck or YADE script that determines a result (see above)"""
+    """the part of a deck or YADE script that determines a result (see above); other sources
+    (the LAMMPS plugin's C++) whole"""
+    if path.endswith((".cpp", ".h")):
+        return open(path).read()
     out = []
     for line in open(path).read().splitlines():
         if path.endswith(".py"):
@@ -60,7 +64,12 @@ SCENE_FILES = {"liggghts": [os.path.join(codes.LIGGGHTS_DECKS, f) for f in (
                "yade-bonded": [os.path.join(codes.YADE_SCRIPTS, f) for f in (
                    "bonded_impact.py", "bonds.py", "common.py")],
                "lammps": [os.path.join(codes.LAMMPS_DECKS, f) for f in (
-                   "in.bonded_impact", "impact_run.in", "contact_law.in")]}
+                   "in.bonded_impact", "impact_run.in", "contact_law.in")],
+               # the connectors through our beam/plastic plugin (option lammps_bond = plugin):
+               # its own deck and the plugin's sources
+               "lammps-plugin": [os.path.join(codes.LAMMPS_DECKS, f) for f in (
+                   "in.bonded_impact_plugin", "impact_run.in", "contact_law.in")]
+               + sorted(glob.glob(os.path.join(codes.REPO, "lammps_plugin", "*.[ch]*")))}
 
 
 @dataclass(frozen=True)
@@ -97,8 +106,11 @@ class Case:
 
     @property
     def scene_files(self):
-        return SCENE_FILES["yade-bonded" if self.code == "yade" and self.model.bonded
-                           else self.code]
+        if self.code == "yade" and self.model.bonded:
+            return SCENE_FILES["yade-bonded"]
+        if self.code == "lammps" and self.model.options.get("lammps_bond") == "plugin":
+            return SCENE_FILES["lammps-plugin"]
+        return SCENE_FILES[self.code]
 
     @property
     def out_dir(self) -> str:
