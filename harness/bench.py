@@ -97,8 +97,8 @@ def _codes(grain: str):
 
 def _case(code: str, grain: str, scale: str) -> sweep.Case:
     if grain == BONDED:
-        from .error_runtime import _bonded_case
-        return _bonded_case(code, scale)
+        from .error_runtime import bonded_case
+        return bonded_case(code, scale)
     return sweep.case(code, grain, ALPHA, MU, scale)
 
 

@@ -34,7 +34,7 @@ import pandas as pd
 
 from . import sweep
 from .io import atomic_write, out_path, read_table, write_table
-from .params import BONDED_DT_OVER_TE as BONDED_DT
+from .params import BONDED_DT_OVER_TE as BONDED_DT, PAPER_DT_OVER_TE
 
 OUT = os.path.join(sweep.codes.REPO, "results", "error_vs_runtime")
 # (label, grain, alpha, mu_T): the issue's representative set; the frictionless inclined
@@ -60,23 +60,23 @@ def _is_bonded(grain: str) -> bool:
 
 def _spread_dt(grain: str) -> float:
     """the step the seed spread is taken at: the figures' own (t_e/10 rigid, t_e/40 bonded)"""
-    return BONDED_DT if _is_bonded(grain) else 0.1
+    return BONDED_DT if _is_bonded(grain) else PAPER_DT_OVER_TE
 
 
-def _case(code, grain, alpha, mu, scale, seed=1, dt_over_te=0.1) -> sweep.Case:
+def _case(code, grain, alpha, mu, scale, seed=1, dt_over_te=PAPER_DT_OVER_TE) -> sweep.Case:
     # the paper's step is the figures' own case (sweep.case, with its snapshots where the
     # figures take them): one run serves both, and the two never share a folder with
     # different keys
-    if abs(dt_over_te - 0.1) < 1e-12:
+    if abs(dt_over_te - PAPER_DT_OVER_TE) < 1e-12:
         return sweep.case(code, grain, alpha, mu, scale, seed)
     ov = (("dt_over_te", float(f"{dt_over_te:.6g}")),)
     return sweep.Case(code, grain, float(alpha), float(mu), scale, int(seed), (), ov)
 
 
-def _bonded_case(code, scale, seed=1, dt_over_te=BONDED_DT) -> sweep.Case:
+def bonded_case(code, scale, seed=1, dt_over_te=BONDED_DT) -> sweep.Case:
     # at the default step this is exactly Fig. 9's brittle-limit case (one run serves both)
-    from .fracture import _v0
-    ov = {"v0": _v0("rod3", BONDED_VBAR0)}
+    from .fracture import v0_of
+    ov = {"v0": v0_of("rod3", BONDED_VBAR0)}
     if abs(dt_over_te - BONDED_DT) > 1e-12:
         ov["dt_over_te"] = float(f"{dt_over_te:.6g}")
     return sweep.Case(code, BONDED[1], BONDED[2], BONDED[3], scale, int(seed), (),
@@ -92,8 +92,8 @@ def cases(scales=("smoke", "study")) -> List[sweep.Case]:
                 out += [_case(code, g, a, mu, scale, s) for s in SEEDS[1:]]
     if "smoke" in scales:
         for code in BONDED_CODES:
-            out += [_bonded_case(code, "smoke", 1, f) for f in BONDED_DT_OVER_TE]
-            out += [_bonded_case(code, "smoke", s) for s in SEEDS[1:]]
+            out += [bonded_case(code, "smoke", 1, f) for f in BONDED_DT_OVER_TE]
+            out += [bonded_case(code, "smoke", s) for s in SEEDS[1:]]
     return out
 
 

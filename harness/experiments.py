@@ -35,8 +35,8 @@ VBAR0 = 0.226
 
 
 def cases():
-    v0 = fracture._v0("rod3", VBAR0)
-    return [fracture._bonded("yade", "rod3", "smoke", v0, "plastic", eps_f=e) for e in EPS_F]
+    v0 = fracture.v0_of("rod3", VBAR0)
+    return [fracture.bonded_case("yade", "rod3", "smoke", v0, "plastic", eps_f=e) for e in EPS_F]
 
 
 def _key(case) -> str:

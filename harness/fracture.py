@@ -45,11 +45,11 @@ A1_KB_BAR = (1.0, 10.0, 100.0)
 FIG_GRAIN = {"fig9": "rod3", "fig11": "cube8"}
 
 
-def _v0(grain: str, vbar0: float) -> float:
+def v0_of(grain: str, vbar0: float) -> float:
     return float(f"{make_model(grain=grain + '-bonded', vbar0=vbar0).v0:.6g}")
 
 
-def _bonded(code, shape, scale, v0, failure, **values) -> sweep.Case:
+def bonded_case(code, shape, scale, v0, failure, **values) -> sweep.Case:
     ov = tuple(sorted({"v0": v0, **values}.items()))
     return sweep.Case(code, shape + "-bonded", ALPHA, MU_T, scale, 1, (), ov,
                       (("bond_failure", failure),))
@@ -66,9 +66,9 @@ def eps_f_cases(shape: str, scale: str) -> List[sweep.Case]:
     """Figs. 9/11 (and 12): plastic in YADE per eps_f; brittle, elastic and rigid in both codes"""
     out = []
     for vb in sorted(VBAR0, reverse=True):   # the paper's velocity first, then the dearer ones
-        v0 = _v0(shape, vb)
-        out += [_bonded("yade", shape, scale, v0, "plastic", eps_f=e) for e in EPS_F]
-        out += [_bonded(c, shape, scale, v0, f) for c in ("yade", "lammps")
+        v0 = v0_of(shape, vb)
+        out += [bonded_case("yade", shape, scale, v0, "plastic", eps_f=e) for e in EPS_F]
+        out += [bonded_case(c, shape, scale, v0, f) for c in ("yade", "lammps")
                 for f in ("brittle", "elastic")]
         out += [_rigid(c, shape, scale, v0) for c in ("yade", "liggghts")]
     return out
@@ -90,10 +90,10 @@ def a1_cases(scale: str) -> List[sweep.Case]:
         # LAMMPS at every point; YADE's elastic connectors gain energy in a slug at any step
         # (results/stability: unstable down to 0.25 dt_crit), so YADE lists only the paper's
         # point, as the record of it (refused before launch now: params.measured_unstable)
-        out += [_bonded("lammps", "rod3", scale, v0, "elastic", Kb_bar=kb, dp_over_db=r,
+        out += [bonded_case("lammps", "rod3", scale, v0, "elastic", Kb_bar=kb, dp_over_db=r,
                         dt_over_te=dt) for r in A1_DP_OVER_DB]
         if kb == 10.0:
-            out.append(_bonded("yade", "rod3", scale, v0, "elastic", Kb_bar=kb,
+            out.append(bonded_case("yade", "rod3", scale, v0, "elastic", Kb_bar=kb,
                                dp_over_db=1.0, dt_over_te=dt))
     return out + [_rigid(c, "rod3", scale, v0) for c in ("yade", "liggghts")]
 
@@ -231,7 +231,7 @@ def plot_eps_f(df: pd.DataFrame, shape: str, quantity: str, path: str, title: st
     colours = dict(zip(VBAR0, ("tab:blue", "tab:orange", "tab:red")))
     lo, hi = min(EPS_F) / 3, max(EPS_F) * 3
     for ax, q in zip(axes[0], panels):
-        for vb, v0 in ((vb, _v0(shape, vb)) for vb in VBAR0):
+        for vb, v0 in ((vb, v0_of(shape, vb)) for vb in VBAR0):
             col = colours[vb]
             at = ok[np.isclose(ok.v0, v0)]
             pl = at[(at.failure == "plastic")].sort_values("eps_f")

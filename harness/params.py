@@ -69,6 +69,8 @@ SPECS: Dict[str, Spec] = {
     "dt_over_te": Spec(0.1, "-", 0.0, None, True, True, "2.2: time step below t_e/10"),
     "seed": Spec(1, "-", 0, None, False, True, "packing seed (ours)", int),
 }
+# the paper's step, t_e/10, for every study that varies the step around it
+PAPER_DT_OVER_TE = SPECS["dt_over_te"].default
 
 # Interpretation options: where the paper admits more than one reading.
 # value -> one-line meaning; the first listed is the default.

@@ -88,8 +88,8 @@ def _md(df: pd.DataFrame) -> str:
 
 
 def _at(df, vb, shape):
-    from .fracture import _v0
-    return df[np.isclose(df.v0, _v0(shape, vb))] if len(df) else df
+    from .fracture import v0_of
+    return df[np.isclose(df.v0, v0_of(shape, vb))] if len(df) else df
 
 
 def limits_table(df, shape) -> pd.DataFrame:

@@ -24,7 +24,7 @@ import pandas as pd
 from . import figures_impact as fi, paper, params, sweep
 from .run import scene
 from .io import atomic_write, out_path
-from .report_verification import TEMPLATES, _md
+from .report_verification import TEMPLATES, markdown_table
 
 QUANT = {"IT_over_I0": "I_T/I0", "IT_z_over_I0": "I_T^z/I0", "IT_y_over_I0": "I_T^y/I0",
          "JT_y_over_I0": "J_T^y/I0", "IT_z_minus_y_over_I0": "(I_T^z-I_T^y)/I0"}
@@ -128,7 +128,7 @@ def scale_check() -> str:
            "takes about 1.5 hours of one core here, against days at paper scale, and what the scale "
            "changes is measured:\n\n" + "\n".join(lines)) if lines else ""
     return ("The same scenes (45 deg target, mu_T = 1, packing seed 1) at the three scales; the "
-            "committed figures use the study scale. `make scale-check` runs them.\n\n" + _md(t)
+            "committed figures use the study scale. `make scale-check` runs them.\n\n" + markdown_table(t)
             + why)
 
 
@@ -156,7 +156,7 @@ def _table(cmp: pd.DataFrame, alpha: float) -> str:
                    f"{v:.3g}" + (" (~)" if k == "approx" else "")) for v, k in
                   zip(c.paper, c.paper_kind)]
     c = c.sort_values(["mu_T", "Phi", "grain"])
-    return _md(c[["grain", "mu_T", "quantity", "YADE", "LIGGGHTS", "L - Y", "noise",
+    return markdown_table(c[["grain", "mu_T", "quantity", "YADE", "LIGGGHTS", "L - Y", "noise",
                   "noise_from", "verdict", "paper"]])
 
 
@@ -191,18 +191,18 @@ def write(scale: str, seeds) -> str:
     env = jinja2.Environment(loader=jinja2.FileSystemLoader(TEMPLATES), trim_blocks=False)
     text = env.get_template("impact_report.md.j2").render(
         date=datetime.date.today().isoformat(), scale=scale, seeds=list(seeds),
-        n_runs=len(df), n_ok=len(ok), excluded=_md(df[df.status != "ok"][
+        n_runs=len(df), n_ok=len(ok), excluded=markdown_table(df[df.status != "ok"][
             ["code", "grain", "alpha", "mu_T", "seed", "status", "reason"]]) if (
             df.status != "ok").any() else "",
         versions=sorted(set(zip(ok.code, ok.code_version))),
         n_grains=sorted(set(ok.n_grains.dropna().astype(int))),
         dt=float(ok[ok.grain == "sphere"].dt.iloc[0] if (ok.grain == "sphere").any() else ok.dt.iloc[0]),
         options=m.options, table90=_table(cmp, 90.0), table45=_table(cmp, 45.0),
-        frictionless=_md(fr) if len(fr) else "(not run)", cost=_md(cost),
+        frictionless=markdown_table(fr) if len(fr) else "(not run)", cost=markdown_table(cost),
         verdicts=cmp.verdict.value_counts().to_dict(), trends=paper.TRENDS,
         cube_ratio=paper.CUBE_OVER_SPHERE_FRICTION, ours_ratio=_cube_ratio(agg),
         fig6_mu=sweep.FIG6_MU, fig8_mu=sweep.FIG8_MU, snap=sweep.SNAP_TBAR,
-        multisphere=_md(msd) if len(msd) else "(not run)", stretch=scene.MS_STRETCH,
+        multisphere=markdown_table(msd) if len(msd) else "(not run)", stretch=scene.MS_STRETCH,
         ms_summary=(f"Within noise: {int((msd.verdict == 'agree within noise').sum())} of "
                     f"{len(msd)} rows; the largest difference {_largest(msd)}.")
         if len(msd) else "",

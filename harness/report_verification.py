@@ -31,7 +31,7 @@ def _fmt(v) -> str:
     return f"{v:.6g}"
 
 
-def _md(df: pd.DataFrame) -> str:
+def markdown_table(df: pd.DataFrame) -> str:
     cols = list(df.columns)
     lines = ["| " + " | ".join(cols) + " |", "|" + "---|" * len(cols)]
     for _, r in df.iterrows():
@@ -63,12 +63,12 @@ def write(docs, outdir: str, base: params.Model) -> str:
     g = tests.groupby(["family", "quantity", "dt_over_te", "code"]).rel_error.max().unstack("code")
     g = g[codes_].reset_index()
     g["dt_over_te"] = g["dt_over_te"].map(lambda x: f"1/{round(1 / x)}")
-    dt_table = _md(g)
+    dt_table = markdown_table(g)
 
     ph = tests[(tests.family == "phase") & (tests.quantity == "restitution")]
     ph_first = ph[ph.code == codes_[0]].copy()
     ph_first["onset_phase"] = ph_first["name"].str.extract(r"_p([0-9.]+)_")[0].astype(float)
-    phase_table = _md(ph_first[["onset_phase", "measured", "analytic", "rel_error"]].rename(
+    phase_table = markdown_table(ph_first[["onset_phase", "measured", "analytic", "rel_error"]].rename(
         columns={"measured": f"e ({codes_[0]}; all codes identical)"}))
 
     v0 = tests[(tests.family == "oblique_v0") & (tests.dt_over_te == tests.dt_over_te.min())]
@@ -78,7 +78,7 @@ def write(docs, outdir: str, base: params.Model) -> str:
     lever = lever.reset_index()
     lever["spread"] = (lever[codes_].max(axis=1) - lever[codes_].min(axis=1)) / \
         lever[codes_].abs().mean(axis=1)
-    lever_table = _md(lever)
+    lever_table = markdown_table(lever)
 
     fam_tables = {}
     for fam, sub in tests.groupby("family", sort=False):
@@ -92,7 +92,7 @@ def write(docs, outdir: str, base: params.Model) -> str:
         t = t[["name", "quantity", "dt_over_te", "analytic", *codes_, "rel_error", "tol",
                "passed"]].rename(columns={"rel_error": "rel. error", "tol": "tol."})
         t["passed"] = t["passed"].map({True: "yes", False: "**NO**"})
-        fam_tables[fam] = _md(t)
+        fam_tables[fam] = markdown_table(t)
 
     m = base
     z23 = cl.zeta_from_e_unclipped(m.e)

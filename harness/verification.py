@@ -30,7 +30,7 @@ import pandas as pd
 from . import codes, contact_law as cl, mapping
 from .grains import body_offsets, quat_between, quat_to_matrix
 from .packing import Packing, concat, single_grain
-from .params import Model, make_model
+from .params import PAPER_DT_OVER_TE, Model, make_model
 
 E_VALUES = (0.3, 0.5, 0.7, 0.9)
 MU_VALUES = (0.0, 0.5, 1.0, 2.0)
@@ -65,7 +65,7 @@ class Case:
     mu_T: Optional[float] = None
     angle: float = 0.0          # incidence angle from the target normal [deg]
     speed_fraction: float = 1.0  # impact speed / v0
-    dt_over_te: float = 0.1
+    dt_over_te: float = PAPER_DT_OVER_TE
     onset_phase: float = ONSET_PHASE
 
     def model(self, base: Model) -> Model:
@@ -97,10 +97,10 @@ def default_cases(dt_values=DT_VALUES) -> List[Case]:
                             ("cube8", "corner")):
             out.append(Case(f"grain_{grain}_{pose}_{tag}", "grain", "wall", grain=grain,
                             pose=pose, dt_over_te=dt))
-    if 0.1 in dt_values:
+    if PAPER_DT_OVER_TE in dt_values:
         for ph in PHASES:
             out.append(Case(f"phase_pair_e0.7_p{ph:g}_dt10", "phase", "pair", e=0.7,
-                            dt_over_te=0.1, onset_phase=ph))
+                            dt_over_te=PAPER_DT_OVER_TE, onset_phase=ph))
     return out
 
 

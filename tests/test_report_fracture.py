@@ -5,13 +5,13 @@ import numpy as np
 import pandas as pd
 
 from harness import report_fracture as rf
-from harness.fracture import EPS_F, VBAR0, _v0
+from harness.fracture import EPS_F, VBAR0, v0_of
 
 
 def _fig9(deficit, psi_at_200):
     rows = []
     for vb in VBAR0:
-        v0 = _v0("rod3", vb)
+        v0 = v0_of("rod3", vb)
         for code in ("yade", "liggghts"):
             rows.append({"code": code, "failure": "rigid", "v0": v0, "eps_f": np.nan,
                          "status": "ok", "IT_over_I0": 0.80, "IT_z_minus_y_over_I0": 0.42,
