@@ -195,6 +195,21 @@ def check_deck_defaults(args) -> None:
                          f"result")
 
 
+def dump_local_rows(path: str) -> list:
+    """the rows (lists of floats) of every block of a LAMMPS `dump local` file; [] when it
+    was never written (nothing to log)"""
+    rows = []
+    if os.path.exists(path):
+        with open(path) as f:
+            for block in f.read().split("ITEM: ENTRIES")[1:]:
+                for x in block.splitlines()[1:]:
+                    if x.startswith("ITEM"):
+                        break
+                    if x.strip():
+                        rows.append([float(v) for v in x.split()])
+    return rows
+
+
 class Captured(Exception):
     """raised by run() inside capture(): the code's inputs are kept, nothing ran"""
 

@@ -147,7 +147,7 @@ def single_grain_impact(m, quat, work: str, gap_over_dp: float = 0.1,
         "lj12": 1.0 if m.options["bond_contact"] == "sum" else 0.0,
         "bonds_out": out["bonds.dump"], "final": out["final.dump"],
         **bond_values(m), **mapping.lammps_vars(m)}, work, ranks=ranks)
-    rows = read_broken(out["bonds.dump"])
+    rows = codes.dump_local_rows(out["bonds.dump"])
     with open(out["final.dump"]) as f:
         final = np.array([[float(x) for x in line.split()] for line in f.read().splitlines()[9:]
                           if line.strip()])
@@ -165,21 +165,6 @@ def single_grain_impact(m, quat, work: str, gap_over_dp: float = 0.1,
                                     if not intact[k]),
             "broken": rows, "max_eps_live": float(got.group(2)), "nsteps": nsteps,
             "cpu_s": res.cpu_s, "final": final, "log": res.log}
-
-
-def read_broken(path: str) -> list:
-    """the rows of a dump local of the plugin's broken-bond log: id1 id2 step u_p/L theta_p
-    phi_p eps_p"""
-    rows = []
-    if os.path.exists(path):
-        with open(path) as f:
-            for block in f.read().split("ITEM: ENTRIES")[1:]:
-                for x in block.splitlines()[1:]:
-                    if x.startswith("ITEM"):
-                        break
-                    if x.strip():
-                        rows.append([float(v) for v in x.split()])
-    return rows
 
 
 def main(argv=None) -> int:

@@ -282,15 +282,8 @@ def _lammps_bond_state(p, path: str) -> pd.DataFrame:
     """the connectors broken during the run, as atom-id pairs: the first two columns of the
     dump local of bpm's store/local (id1 id2 time) or of the plugin's log (id1 id2 step
     u_p/L theta_p phi_p eps_p)"""
-    broken = set()
-    if os.path.exists(path):
-        with open(path) as f:
-            for block in f.read().split("ITEM: ENTRIES")[1:]:
-                for x in block.splitlines()[1:]:
-                    if x.startswith("ITEM"):
-                        break
-                    a, b = (int(float(v)) - 1 for v in x.split()[:2])
-                    broken.add((min(a, b), max(a, b)))
+    broken = {(min(a, b) - 1, max(a, b) - 1) for a, b in
+              ((int(r[0]), int(r[1])) for r in codes.dump_local_rows(path))}
     return pd.DataFrame({"i": p.bonds[:, 0], "j": p.bonds[:, 1], "breakable": p.bonds[:, 2],
                          "intact": [int((min(i, j), max(i, j)) not in broken)
                                     for i, j, _ in p.bonds]})
