@@ -69,5 +69,11 @@ FRACTURE_STATEMENTS = {
     ("cube8", "IT_z_minus_y_over_I0"): (
         "paper: responds to fragmentation more strongly than I_T/I0; increases with it (cubes)",),
 }
+# the fracture statements that are numbers, marked on the panels: (shape, quantity, vbar0
+# (None: every one), eps_f, value, what the text says)
+FRACTURE_MARKS = [
+    ("rod3", "psi", 0.226, 2.0, 0.30, "paper: psi ~30% at eps_f = 200%, vbar0 = 0.226"),
+    ("rod3", "psi", None, 1e-3, 1.0, "paper: psi ~100% at low eps_f (every vbar0)"),
+]
 RIGID_LIMIT_A1 = ("appendix: the rigid asymptote is reached for d_p/d_b = 1 and Kb_bar = 10; "
                   "(I_T^z - I_T^y)/I0 rises with Kb_bar and falls with d_p/d_b")
