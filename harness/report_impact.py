@@ -190,7 +190,8 @@ def write(scale: str, seeds) -> str:
     m = params.make_model()
     env = jinja2.Environment(loader=jinja2.FileSystemLoader(TEMPLATES), trim_blocks=False)
     text = env.get_template("impact_report.md.j2").render(
-        date=datetime.date.today().isoformat(), scale=scale, seeds=list(seeds),
+        date=datetime.date.today().isoformat(), scale=scale, seeds=list(seeds), stem=stem,
+        sub="" if scale == sweep.DEFAULT_SCALE else f"{scale}/",
         n_runs=len(df), n_ok=len(ok), excluded=markdown_table(df[df.status != "ok"][
             ["code", "grain", "alpha", "mu_T", "seed", "status", "reason"]]) if (
             df.status != "ok").any() else "",
