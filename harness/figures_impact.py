@@ -222,6 +222,8 @@ def flow(fig: str, scale: str) -> str:
                              squeeze=False)
     sm = plt.cm.ScalarMappable(cmap="jet", norm=plt.Normalize(0, 1))
     index = []
+    top = max(float(pd.read_csv(os.path.join(c.out_dir, s["snapshots"][0]["file"])).z.max())
+              for c, s in found.values())
     for i, key in enumerate(order):
         c, s = found[key]
         v0 = s["parameters"]["values"]["v0"]
@@ -249,7 +251,8 @@ def flow(fig: str, scale: str) -> str:
             ends = np.array([t * -Lt / 2, t * Lt / 2]) * 1e3
             ax.plot(ends[:, 1], ends[:, 2], "k-", lw=2)
             ax.set_xlim(-25, 25)
-            ax.set_ylim(-20, 30)
+            # the whole slug in view (the paper's is 50 mm long)
+            ax.set_ylim(-20, max(30.0, 1e3 * top + 2.0))
             ax.set_aspect("equal")
             ax.tick_params(labelsize=6)
             ax.set_title(f"t v0/L = {snap_meta['tbar']:.2f}", fontsize=7)
