@@ -116,6 +116,20 @@ class Beam:
     def V_p(self) -> float:
         return 2.0 * self.M_p / self.L
 
+    # ---- the energy a connector takes to fail ---------------------------------------------
+    def plastic_work_per_strain(self) -> dict:
+        """plastic work per unit of the failure measure eps_p = u_p/L + theta_p d/(2L) +
+        phi_p d/(2 sqrt3 L), each mode alone at its yield level: axial N_y L, a bending hinge
+        M_p 2L/d, twist T_p 2 sqrt3 L/d [J]"""
+        return {"axial": self.N_y * self.L, "bending": self.M_p * 2.0 * self.L / self.d,
+                "twist": self.T_p * 2.0 * math.sqrt(3.0) * self.L / self.d}
+
+    def least_work_to_fail(self, eps_f: float | None = None) -> float:
+        """the least plastic work that takes one connector to eps_f (the cheapest mode; the
+        elastic energy, below eps_y/eps_f of it, left out) [J]"""
+        return (self.eps_f if eps_f is None else eps_f) * min(
+            self.plastic_work_per_strain().values())
+
     def record(self) -> dict:
         return {"L": self.L, "d_b": self.d, "E_b": self.E, "G_b": self.G, "nu_b": self.nu,
                 "A_b": self.A, "I_b": self.I, "J_b": self.J, "shear_theory": self.shear,
@@ -254,6 +268,23 @@ def connect(p):
         at = {int(s): int(i) for s, i in zip(slot, ids)}
         rows += [(at[a], at[b], brk) for a, b, brk in top]
     return replace(p, bonds=np.array(rows, int).reshape(-1, 3))
+
+
+# the fewest failed connectors that leave a grain in more than one piece (psi counts those):
+# one of a rod's; a cube splits only when its four breakable beams have all failed (its
+# other edges never fail, section 4.1)
+LEAST_FAILURES_TO_FRAGMENT = {"rod": 1, "cube8": 4}
+
+
+def energy_bound(m) -> dict:
+    """the energy bound of a bonded case: each grain's kinetic energy against the least plastic
+    work that fragments it (LEAST_FAILURES_TO_FRAGMENT connectors taken to eps_f in their
+    cheapest mode), and the largest psi that energy allows if all of it went into those
+    connectors and nothing into the contacts' dashpots, friction or the rebound"""
+    ke = 0.5 * m.m_grain * m.v0 ** 2
+    n = LEAST_FAILURES_TO_FRAGMENT["rod" if m.shape.startswith("rod") else m.shape]
+    w = n * m.beam.least_work_to_fail()
+    return {"ke_grain_J": ke, "work_to_fragment_J": w, "psi_max": min(1.0, ke / w)}
 
 
 def fragment_counts(p, intact_mask) -> np.ndarray:

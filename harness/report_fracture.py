@@ -354,11 +354,34 @@ def write() -> str:
         checks=_md(checks), cumulative=_md(exp) if len(exp) else "",
         max_dpsi=float((exp["psi (cumulative axial)"] - exp["psi (Fig. 9)"]).abs().max())
         if len(exp) else float("nan"),
+        bounds=_md(energy_bounds()),
         n_agree=int((checks.verdict == "agrees").sum()) if len(checks) else 0,
         n_checks=int((checks.verdict != "not resolved").sum()) if len(checks) else 0)
     out = out_path("fracture_report.md")
     atomic_write(out, text)
     return out
+
+
+def energy_bounds() -> pd.DataFrame:
+    """the energy bound (bonds.energy_bound) of every shape, vbar0 and eps_f of the figures,
+    under both readings of vbar0: section 4.1's v0 / sqrt(Y_b/rho_p) and the Appendix's
+    v0 / sqrt(K_n/(d_p rho_p))"""
+    from .bonds import energy_bound
+    rows = []
+    for shape in SHAPES:
+        for vb in VBAR0:
+            m0 = make_model(grain=shape + "-bonded", vbar0=vb)
+            contact = vb * math.sqrt(m0.Kn / (m0.d_p * m0.rho_p))
+            for reading, v0 in (("yield (section 4.1)", m0.v0), ("contact (Appendix)", contact)):
+                row = {"grain": shape, "vbar0": vb, "reading": reading, "v0": v0}
+                for e in EPS_F:
+                    b = energy_bound(make_model(grain=shape + "-bonded", v0=v0, eps_f=e))
+                    row[f"psi_max at {100 * e:g}%"] = 100 * b["psi_max"]
+                row["KE per grain (J)"] = f"{b['ke_grain_J']:.2e}"
+                row[f"work to fragment at {100 * EPS_F[-1]:g}% (J)"] = \
+                    f"{b['work_to_fragment_J']:.2e}"
+                rows.append(row)
+    return pd.DataFrame(rows)
 
 
 def main(argv=None) -> int:

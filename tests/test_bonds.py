@@ -95,3 +95,25 @@ def test_bond_values_stay_out_of_rigid_models():
     assert "Kb_bar" not in make_model(grain="rod3").values
     with pytest.raises(ParameterError, match="connectors"):
         make_model(grain="rod3", eps_f=0.5)
+
+
+def test_energy_bound_of_the_papers_rods():
+    """section 4.1's numbers worked by hand (rod3, Kb_bar = 10, d_p/d_b = 1, Y_b/E_b = 0.1%):
+    E_b = 4 K_n Kb_bar/(pi d_p) = 2.11e10 Pa, vbar0 = 0.226 is 20.0 m/s, a rod carries
+    6.1e-5 J; a bending hinge M_p = Y_b d^3/6 through 2 eps_f L/d = 4 rad at eps_f = 200%
+    takes 1.01e-3 J, the cheapest mode: psi cannot exceed 6.0%"""
+    from harness.bonds import energy_bound
+    m = make_model(grain="rod3-bonded", vbar0=0.226, eps_f=2.0)
+    b = m.beam
+    assert b.E == pytest.approx(4 * m.Kn * 10 / (math.pi * m.d_p), rel=1e-12)
+    assert m.v0 == pytest.approx(0.226 * math.sqrt(1e-3 * b.E / m.rho_p), rel=1e-12)
+    w = b.plastic_work_per_strain()
+    assert min(w, key=w.get) == "bending"
+    assert b.least_work_to_fail() == pytest.approx(2.0 * b.M_p * 2 * b.L / b.d, rel=1e-12)
+    e = energy_bound(m)
+    assert e["ke_grain_J"] == pytest.approx(0.5 * m.m_grain * m.v0 ** 2, rel=1e-12)
+    assert e["psi_max"] == pytest.approx(e["ke_grain_J"] / b.least_work_to_fail(), rel=1e-12)
+    assert 0.059 < e["psi_max"] < 0.061                # the paper has ~30% there
+    cube = energy_bound(make_model(grain="cube8-bonded", vbar0=0.226, eps_f=2.0))
+    assert cube["work_to_fragment_J"] == pytest.approx(
+        4 * make_model(grain="cube8-bonded", eps_f=2.0).beam.least_work_to_fail(), rel=1e-12)
