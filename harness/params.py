@@ -128,6 +128,13 @@ BOND_OPTIONS: Dict[str, Dict[str, str]] = {
         "sum": "connector and contact law act together (the paper, section 2.1; LAMMPS "
         "overlay/pair yes only)",
     },
+    # the velocity unit of vbar0: the paper defines vbar0 twice (issue 16)
+    "vbar0_unit": {
+        "yield": "vbar0 = v0 / sqrt(Y_b / rho_p) (section 4.1; vbar0 = 0.226 is 20.0 m/s for "
+        "rods)",
+        "contact": "vbar0 = v0 / sqrt(K_n / (d_p rho_p)) (the Appendix's unit: its 0.13 is "
+        "the 100 m/s of section 3; vbar0 = 0.226 is 177 m/s for rods)",
+    },
     # LAMMPS only; its default follows bond_failure (LAMMPS_BOND_DEFAULT), not the first listed
     "lammps_bond": {
         "plugin": "LAMMPS runs the connectors with our beam/plastic plugin (lammps_plugin/, "
@@ -189,9 +196,10 @@ def measured_unstable(code: str, m: "Model", slug: bool = True) -> str | None:
                 "finite rotations; results/stability, docs/bond-mapping.md sections 3, 9); "
                 + _ALTERNATIVE)
     if fail == "plastic":
-        vb = m.vbar0
+        vb = m.v0 / m.v_yield        # the limit was measured in section 4.1's unit
         if vb > YADE_PLASTIC_VBAR0_STABLE * (1 + 1e-4):
-            return (f"bond_failure = plastic at vbar0 = {vb:.4g} (v0 = {m.v0:g} m/s) is refused "
+            return (f"bond_failure = plastic at vbar0 = {vb:.4g} in section 4.1's unit (v0 = "
+                    f"{m.v0:g} m/s) is refused "
                     f"for code yade in a slug: YADE's plastic connectors were measured stable "
                     f"up to vbar0 = {YADE_PLASTIC_VBAR0_STABLE} (v0 = "
                     f"{YADE_PLASTIC_VBAR0_STABLE * m.v_yield:.3g} m/s for {m.grain}) and "
@@ -348,8 +356,17 @@ class Model:
         return math.sqrt(self.beam.Y / self.rho_p)
 
     @property
+    def v_unit(self) -> float:
+        """the velocity unit of vbar0 under the option vbar0_unit: v_yield (section 4.1) or
+        sqrt(K_n / (d_p rho_p)) (the Appendix)"""
+        if self.options.get("vbar0_unit", "yield") == "contact":
+            return math.sqrt(self.Kn / (self.d_p * self.rho_p))
+        return self.v_yield
+
+    @property
     def vbar0(self) -> float:
-        return self.v0 / self.v_yield
+        """v0 in the unit of the option vbar0_unit"""
+        return self.v0 / self.v_unit
 
     @property
     def bond_omega_max(self) -> float:
@@ -436,6 +453,8 @@ class Model:
         """values, options and derived numbers; lammps_bond only where it says something: for
         code lammps, or where it is not the default of the failure model (LAMMPS_BOND_DEFAULT)"""
         opts = dict(self.options)
+        if opts.get("vbar0_unit") == "yield":   # the default: keys as before the option
+            del opts["vbar0_unit"]
         if (code != "lammps" and "lammps_bond" in opts
                 and opts["lammps_bond"] == LAMMPS_BOND_DEFAULT[opts["bond_failure"]]):
             del opts["lammps_bond"]
@@ -523,7 +542,7 @@ def make_model(grain: str = "sphere", options: Mapping[str, str] | None = None,
         if not vb > 0:
             raise ParameterError(f"parameter vbar0 = {vb!r} is outside its allowed range (0, inf)")
         return make_model(grain, opts, allow_unsafe_dt, allow_unstable,
-                          **{**vals, "v0": vb * m.v_yield})
+                          **{**vals, "v0": vb * m.v_unit})
     if opts["damping"] == "match_e" and m.clipped and vals["e"] < cl.E_MIN_CLIPPED:
         raise ParameterError(f"parameter e = {vals['e']} cannot be reached by a clipped linear "
                              f"dashpot; allowed range with normal_force=clipped and damping=match_e:"

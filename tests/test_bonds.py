@@ -117,3 +117,22 @@ def test_energy_bound_of_the_papers_rods():
     cube = energy_bound(make_model(grain="cube8-bonded", vbar0=0.226, eps_f=2.0))
     assert cube["work_to_fragment_J"] == pytest.approx(
         4 * make_model(grain="cube8-bonded", eps_f=2.0).beam.least_work_to_fail(), rel=1e-12)
+
+
+def test_vbar0_unit_reading():
+    """the paper's two velocity units: section 4.1's sqrt(Y_b/rho_p) (the default: its keys and
+    records as before the option) and the Appendix's sqrt(K_n/(d_p rho_p)), where 0.13 is the
+    100 m/s of section 3 and vbar0 = 0.226 is 177 m/s for rods; YADE's plastic limit, measured
+    in section 4.1's unit, still refuses the faster reading"""
+    from harness.params import measured_unstable
+    y = make_model(grain="rod3-bonded", vbar0=0.226)
+    c = make_model(grain="rod3-bonded", vbar0=0.226, options={"vbar0_unit": "contact"})
+    assert c.v0 == pytest.approx(0.226 * math.sqrt(c.Kn / (c.d_p * c.rho_p)), rel=1e-12)
+    assert 177.0 < c.v0 < 177.3 and 19.9 < y.v0 < 20.1
+    assert make_model(grain="rod3-bonded", vbar0=0.13, options={"vbar0_unit": "contact"}
+                      ).v0 == pytest.approx(101.9, abs=0.1)
+    assert "vbar0_unit" not in y.record()["options"]
+    assert c.record()["options"]["vbar0_unit"] == "contact"
+    assert measured_unstable("yade", y) is None and "refused" in measured_unstable("yade", c)
+    with pytest.raises(ParameterError, match="vbar0_unit"):
+        make_model(grain="rod3-bonded", options={"vbar0_unit": "sound"})
