@@ -132,8 +132,8 @@ def run_case(code: str, grain: str, alpha: float, scale: str, model, out_dir: st
 
 
 def setup(code, grain, alpha, scale, m, work, packing, max_time_over_L, snap_tbar, np_, tune,
-          yade_wrapper) -> Setup:
-    """the case's scene, once, for whichever code runs it"""
+          yade_wrapper):
+    """(the case's scene, once, for whichever code runs it; the packing's source path)"""
     spec, src, p, stl, box = prepare(grain, alpha, scale, m, work, packing)
     n, _ = frame(alpha)
     _, Lt = target_size(alpha)
