@@ -157,6 +157,23 @@ def _stacked(case: sweep.Case, n: int):
     return concat(parts)
 
 
+def _machines(kept_only: bool) -> list:
+    """the machines the kept runs were timed on (results/bench/machine.txt), and this one
+    when it times runs: a regeneration names the machines of record, not the one it runs on;
+    runs timed on another machine than the kept ones are named, since medians then mix them"""
+    path = os.path.join(OUT, "machine.txt")
+    recorded = open(path).read().split("\n") if os.path.exists(path) else []
+    recorded = [m for m in recorded if m.strip()]
+    here = _machine()
+    if kept_only or here in recorded:
+        return recorded or [here]
+    if recorded:
+        print(f"bench: the kept runs were timed on {'; '.join(recorded)}, this one is {here}: "
+              "the medians mix machines (move results/bench/runs aside to time every run here)",
+              file=sys.stderr)
+    return recorded + [here]
+
+
 def _predicted_s(done: pd.DataFrame, code, grain, n_grains, slug_L) -> float:
     """a rough CPU cost of a run not yet made, from the kept ones of the same code and grain:
     grains x steps, and the steps follow the slug's length"""
@@ -368,7 +385,7 @@ def local_scaling(med: pd.DataFrame) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
-def plot(med: pd.DataFrame, path: str) -> None:
+def plot(med: pd.DataFrame, path: str, machine: str) -> None:
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -399,7 +416,7 @@ def plot(med: pd.DataFrame, path: str) -> None:
         ax.grid(alpha=0.3, which="both")
     axs[0].legend(handles=marks, fontsize=7, loc="upper left")   # the codes: right panel
     axs[1].legend(fontsize=7)
-    fig.suptitle(f"Cost of one case, one core, medians (machine: {_machine()})", fontsize=8)
+    fig.suptitle(f"Cost of one case, one core, medians (machine: {machine})", fontsize=8)
     fig.tight_layout()
     fig.savefig(path, dpi=120)
     plt.close(fig)
@@ -448,9 +465,9 @@ def main(argv=None) -> int:
     if len(tt):
         atomic_write(os.path.join(out, "tuning.csv"), tt.to_csv(index=False,
                                                                 float_format="%.5g"))
-    if not args.kept_only:   # the machine the kept runs were timed on stays on record
-        atomic_write(os.path.join(out, "machine.txt"), _machine() + "\n")
-    plot(med, os.path.join(out, "cost.png"))
+    machines = _machines(args.kept_only)
+    atomic_write(os.path.join(out, "machine.txt"), "\n".join(machines) + "\n")
+    plot(med, os.path.join(out, "cost.png"), "; ".join(machines))
     print(f"bench: {len(df)} runs -> {out}")
     return 0
 

@@ -183,7 +183,7 @@ def deck_defaults(deck: str, deck_dir: str) -> set:
 
 def check_deck_defaults(args) -> None:
     """a harness run passes every variable its deck has a hand-run default for, so that no
-    default enters a result (nor the result's key: harness/sweep.scene_text)"""
+    default enters a result (nor the result's key: scene_text)"""
     args = list(args)
     given = {args[i + 1]: args[i + 2] for i, a in enumerate(args[:-2]) if a == "-var"}
     if "-in" not in args or "deck_dir" not in given:
@@ -266,3 +266,29 @@ def run(code: str, args, *, cwd: str, log_path: str, timeout: float = 3600,
         raise CodeError(code, f"exited with status {rc}: {' '.join(cmd)}", out)
     # ru_maxrss is in KiB on Linux
     return RunResult(out, wall, ru.ru_utime + ru.ru_stime, ru.ru_maxrss / 1024.0)
+
+
+# what a scene file's key reads: its commands, not its comments, blank lines or indentation,
+# nor the lines that say how a run is executed (the domain decomposition) or what a hand run
+# uses (`variable X index ...` defaults and the include of a defaults file: the harness passes
+# every such variable itself, codes.check_deck_defaults)
+DECK_COMMENT = re.compile(r"""\s*#(?=(?:[^"]*"[^"]*")*[^"]*$).*$""")
+NOT_PHYSICS = re.compile(r"^(processors\s|variable\s+\w+\s+index\s|include\s+\S*defaults/)")
+PY_COMMENT = re.compile(r"^\s*#")
+
+
+def scene_text(path: str) -> str:
+    """the part of a deck or YADE script that determines a result (see above); other sources
+    (the LAMMPS plugin's C++) whole"""
+    if path.endswith((".cpp", ".h")):
+        return open(path).read()
+    out = []
+    for line in open(path).read().splitlines():
+        if path.endswith(".py"):
+            line = "" if PY_COMMENT.match(line) else line.rstrip()
+        else:
+            line = " ".join(DECK_COMMENT.sub("", line).split())
+            line = "" if NOT_PHYSICS.match(line) else line
+        if line:
+            out.append(line)
+    return "\n".join(out) + "\n"

@@ -9,7 +9,7 @@ beside them, and a reference made by the hand run itself (LAMMPS' examples/ conv
     yade -n -x yade_scripts/slug_impact.py
 
 The harness passes every variable a default exists for (codes.check_deck_defaults; a YADE
-table has every column), and the defaults are not part of a result's key (sweep.scene_text)."""
+table has every column), and the defaults are not part of a result's key (codes.scene_text)."""
 from __future__ import annotations
 
 import json

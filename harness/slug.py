@@ -104,8 +104,9 @@ class SlugSpec:
                           seed=self.seed, volume_fraction=self.volume_fraction)
 
     def key(self) -> str:
-        """hash of everything that determines the packing."""
-        decks = "".join(open(os.path.join(codes.LIGGGHTS_DECKS, f)).read() for f in (
+        """hash of everything that determines the packing (of the build decks, their
+        commands: codes.scene_text)."""
+        decks = "".join(codes.scene_text(os.path.join(codes.LIGGGHTS_DECKS, f)) for f in (
             "in.slug_build", "contact_law.in", "integrate_sphere.in", "integrate_rigid.in"))
         blob = json.dumps({"spec": self.__dict__, "build": BUILD, "vf": VF_COMPACT,
                            "iteration": [VF_STEP, MAX_TRIES, LENGTH_TOL, VF_PUSH],

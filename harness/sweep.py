@@ -13,7 +13,6 @@ import glob
 import hashlib
 import json
 import os
-import re
 import threading
 import time
 from concurrent.futures import ThreadPoolExecutor, as_completed
@@ -26,32 +25,6 @@ from .io import csv_fault, keep_aside, read_json, write_json
 from .params import make_model
 
 RUNS = os.path.join(codes.REPO, "results", "runs")
-# what a scene file's key reads: its commands, not its comments, blank lines or indentation,
-# nor the lines that say how a run is executed (the domain decomposition) or what a hand run
-# uses (`variable X index ...` defaults and the include of a defaults file: the harness passes
-# every such variable itself, codes.check_deck_defaults)
-DECK_COMMENT = re.compile(r"""\s*#(?=(?:[^"]*"[^"]*")*[^"]*$).*$""")
-NOT_PHYSICS = re.compile(r"^(processors\s|variable\s+\w+\s+index\s|include\s+\S*defaults/)")
-PY_COMMENT = re.compile(r"^\s*#")
-
-
-def scene_text(path: str) -> str:
-    """the part of a deck or YADE script that determines a result (see above); other sources
-    (the LAMMPS plugin's C++) whole"""
-    if path.endswith((".cpp", ".h")):
-        return open(path).read()
-    out = []
-    for line in open(path).read().splitlines():
-        if path.endswith(".py"):
-            line = "" if PY_COMMENT.match(line) else line.rstrip()
-        else:
-            line = " ".join(DECK_COMMENT.sub("", line).split())
-            line = "" if NOT_PHYSICS.match(line) else line
-        if line:
-            out.append(line)
-    return "\n".join(out) + "\n"
-
-
 SCENE_FILES = {"liggghts": [os.path.join(codes.LIGGGHTS_DECKS, f) for f in (
                    "in.slug_impact", "target_halves.in", "impact_run.in", "contact_law.in",
                    "integrate_sphere.in", "integrate_rigid.in")],
@@ -119,7 +92,7 @@ class Case:
     def key(self) -> str:
         # the domain decomposition is how a run is executed, not what it computes (1 and 2
         # ranks agree within the chaos: tests/test_parallel.py): its lines are not hashed
-        scene = "".join(scene_text(f) for f in self.scene_files)
+        scene = "".join(codes.scene_text(f) for f in self.scene_files)
         case = [self.code, self.grain, self.alpha, self.scale, self.seed, list(self.snapshots)]
         if self.overrides:
             case.append([list(o) for o in self.overrides])
