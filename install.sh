@@ -5,6 +5,8 @@
 #                    pyproject.toml, including lammps[mpi] (LAMMPS 22 Jul 2025 with BPM)
 #   .venv/lammps_plugin/beam_plastic.so   the beam/plastic bond style (lammps_plugin/), built
 #                    against the wheel's headers, again only when its sources change
+#   .venv/liggghts_ff/lmp_auto   LIGGGHTS_Flexible_Fibers (bond_style gran) at its pinned commit,
+#                    from ../shared/vendor or GitHub, again only when the pin changes
 set -euo pipefail
 cd "$(dirname "$0")"
 
@@ -17,6 +19,8 @@ python3 -c "import venv, ensurepip" >/dev/null 2>&1 || apt_pkgs+=(python3-venv)
 # the LAMMPS plugin (lammps_plugin/build.sh) is compiled here
 command -v g++ >/dev/null 2>&1 || apt_pkgs+=(g++)
 command -v make >/dev/null 2>&1 || apt_pkgs+=(make)
+# LIGGGHTS with the bond package (liggghts_fork/build.sh) is compiled with Open MPI
+dpkg -s libopenmpi-dev >/dev/null 2>&1 || apt_pkgs+=(libopenmpi-dev)
 if [ ${#apt_pkgs[@]} -gt 0 ]; then
     echo "install: apt-get install ${apt_pkgs[*]}"
     sudo=""
@@ -45,3 +49,7 @@ if [ ! -f "$plugin_stamp" ] || [ ! -f .venv/lammps_plugin/beam_plastic.so ]; the
     rm -f .venv/lammps_plugin/.built-*
     touch "$plugin_stamp"
 fi
+
+# LIGGGHTS with the bond package (the bonded LIGGGHTS decks); Debian's liggghts stays the
+# rigid-grain code
+liggghts_fork/build.sh .venv/liggghts_ff

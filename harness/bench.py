@@ -92,7 +92,7 @@ def _machine() -> str:
 
 
 def _codes(grain: str):
-    return ("yade", "lammps") if grain == BONDED else sweep.CODES
+    return ("yade", "lammps", "liggghts") if grain == BONDED else sweep.CODES
 
 
 def _case(code: str, grain: str, scale: str) -> sweep.Case:

@@ -95,9 +95,37 @@ def pair_stiffness(code: str, m, mode: str) -> dict:
                                      "nsteps": nsteps, "mode": mode, "amp": amp, "out": out,
                                      **{k: v for k, v in lv.items() if k.startswith("b_k")}}),
                       cwd=work, log_path=os.path.join(work, "log"))
+        elif code == "liggghts":
+            _liggghts_pair(m, mode, work, out, dt, nsteps, amp)
         else:
-            raise ValueError(f"code {code!r}: allowed yade, lammps")
-        return {"code": code, **read_back(m, mode, out, dt, w0)}
+            raise ValueError(f"code {code!r}: allowed yade, lammps, liggghts")
+        got = read_back(m, mode, out, dt, w0)
+        if code == "liggghts" and mode == "shear":
+            # bond_gran's shear spring is G A/L (mapping.liggghts_bond_vars), not the B31 chord
+            # spring: read back against its own value, the beam's kept beside it
+            k_own = m.beam.G * m.beam.A / m.beam.L
+            got.update(k_code=k_own, rel_error=got["k_measured"] / k_own - 1)
+        return {"code": code, **got}
+
+
+def _liggghts_pair(m, mode, work, out, dt, nsteps, amp) -> None:
+    """the pair in LIGGGHTS_Flexible_Fibers (liggghts_decks/in.bond_pair), its bond read from a
+    data file as the slugs' are"""
+    from .packing import Packing
+    p = Packing(grain=np.zeros(2, int), pos=np.array([[0.0, 0.0, 0.0], [m.d_p, 0.0, 0.0]]),
+                radius=np.full(2, m.d_p / 2), vel=np.zeros((2, 3)), density=m.rho_p,
+                shape="pair", meta={}, bonds=np.array([[0, 1, 1]]))
+    data = os.path.join(work, "pair.data")
+    p.write_lammps_data(data, [(-0.01, 0.01)] * 3, style="hybrid granular bond/gran", ntypes=2)
+    lv = mapping.liggghts_bond_vars(m)
+    codes.run(codes.LIGGGHTS_FF, ["-in", os.path.join(codes.LIGGGHTS_DECKS, "in.bond_pair"),
+                                  "-echo", "none", "-log", "none"] + codes.var_args({
+                                      "deck_dir": codes.LIGGGHTS_DECKS, "data": data,
+                                      "ghost_cut": 3 * m.d_p, "d_p": m.d_p, "dt": dt,
+                                      "nsteps": nsteps, "mode": mode, "amp": amp, "out": out,
+                                      **{k: v for k, v in lv.items() if k.startswith("b_")},
+                                      **mapping.liggghts_vars(m)}),
+              cwd=work, log_path=os.path.join(work, "log"))
 
 
 def main(argv=None) -> int:
@@ -105,7 +133,7 @@ def main(argv=None) -> int:
     ap.add_argument("--grain", default="rod3-bonded")
     a = ap.parse_args(argv)
     m = make_model(grain=a.grain, options={"bond_failure": "elastic"})
-    rows = [pair_stiffness(c, m, mode) for c in ("yade", "lammps") for mode in MODES]
+    rows = [pair_stiffness(c, m, mode) for c in ("yade", "lammps", "liggghts") for mode in MODES]
     print(pd.DataFrame(rows).to_string(index=False))
     return 0
 

@@ -32,7 +32,7 @@ import numpy as np
 
 from .grains import body_offsets
 
-SHEAR_THEORIES = ("b31", "timoshenko", "euler_bernoulli")
+SHEAR_THEORIES = ("b31", "timoshenko", "euler_bernoulli", "parallel_bond")
 
 
 @dataclass(frozen=True)
@@ -80,6 +80,8 @@ class Beam:
         if self.shear == "timoshenko":   # exact shear-flexible beam
             phi = 12.0 * self.E * self.I / (self.kappa * self.G * self.A * self.L ** 2)
             return eb / (1.0 + phi)
+        if self.shear == "parallel_bond":   # a shear spring of the section on the chord slip
+            return self.G * self.A / self.L
         if self.shear == "b31":
             # Abaqus B31: one linear element, one-point shear integration, with the
             # slenderness compensation factor 0.25: k = f_p kappa G A / L

@@ -24,7 +24,7 @@ CODES = ("yade", "liggghts", "lammps")
 LOG_TAIL_LINES = 25
 # MPI launchers: Debian's LIGGGHTS is built on Debian's Open MPI, the PyPI lmp on the MPICH
 # of its wheel (next to this interpreter); each needs its own mpirun
-MPIRUN = {"liggghts": "/usr/bin/mpirun", "lammps": "mpiexec"}
+MPIRUN = {"liggghts": "/usr/bin/mpirun", "liggghts-ff": "/usr/bin/mpirun", "lammps": "mpiexec"}
 NP_ENV = "DEM_NP"   # what `NP=N make ...` sets: ranks (LIGGGHTS, LAMMPS) or threads (YADE)
 
 
@@ -36,7 +36,19 @@ class CodeError(RuntimeError):
         self.code, self.what, self.log_tail = code, what, tail
 
 
+# LIGGGHTS_Flexible_Fibers (bond_style gran), built by install.sh (liggghts_fork/build.sh): the
+# bonded grains' LIGGGHTS; Debian's liggghts stays the rigid grains'. Internal code name.
+LIGGGHTS_FF = "liggghts-ff"
+LIGGGHTS_FF_BINARY = os.environ.get("DEM_LIGGGHTS_FF",
+                                    os.path.join(REPO, ".venv", "liggghts_ff", "lmp_auto"))
+
+
 def executable(code: str) -> str:
+    if code == LIGGGHTS_FF:
+        if not os.access(LIGGGHTS_FF_BINARY, os.X_OK):
+            raise CodeError("liggghts", f"LIGGGHTS with the bond package ({LIGGGHTS_FF_BINARY})"
+                            " is not built: run ./install.sh (liggghts_fork/build.sh)")
+        return LIGGGHTS_FF_BINARY
     name = {"yade": "yade", "liggghts": "liggghts", "lammps": "lmp"}[code]
     # lmp comes from the PyPI wheel, installed next to this interpreter
     here = os.path.join(os.path.dirname(sys.executable), name)
@@ -74,7 +86,7 @@ def mpi_prefix(code: str, n: int) -> list:
     if not os.path.exists(exe):
         raise CodeError(code, f"{exe} not found: MPI runs need it (run `make install`)")
     cmd = [exe, "-np", str(n)]
-    if code == "liggghts" and hasattr(os, "geteuid") and os.geteuid() == 0:
+    if code != "lammps" and hasattr(os, "geteuid") and os.geteuid() == 0:
         cmd.append("--allow-run-as-root")   # Open MPI refuses root otherwise (CI runs as root)
     return cmd
 
@@ -100,7 +112,7 @@ def version(code: str) -> str:
         out = _capture([exe, "--version"], code)
         m = re.search(r"Yade version:\s*(\S+)", out)
         return "Yade " + (m.group(1) if m else out.strip())
-    if code == "liggghts":
+    if code in ("liggghts", LIGGGHTS_FF):
         out = _capture([exe, "-in", "/dev/null", "-log", "none"], code)
         m = re.search(r"\(Version ([^,)]+)", out)
         return m.group(1) if m else out.strip().splitlines()[0]
@@ -135,6 +147,7 @@ class RunResult:
     wall_s: float
     cpu_s: float = float("nan")        # user + system time of the code's process
     max_rss_mb: float = float("nan")   # its peak resident memory
+    binary: str = ""                   # the executable that ran
 
 
 def _run_measured(cmd, *, cwd, env, timeout):
@@ -245,7 +258,7 @@ def run(code: str, args, *, cwd: str, log_path: str, timeout: float = 3600,
     if code == "yade" and np > 1:
         args = ["-j", str(np)] + list(args)
     cmd = (mpi_prefix(code, np) if code != "yade" else []) + [executable(code)] + list(args)
-    if code == "liggghts" and shutil.which("stdbuf"):
+    if code in ("liggghts", LIGGGHTS_FF) and shutil.which("stdbuf"):
         # line-buffered: LIGGGHTS' error line is otherwise lost in the buffer when it aborts
         cmd = ["stdbuf", "-oL"] + cmd
     env = env_for(code)
@@ -265,7 +278,8 @@ def run(code: str, args, *, cwd: str, log_path: str, timeout: float = 3600,
     if failed:
         raise CodeError(code, f"exited with status {rc}: {' '.join(cmd)}", out)
     # ru_maxrss is in KiB on Linux
-    return RunResult(out, wall, ru.ru_utime + ru.ru_stime, ru.ru_maxrss / 1024.0)
+    return RunResult(out, wall, ru.ru_utime + ru.ru_stime, ru.ru_maxrss / 1024.0,
+                     executable(code))
 
 
 # what a scene file's key reads: its commands, not its comments, blank lines or indentation,

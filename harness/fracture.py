@@ -45,6 +45,10 @@ A1_KB_BAR = (1.0, 10.0, 100.0)
 FIG_GRAIN = {"fig9": "rod3", "fig11": "cube8"}
 
 
+# the codes of the brittle and elastic limits (plastic: YADE and the LAMMPS plugin)
+LIMIT_CODES = ("yade", "lammps", "liggghts")
+
+
 def v0_of(grain: str, vbar0: float) -> float:
     return float(f"{make_model(grain=grain + '-bonded', vbar0=vbar0).v0:.6g}")
 
@@ -68,7 +72,7 @@ def eps_f_cases(shape: str, scale: str) -> List[sweep.Case]:
     for vb in sorted(VBAR0, reverse=True):   # the paper's velocity first, then the dearer ones
         v0 = v0_of(shape, vb)
         out += [bonded_case("yade", shape, scale, v0, "plastic", eps_f=e) for e in EPS_F]
-        out += [bonded_case(c, shape, scale, v0, f) for c in ("yade", "lammps")
+        out += [bonded_case(c, shape, scale, v0, f) for c in LIMIT_CODES
                 for f in ("brittle", "elastic")]
         out += [_rigid(c, shape, scale, v0) for c in ("yade", "liggghts")]
     return out
@@ -244,7 +248,7 @@ def plot_eps_f(df: pd.DataFrame, shape: str, quantity: str, path: str, title: st
                 if len(pl):
                     ax.plot(pct * pl.eps_f, f * pl[q], mk + ls, color=col, ms=5,
                             label=f"vbar0 = {vb:g} ({v0:.1f} m/s), {code} plastic")
-            for code, mk in (("yade", "s"), ("lammps", "^")):
+            for code, mk in (("yade", "s"), ("lammps", "^"), ("liggghts", "v")):
                 for fail, x in (("brittle", lo), ("elastic", hi)):
                     d = at[(at.failure == fail) & (at.code == code)]
                     if len(d):
@@ -316,6 +320,10 @@ def _cases_and_summaries(fig: str, a):
     cases = list(dict.fromkeys(FIGURE_CASES[fig](a.scale)))
     for c in cases:       # every case validates before anything runs
         c.model, c.spec
+    if a.codes:       # only these codes' cases not in the committed table yet (its rows stay)
+        kept = set(read_table(os.path.join(RESULTS, fig, f"{fig}.csv")).out_dir)
+        cases = [c for c in cases if c.code in a.codes
+                 and os.path.relpath(c.out_dir, REPO) not in kept]
     if a.cached_only:
         return cases, [refused(c) or sweep.cached(c, failed=True)
                        or {"status": "not run", "reason": ""} for c in cases]
@@ -331,7 +339,12 @@ def main(argv=None) -> int:
                     help="tables and figures from the finished cases only (a sweep in progress)")
     ap.add_argument("--from-table", action="store_true", help="the figures from the committed "
                     "table (results/<fig>/<fig>.csv) alone: nothing run, no summary read")
+    ap.add_argument("--codes", nargs="+", choices=("yade", "lammps", "liggghts"),
+                    help="add these codes' cases that the committed table lacks (its rows stay "
+                         "as they are: a rerun on another machine is another realisation)")
     a = ap.parse_args(argv)
+    if a.codes and a.from_table:
+        ap.error("--codes adds runs to the committed table; --from-table runs nothing")
     for fig in a.figures:
         out = out_path(fig)
         os.makedirs(out, exist_ok=True)
@@ -339,6 +352,9 @@ def main(argv=None) -> int:
             df = read_table(os.path.join(RESULTS, fig, f"{fig}.csv"))
         else:
             df = table(*_cases_and_summaries(fig, a))
+            if a.codes:   # the committed rows as they are, the new cases after them
+                kept = read_table(os.path.join(RESULTS, fig, f"{fig}.csv"))
+                df = pd.concat([kept, df], ignore_index=True)
             atomic_write(os.path.join(out, f"{fig}.csv"), df.to_csv(index=False))
         if fig == "figA1":
             plot_a1(df, os.path.join(out, f"{fig}.png"))

@@ -7,6 +7,7 @@ beside them, and a reference made by the hand run itself (LAMMPS' examples/ conv
     python -m harness hand-runs            write the defaults and references of every deck
     liggghts -in liggghts_decks/in.slug_impact       (from the repository root) hand runs
     yade -n -x yade_scripts/slug_impact.py
+    .venv/liggghts_ff/lmp_auto -in liggghts_decks/in.bonded_impact   (LIGGGHTS' bond package)
 
 The harness passes every variable a default exists for (codes.check_deck_defaults; a YADE
 table has every column), and the defaults are not part of a result's key (codes.scene_text)."""
@@ -24,6 +25,11 @@ from . import codes, sweep
 from .run import impact, impulse
 from .io import write_json
 
+def _bonded_case(code: str, failure: str):
+    from .fracture import bonded_case, v0_of
+    return bonded_case(code, "rod3", "smoke", v0_of("rod3", 0.226), failure)
+
+
 # deck -> (code, the case it runs by hand, the outputs it writes into the working folder)
 DECKS = {
     "in.slug_impact": ("liggghts", sweep.Case("liggghts", "sphere", 45.0, 1.0, "smoke"),
@@ -31,13 +37,16 @@ DECKS = {
     "in.slug_impact_multisphere": ("liggghts", sweep.Case("liggghts-ms", "rod3", 45.0, 1.0,
                                                            "smoke"), ("forces", "watch", "final")),
     "slug_impact.py": ("yade", sweep.Case("yade", "sphere", 45.0, 1.0, "smoke"), ("outdir",)),
+    # bonded rods, brittle connectors, vbar0 = 0.226 (Fig. 9's point): LIGGGHTS' bond package
+    "in.bonded_impact": ("liggghts-ff", _bonded_case("liggghts", "brittle"),
+                         ("forces", "watch", "final", "bonds_out", "escaped")),
 }
 
 
 def _dirs(deck: str):
     code = DECKS[deck][0]
     decks = {"lammps": codes.LAMMPS_DECKS, "liggghts": codes.LIGGGHTS_DECKS,
-             "yade": codes.YADE_SCRIPTS}[code]
+             codes.LIGGGHTS_FF: codes.LIGGGHTS_DECKS, "yade": codes.YADE_SCRIPTS}[code]
     return code, decks, os.path.join(decks, "defaults")
 
 

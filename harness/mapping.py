@@ -116,3 +116,35 @@ def lammps_bond_vars(m: Model) -> dict:
             "b_fr": b.N_y, "b_fs": b.V_p, "b_tt": b.T_p, "b_tb": b.M_p,
             "intact_factor": LAMMPS_INTACT_FACTOR, "break": "no" if fail == "elastic" else "yes",
             "overlay": "yes" if overlay else "no", "lj12": 1.0 if overlay else 0.0}
+
+
+# the cube's intact edges and the elastic limit: thresholds no stress reaches (bond_gran has
+# no "never breaks" setting; its ghost cutoff does not depend on them)
+LIGGGHTS_NEVER_PA = 1e30
+
+
+def liggghts_bond_vars(m: Model) -> dict:
+    """-var overrides of liggghts_decks/in.bonded_impact: the paper's connector as a
+    LIGGGHTS_Flexible_Fibers bond_style gran bond (docs/bond-mapping.md section 5).
+
+    bond_gran's section is a disc of radius ro min(r1, r2): ro = d_b / d_p gives the beam's
+    A, I, J; its Young's and shear moduli are the beam's E and G, so the axial (E A/L),
+    bending (E I/L) and twist (G J/L) springs are the beam's; its shear spring is G A/L on the
+    tangential slip (no 12 E I/L^3 term, no shear-bending coupling: 1.5 times the B31 chord
+    spring). It breaks (style 1) when |F_n|/A + |M_b| r/I reaches sigma_c or |F_t|/A +
+    |M_t| r/J reaches tau_c: with sigma_c = Y_b and tau_c = Y_b/sqrt(3) (von Mises in pure
+    shear), the brittle limit breaks at the first fibre's yield (axial N_y as ours, bending at
+    the elastic moment 0.59 M_p, twist at 0.75 T_p; compression counts). No plasticity:
+    bond_failure = plastic is refused."""
+    fail = m.options["bond_failure"]
+    if fail == "plastic":
+        raise ParameterError("option bond_failure = plastic cannot run in LIGGGHTS: bond_style "
+                             "gran is elastic up to a stress threshold, with no plastic strain; "
+                             "allowed for liggghts: brittle, elastic (plastic: yade, lammps)")
+    b = m.beam
+    Y = b.eps_y * b.E
+    never = LIGGGHTS_NEVER_PA
+    sigma, tau = (Y, Y / 3 ** 0.5) if fail == "brittle" else (never, never)
+    return {"b_ro": b.d / b.L, "b_E": b.E, "b_G": b.G, "b_sigma": sigma, "b_tau": tau,
+            "b_sigma2": never, "b_tau2": never,
+            "contact": 1 if m.options["bond_contact"] == "replace" else 0}

@@ -193,6 +193,8 @@ class Packing:
         * ``hybrid sphere molecular``    LAMMPS rigid grains: id type x y z diameter density mol
         * ``bpm/sphere``                 LAMMPS bonded grains: id mol type diameter density x y z,
                                          and a Bonds section (bond type 1 breakable, 2 intact)
+        * ``hybrid granular bond/gran``  LIGGGHTS_Flexible_Fibers bonded grains: the rigid grains'
+                                         Atoms lines and the same Bonds section
         Molecule ids are grain index + 1, which ``fix rigid ... molecule`` turns into bodies.
         """
         (x0, x1), (y0, y1), (z0, z1) = ((_num(a), _num(b)) for a, b in box)
@@ -202,9 +204,12 @@ class Packing:
         lines = [f"# {self.shape} packing, {self.n_grains} grains, {self.n_sub} sub-particles "
                  "(harness/packing.py)", "",
                  f"{self.n_sub} atoms", f"{ntypes} atom types"]
+        bonded = style in ("bpm/sphere", "hybrid granular bond/gran")
         if style == "bpm/sphere":
             lines += [f"{len(self.bonds)} bonds", "2 bond types", "6 extra bond per atom",
                       "24 extra special per atom"]
+        elif bonded:   # the fork sizes its per-atom bond arrays from the file
+            lines += [f"{len(self.bonds)} bonds", "2 bond types"]
         lines += ["",
                  f"{x0} {x1} xlo xhi", f"{y0} {y1} ylo yhi", f"{z0} {z1} zlo zhi",
                  "", "Atoms", ""]
@@ -214,7 +219,8 @@ class Packing:
                 lines.append(f"{i + 1} 1 {d[i]} {rho} {x} {y} {z}")
             elif style == "bpm/sphere":
                 lines.append(f"{i + 1} {int(self.grain[i]) + 1} 1 {d[i]} {rho} {x} {y} {z}")
-            elif style in ("hybrid granular molecular", "hybrid sphere molecular"):
+            elif style in ("hybrid granular molecular", "hybrid sphere molecular",
+                           "hybrid granular bond/gran"):
                 lines.append(f"{i + 1} 1 {x} {y} {z} {d[i]} {rho} "
                              f"{int(self.grain[i]) + 1}")
             else:
@@ -222,7 +228,7 @@ class Packing:
         lines += ["", "Velocities", ""]
         lines += [f"{i + 1} {' '.join(_num(v) for v in self.vel[i])} 0 0 0"
                   for i in range(self.n_sub)]
-        if style == "bpm/sphere" and len(self.bonds):
+        if bonded and len(self.bonds):
             lines += ["", "Bonds", ""]
             lines += [f"{k + 1} {1 if brk else 2} {i + 1} {j + 1}"
                       for k, (i, j, brk) in enumerate(self.bonds)]

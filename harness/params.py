@@ -113,6 +113,8 @@ BOND_OPTIONS: Dict[str, Dict[str, str]] = {
         "factor 0.25): the paper's single Timoshenko element per connector",
         "timoshenko": "shear stiffness of the exact shear-flexible (Timoshenko) beam",
         "euler_bernoulli": "12 E I / L^3: no shear flexibility (2.7x stiffer in shear)",
+        "parallel_bond": "G A / L on the chord slip, the parallel-bond spring (LIGGGHTS' "
+        "bond_gran has only this one: 1.5x the B31 spring)",
     },
     "bond_failure": {
         "plastic": "elastic-perfectly plastic in tension (N_y), bending (M_p) and twist (T_p); "
@@ -179,6 +181,10 @@ DT_SAFETY = 0.5
 # the rule is for slugs. Brittle connectors: stable (fig9, results/error_vs_runtime to t_e/20).
 YADE_PLASTIC_VBAR0_STABLE = 0.226
 YADE_PLASTIC_DT_OVER_TE_STABLE = BONDED_DT_OVER_TE
+# LIGGGHTS' bond_gran (incremental shear and moments, rotated with the bond each step) does the
+# same with elastic connectors in a slug: smoke rods at t_e/40 gained kinetic energy (x5.6 at
+# vbar0 = 0.113; a sphere outran the box at 0.17; ok at 0.226: docs/bond-mapping.md); its
+# brittle connectors ran stable at all three speeds, one grain on its own in every test
 _ALTERNATIVE = ("run it with --code lammps (LAMMPS conserves the connectors' energy: "
                 "bpm/rotational, or the beam/plastic plugin, lammps_bond=plugin)")
 
@@ -187,9 +193,16 @@ def measured_unstable(code: str, m: "Model", slug: bool = True) -> str | None:
     """why this case was measured unstable and is refused (None: it is not): YADE's bonded
     slugs with elastic connectors, or plastic ones above vbar0 = YADE_PLASTIC_VBAR0_STABLE or
     above dt = t_e/40 (see above); a model made with allow_unstable is never refused"""
-    if code != "yade" or not m.bonded or not slug or m.allow_unstable:
+    if code not in ("yade", "liggghts") or not m.bonded or not slug or m.allow_unstable:
         return None
     fail = m.options["bond_failure"]
+    if code == "liggghts":
+        if fail != "elastic":
+            return None
+        return ("bond_failure = elastic is refused for code liggghts in a slug: bond_gran's "
+                "incremental shear and moments were measured gaining energy in slugs of rods "
+                "(kinetic energy x5.6 at vbar0 = 0.113, t_e/40; docs/bond-mapping.md section "
+                "5); allowed for liggghts: brittle, or " + _ALTERNATIVE)
     if fail == "elastic":
         return ("bond_failure = elastic is refused for code yade in a slug: YADE's elastic "
                 "connectors were measured unstable at every step (moments gaining energy at "

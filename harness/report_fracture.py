@@ -96,8 +96,9 @@ def limits_table(df, shape) -> pd.DataFrame:
     rows = []
     for vb in VBAR0:
         at = _at(df, vb, shape)
-        for failure, codes in (("rigid", ("yade", "liggghts")), ("brittle", ("yade", "lammps")),
-                               ("elastic", ("yade", "lammps"))):
+        for failure, codes in (("rigid", ("yade", "liggghts")),
+                               ("brittle", ("yade", "lammps", "liggghts")),
+                               ("elastic", ("yade", "lammps", "liggghts"))):
             for code in codes:
                 r = at[(at.failure == failure) & (at.code == code)]
                 if not len(r):
@@ -129,7 +130,10 @@ def cross_code(df, shape, spread) -> pd.DataFrame:
     rows = []
     if not len(df):
         return pd.DataFrame()
+    # LIGGGHTS' brittle rule is bond_gran's (first-fibre stresses), not the others' sum of
+    # ratios, and its shear spring G A/L: its limits differ by the rule, not only by noise
     pairs = (("brittle", "yade", "lammps"), ("elastic", "yade", "lammps"),
+             ("brittle", "lammps", "liggghts"), ("elastic", "lammps", "liggghts"),
              ("rigid", "yade", "liggghts"))
     for vb in VBAR0:
         at = _at(df, vb, shape)
@@ -146,6 +150,8 @@ def cross_code(df, shape, spread) -> pd.DataFrame:
                 sa = spread.get((key, a, q))
                 sb = spread.get((key, b if key == "bonded" or failure == "rigid" else
                                  "liggghts", q))
+                if sb is None and key == "bonded" and b == "liggghts":
+                    sb = spread.get((key, "lammps", q))   # LAMMPS' bonded spread as proxy
                 noise = (NOISE_K * math.hypot(sa, sb) if sa is not None and sb is not None
                          else float("nan"))
                 src = ("bonded rods, t_e/40" if key == "bonded" else
@@ -154,7 +160,7 @@ def cross_code(df, shape, spread) -> pd.DataFrame:
                 verdict = ("-" if not math.isfinite(noise) else
                            "within noise" if abs(vb_ - va) <= noise else "outside noise")
                 rows.append({"vbar0": vb, "grains": failure, "codes": f"{b} - {a}",
-                             "quantity": Q[q], a: va, "other": vb_,
+                             "quantity": Q[q], "first": va, "second": vb_,
                              "difference": vb_ - va, "noise": noise,
                              "noise from": src, "verdict": verdict})
     return pd.DataFrame(rows)

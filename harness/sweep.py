@@ -38,6 +38,13 @@ SCENE_FILES = {"liggghts": [os.path.join(codes.LIGGGHTS_DECKS, f) for f in (
                    "bonded_impact.py", "bonds.py", "common.py")],
                "lammps": [os.path.join(codes.LAMMPS_DECKS, f) for f in (
                    "in.bonded_impact", "impact_run.in", "contact_law.in")],
+               # bonded grains in LIGGGHTS_Flexible_Fibers: its deck, and its build at the
+               # pinned commit (liggghts_fork/build.sh)
+               "liggghts-bonded": [os.path.join(codes.LIGGGHTS_DECKS, f) for f in (
+                   "in.bonded_impact", "target_halves.in", "impact_run_bonded.in",
+                   "contact_law.in", "integrate_sphere.in")]
+               + [os.path.join(codes.REPO, "liggghts_fork", "build.sh")]
+               + sorted(glob.glob(os.path.join(codes.REPO, "liggghts_fork", "*.patch"))),
                # the connectors through our beam/plastic plugin (option lammps_bond = plugin):
                # its own deck and the plugin's sources
                "lammps-plugin": [os.path.join(codes.LAMMPS_DECKS, f) for f in (
@@ -81,6 +88,8 @@ class Case:
     def scene_files(self):
         if self.code == "yade" and self.model.bonded:
             return SCENE_FILES["yade-bonded"]
+        if self.code == "liggghts" and self.model.bonded:
+            return SCENE_FILES["liggghts-bonded"]
         if self.code == "lammps" and self.model.options.get("lammps_bond") == "plugin":
             return SCENE_FILES["lammps-plugin"]
         return SCENE_FILES[self.code]

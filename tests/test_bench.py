@@ -14,8 +14,9 @@ def test_plan_covers_codes_grains_scales_ranks_and_stacks():
     todo = bench.plan(["cost", "ranks", "grains"], ["smoke", "paper"],
                       ["sphere", bench.BONDED], repeats=3, paper_repeats=1)
     cost = [t for t in todo if t[3] == 1 and t[4] == 1]
-    # bonded rods: YADE and LAMMPS, never at paper scale; rigid: YADE and LIGGGHTS
-    assert {t[0] for t in cost if t[1] == bench.BONDED} == {"yade", "lammps"}
+    # bonded rods: YADE, LAMMPS and LIGGGHTS' bond package, never at paper scale; rigid: YADE
+    # and LIGGGHTS
+    assert {t[0] for t in cost if t[1] == bench.BONDED} == {"yade", "lammps", "liggghts"}
     assert not [t for t in cost if t[1] == bench.BONDED and t[2] == "paper"]
     assert len([t for t in cost if t[1] == "sphere" and t[2] == "smoke"]) == 6   # 2 codes x 3
     assert len([t for t in cost if t[1] == "sphere" and t[2] == "paper"]) == 2   # 1 repeat

@@ -21,8 +21,9 @@ ORIENT = {"rod3": quat_between([1, 0, 0], [0, 1, 1]),
           "cube8": np.r_[math.cos(math.radians(17.5)), math.sin(math.radians(17.5)) * _AX]}
 
 
-def one_grain(code, grain, tmp_path, v0, failure="brittle", lammps_bond=None, **values):
-    opts = {"bond_failure": failure} if grain.endswith("bonded") else {}
+def one_grain(code, grain, tmp_path, v0, failure="brittle", lammps_bond=None,
+              options_extra=None, **values):
+    opts = {"bond_failure": failure, **(options_extra or {})} if grain.endswith("bonded") else {}
     if lammps_bond:
         opts["lammps_bond"] = lammps_bond
     m = make_model(grain=grain, v0=v0, alpha=45.0, options=opts, **values)
@@ -33,23 +34,27 @@ def one_grain(code, grain, tmp_path, v0, failure="brittle", lammps_bond=None, **
     return s
 
 
-@pytest.mark.parametrize("code", ["yade", "lammps"])
+@pytest.mark.parametrize("code", ["yade", "lammps", "liggghts"])
 @pytest.mark.parametrize("mode", bond_checks.MODES)
 def test_connector_springs_are_the_beams(code, mode):
     # a free bonded pair vibrating in one mode: the spring read back from its frequency
-    # (integrator dispersion removed) is the beam's; the measurement is exact to ~1e-9, the
-    # 1e-5 allows for the amplitude's nonlinearity (1e-4 L, 1e-3 rad)
+    # (integrator dispersion removed) is the beam's (LIGGGHTS' shear: its own G A/L); the
+    # measurement is exact to ~1e-9, the 1e-5 allows for the amplitude's nonlinearity (1e-4 L,
+    # 1e-3 rad)
     m = make_model(grain="rod3-bonded", options={"bond_failure": "elastic"})
     r = bond_checks.pair_stiffness(code, m, mode)
     assert abs(r["rel_error"]) < 1e-5, r
 
 
-@pytest.mark.parametrize("code", ["yade", "lammps"])
+@pytest.mark.parametrize("code", ["yade", "lammps", "liggghts"])
 @pytest.mark.parametrize("grain", ["rod3", "cube8"])
 def test_intact_slow_broken_fast(code, grain, tmp_path):
     # brittle connectors at the yield levels: 5 m/s leaves the grain whole; at 100 m/s a rod
-    # loses both connectors and a cube exactly its four beams (two flakes; the 8 others stay)
-    slow = one_grain(code, grain + "-bonded", tmp_path / "slow", 5.0)
+    # loses both connectors and a cube exactly its four beams (two flakes; the 8 others stay).
+    # LIGGGHTS' rule breaks at the first fibre's yield, compression counting: its rod loses a
+    # connector at 5 m/s (measured; whole at 2, 3 and 4 m/s), so its slow run is at 4 m/s
+    v_slow = 4.0 if (code, grain) == ("liggghts", "rod3") else 5.0
+    slow = one_grain(code, grain + "-bonded", tmp_path / "slow", v_slow)
     assert slow["n_bonds_broken"] == 0 and slow["psi"] == 0.0
     fast = one_grain(code, grain + "-bonded", tmp_path / "fast", 100.0)
     assert fast["psi"] == 1.0
@@ -72,6 +77,26 @@ def test_codes_agree_on_one_bonded_grain(grain, failure, v0, tol, tmp_path):
     lm = one_grain("lammps", grain + "-bonded", tmp_path, v0, failure)
     assert y["n_bonds_broken"] == lm["n_bonds_broken"]
     assert lm["IT_over_I0"] == pytest.approx(y["IT_over_I0"], rel=tol)
+
+
+@pytest.mark.parametrize("grain, failure, v0, tol", [
+    # LIGGGHTS (bond_gran) against YADE and LAMMPS with the same four springs: bond_gran has
+    # one shear spring, G A/L (bond_shear = parallel_bond), and breaks at the first fibre's
+    # yield; elastic connectors, the two-code check's tolerance above (2e-3). Measured against
+    # YADE 2.2e-6 (rod), 2.6e-5 (cube); against LAMMPS 1.4e-4, 7.9e-4 (LAMMPS' block region
+    # against the facets, as above). With the default B31 shear spring in YADE and LAMMPS the
+    # cube differs by 4.4e-3 (the rod by 7e-5): the shear spring's share
+    ("rod3", "elastic", 5.0, 2e-3), ("cube8", "elastic", 5.0, 2e-3)])
+def test_liggghts_agrees_with_both_codes_on_one_bonded_grain(grain, failure, v0, tol,
+                                                              tmp_path):
+    runs = {c: one_grain(c, grain + "-bonded", tmp_path, v0, failure,
+                         options_extra={"bond_shear": "parallel_bond"})
+            for c in ("yade", "lammps", "liggghts")}
+    assert runs["liggghts"]["binary"].endswith("lmp_auto")
+    assert runs["liggghts"]["code_version"].startswith("LIGGGHTS-PUBLIC-FIBERS")
+    for c in ("yade", "lammps"):
+        assert runs["liggghts"]["n_bonds_broken"] == runs[c]["n_bonds_broken"] == 0
+        assert runs["liggghts"]["IT_over_I0"] == pytest.approx(runs[c]["IT_over_I0"], rel=tol)
 
 
 @pytest.mark.parametrize("grain, v0, eps_f, broken, tol", [
@@ -134,7 +159,9 @@ def test_plastic_connectors_yield_then_fail(tmp_path):
 
 
 @pytest.mark.parametrize("code, grain, opts, match", [
-    ("liggghts", "rod3-bonded", {}, "no breakable bond"),
+    ("liggghts", "rod3-bonded", {}, "plastic cannot run in LIGGGHTS"),
+    ("liggghts", "rod3-bonded", {"bond_failure": "elastic", "lammps_bond": "plugin"},
+     "code liggghts has one connector law"),
     ("lammps", "rod3-bonded", {"bond_failure": "plastic", "lammps_bond": "bpm"},
      r"bpm/rotational has no plastic strain\); allowed with bond_failure = plastic: plugin"),
     ("lammps", "rod3-bonded", {"bond_failure": "brittle", "lammps_bond": "plugin"},
@@ -147,6 +174,8 @@ def test_plastic_connectors_yield_then_fail(tmp_path):
     # elastic connectors at any speed
     ("yade", "rod3-bonded", {}, "measured stable up to vbar0 = 0.226.*--code lammps"),
     ("yade", "cube8-bonded", {"bond_failure": "elastic"}, "elastic.*--code lammps"),
+    ("liggghts", "rod3-bonded", {"bond_failure": "elastic"}, "elastic is refused for code "
+     "liggghts in a slug.*allowed for liggghts: brittle"),
     ("lammps", "rod3", {}, "bonded grains")])
 def test_refused_before_any_code_runs(code, grain, opts, match):
     with pytest.raises(ParameterError, match=match):
@@ -232,7 +261,7 @@ def test_fracture_cases_validate_and_have_their_own_folders(fig):
 
 
 @pytest.mark.parametrize("argv, match", [
-    (["--code", "liggghts", "--grain", "rod3-bonded"], "no breakable bond"),
+    (["--code", "liggghts", "--grain", "rod3-bonded"], "plastic cannot run in LIGGGHTS"),
     (["--code", "lammps", "--grain", "cube8-bonded", "--set", "lammps_bond=bpm"],
      "bpm/rotational has no plastic strain"),
     (["--code", "lammps", "--grain", "cube8-bonded", "--set", "lammps_bond=x"],

@@ -48,9 +48,9 @@ def validate_case(code: str, grain: str, alpha: float, m, slug: bool = True) -> 
         raise ParameterError("parameter grain: sphere is not allowed with code liggghts-ms "
                              "(multisphere bodies are for rods and cubes; allowed: rod2, rod3, "
                              "rod4, cube8)")
-    if m.bonded and code not in ("yade", "lammps"):
-        raise ParameterError(f"parameter grain: {grain} (connectors) runs with code yade or "
-                             f"lammps, not {code} (LIGGGHTS-PUBLIC has no breakable bond)")
+    if m.bonded and code not in ("yade", "lammps", "liggghts"):
+        raise ParameterError(f"parameter grain: {grain} (connectors) runs with code yade, "
+                             f"lammps or liggghts (its bond package), not {code}")
     if code == "lammps" and not m.bonded:
         raise ParameterError(f"code lammps runs the bonded grains (rod3-bonded, cube8-bonded ...),"
                              f" not {grain}: the rigid grains' second code is liggghts")
@@ -67,6 +67,12 @@ def validate_case(code: str, grain: str, alpha: float, m, slug: bool = True) -> 
                                      "(allowed for yade: leave lammps_bond out)")
     elif code == "lammps":
         mapping.lammps_bond_vars(m)
+    elif code == "liggghts" and m.bonded:
+        mapping.liggghts_bond_vars(m)
+        if m.options["lammps_bond"] != LAMMPS_BOND_DEFAULT[m.options["bond_failure"]]:
+            raise ParameterError(f"option lammps_bond = {m.options['lammps_bond']} chooses "
+                                 "LAMMPS' bond style; code liggghts has one connector law "
+                                 "(allowed for liggghts: leave lammps_bond out)")
     why = measured_unstable(code, m, slug)
     if why:
         raise ParameterError(why)
@@ -116,11 +122,12 @@ def run_case(code: str, grain: str, alpha: float, scale: str, model, out_dir: st
                          snap_tbar, extra, packing, np_, tune, yade_wrapper)
     except codes.CodeError as exc:
         status, reason = "failed", str(exc).splitlines()[0]
-        if code == "lammps" and re.search(r"Bond atoms \d+ \d+ missing", exc.log_tail or ""):
+        if code in ("lammps", "liggghts") and re.search(r"Bond atoms \d+ \d+ missing",
+                                                        exc.log_tail or ""):
             # the box leaves a sphere a chunk's flight at 2 v0: one that outran it gained
             # energy, and LAMMPS aborts on a live bond whose sphere is gone
             status, reason = "unstable", ("a bonded sphere left the box within one chunk, "
-                                          "faster than 2 v0 (LAMMPS aborted: bond atoms "
+                                          f"faster than 2 v0 ({code} aborted: bond atoms "
                                           "missing): the run blew up")
         s = {"code": code, "grain": grain, "alpha_deg": alpha, "scale": scale,
              "seed": model.seed, "parameters": model.record(code), "status": status,
@@ -189,7 +196,7 @@ def _run_case(code, grain, alpha, scale, model, out_dir, max_time_over_L, snap_t
     tail = tail_of(r, s.chunk, dt)
     status, reason, tol_overlap = verdict(m, r, watch, tail, balance)
     summary = {
-        "code": code, "code_version": r.version, "grain": grain, "alpha_deg": alpha,
+        "code": code, "code_version": r.version, "binary": r.res.binary, "grain": grain, "alpha_deg": alpha,
         "scale": scale, "parameters": m.record(code), "seed": s.spec.seed, "packing": src,
         "packing_key": s.spec.key(), "dt": dt, "dt_over_te": m.dt_over_te,
         "steps": int(f.step.max()), "n_grains": r.n_atoms // (s.p.n_sub // s.p.n_grains),

@@ -102,15 +102,17 @@ def last_whole_chunk(log: str, n_atoms: int):
     """(step, slug momentum) of the last chunk line of a LIGGGHTS/LAMMPS run loop
     (impact_run.in: step atoms vmax lavg px py pz) with every atom still in the box, where the
     momentum balance closes; (0, None) when there is none"""
-    chunks = [tuple(map(float, x.split())) for x in re.findall(
-        r"^\s*(\d+\s+\d+\s+\S+\s+\S+\s+\S+\s+\S+\s+\S+)\s*$", log, re.M)]
+    chunks = [tuple(map(float, x.split())) for x in re.findall(   # bonded: numbonds after
+        r"^\s*(\d+\s+\d+\s+\S+\s+\S+\s+\S+\s+\S+\s+\S+)(?:\s+\d+)?\s*$", log, re.M)]
     whole = [c for c in chunks if int(c[1]) == n_atoms]
     return (int(whole[-1][0]), np.array(whole[-1][4:7])) if whole else (0, None)
 
 
 def run_liggghts(s: Setup) -> Run:
     """rigid grains (fix rigid from the shared packing) or LIGGGHTS' own multisphere bodies
-    (liggghts-ms, from its own insertion) in liggghts_decks/"""
+    (liggghts-ms, from its own insertion) in liggghts_decks/; bonded grains in the fork"""
+    if s.m.bonded:
+        return run_liggghts_bonded(s)
     m, p, work = s.m, s.p, s.work
     ms = s.code == "liggghts-ms"
     n, _ = frame(s.alpha)
@@ -169,6 +171,91 @@ def run_liggghts(s: Setup) -> Run:
                n_atoms=n_atoms, n_final=len(fin), finished="IMPACT OVER" in res.log,
                version=got_v.group(1) if got_v else codes.version("liggghts"), res=res,
                I0=I0, t_tail=scene["t_tail"], timers=liggghts_timers(res.log), summary=extra)
+
+
+def run_liggghts_bonded(s: Setup) -> Run:
+    """bonded grains in LIGGGHTS_Flexible_Fibers (liggghts_decks/in.bonded_impact): the shared
+    packing's sub-particles as free spheres and its connectors as bond_style gran bonds, on
+    the rigid scenes' mesh halves"""
+    m, p, work = s.m, s.p, s.work
+    n, _ = frame(s.alpha)
+    W, Lt = target_size(s.alpha)
+    r = float(p.radius.max())
+    # grains that leave the keep block (the rigid scenes' box) are deleted after every chunk;
+    # the box holds a chunk's flight at 2 v0 beyond it (a sphere near a face loses its bonds)
+    keep = np.array(s.box)
+    fly = 2.0 * m.v0 * s.chunk * m.dt
+    data = os.path.join(work, "slug.data")
+    p.write_lammps_data(data, [(lo - fly, hi + fly) for lo, hi in keep],
+                        style="hybrid granular bond/gran", ntypes=2)
+    files = {k: os.path.join(work, k) for k in ("forces.txt", "watch.txt", "final.dump",
+                                                "bonds.dump", "escaped.dump")}
+    every = watch_steps(m)
+    args = ["-in", os.path.join(codes.LIGGGHTS_DECKS, "in.bonded_impact"), "-echo", "none",
+            "-log", "none"] + codes.var_args({
+                "deck_dir": codes.LIGGGHTS_DECKS, "data": data, "dt": m.dt,
+                "skin": s.tune["skin_over_dp"] * 2 * r, "ghost_cut": 2 * 2 * r,
+                "half_b": s.stl["b"], "half_u": s.stl["u"],
+                "nx": n[0], "ny": n[1], "nz": n[2], "hw": W / 2, "hl": Lt / 2,
+                **{f"keep_{a}{e}": keep[k][j] for j, e in enumerate(("lo", "hi"))
+                   for k, a in enumerate("xyz")},
+                "chunk": s.chunk, "max_chunks": s.max_chunks, "v_tol": V_TOL * m.v0,
+                "imp_tol": IMP_TOL * s.I0, "t_tail": s.t_tail, "forces": files["forces.txt"],
+                "watch": files["watch.txt"], "watch_every": every, "final": files["final.dump"],
+                "bonds_out": files["bonds.dump"], "escaped": files["escaped.dump"],
+                **mapping.liggghts_bond_vars(m), **mapping.liggghts_vars(m)})
+    res = codes.run(codes.LIGGGHTS_FF, args, cwd=work, log_path=os.path.join(work, "log"),
+                    timeout=TIMEOUT_S, np=s.np_)
+    forces = pd.read_csv(files["forces.txt"], sep=" ", engine="c")
+    watch = pd.read_csv(files["watch.txt"], sep=" ", engine="c")
+    fin = np.loadtxt(files["final.dump"], skiprows=9, ndmin=2)
+    step_b, p_slug = last_whole_chunk(res.log, p.n_sub)
+    got_v = re.search(r"\(Version ([^,)]+)", res.log)
+    return Run(forces=forces, watch=watch, watch_every=every, p_final=p_slug, step_b=step_b,
+               n_atoms=p.n_sub, n_final=len(fin), finished="IMPACT OVER" in res.log,
+               version=got_v.group(1) if got_v else codes.version(codes.LIGGGHTS_FF),
+               res=res, I0=s.I0, t_tail=s.t_tail, timers=liggghts_timers(res.log),
+               bond_state=liggghts_bond_state(p, files["bonds.dump"], files["escaped.dump"]),
+               # bond_gran's one shear spring (mapping.liggghts_bond_vars), whatever bond_shear
+               summary={"liggghts_deck": "in.bonded_impact", "bond_shear_run": "parallel_bond"})
+
+
+def _dump_blocks(path: str):
+    """(step, rows) of each block of a LIGGGHTS dump (local or custom), rows as lists of
+    numbers; none when it was never written"""
+    if not os.path.exists(path):
+        return
+    with open(path) as f:
+        text = f.read()
+    for block in text.split("ITEM: TIMESTEP\n")[1:]:
+        lines = block.splitlines()
+        head = next(k for k, x in enumerate(lines) if x.startswith(("ITEM: ENTRIES",
+                                                                      "ITEM: ATOMS")))
+        yield int(lines[0]), [[float(v) for v in x.split()] for x in lines[head + 1:]
+                              if x.strip()]
+
+
+def liggghts_bond_state(p, bonds_path: str, escaped_path: str) -> pd.DataFrame:
+    """each connector's state when its grain left the box, or at the end: intact where the
+    chunk's bond dump (id1 id2 broken-flag) lists it unbroken at the step its grain was
+    deleted (the escape dump: the spheres outside the keep block; a grain goes whole), else at
+    the last dump. A broken bond leaves the lists at the next re-neighbouring, so a missing
+    one is broken too."""
+    listed = {step: {(min(int(a), int(b)) - 1, max(int(a), int(b)) - 1)
+                     for a, b, broken in rows if broken == 0}
+              for step, rows in _dump_blocks(bonds_path)}
+    if not listed:
+        raise ValueError(f"{bonds_path}: no bond dump was written")
+    last = max(listed)
+    gone = {}   # grain -> the step it was deleted
+    for step, rows in _dump_blocks(escaped_path):
+        for (a,) in rows:
+            gone.setdefault(int(p.grain[int(a) - 1]), step)
+    when = [gone.get(int(p.grain[i]), last) for i in p.bonds[:, 0]]
+    intact = [int((min(i, j), max(i, j)) in listed.get(w, ())) for (i, j, _), w in
+              zip(p.bonds, when)]
+    return pd.DataFrame({"i": p.bonds[:, 0], "j": p.bonds[:, 1], "breakable": p.bonds[:, 2],
+                         "intact": intact})
 
 
 def run_yade(s: Setup) -> Run:
