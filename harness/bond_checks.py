@@ -10,6 +10,7 @@ from __future__ import annotations
 import argparse
 import math
 import os
+import re
 import sys
 import tempfile
 
@@ -68,13 +69,39 @@ def read_back(m, mode: str, path: str, dt: float, w0: float) -> dict:
             "rel_error": (w_exact / w0) ** 2 - 1}
 
 
-def pair_stiffness(code: str, m, mode: str) -> dict:
-    """the spring of one mode measured in one code, and the beam formula's value"""
+# the load at which each code's brittle connector fails in pure tension and pure bending:
+# the axial force N_y in every code; the bending moment M_p in LAMMPS (bpm's rule, as YADE's),
+# the first fibre's yield M_e = Y I/r = (3 pi/16) M_p in LIGGGHTS (bond_gran's normal stress)
+def breaking_load(code: str, m, mode: str) -> float:
+    b = m.beam
+    if mode == "axial":
+        return b.N_y
+    if mode == "bending":
+        return b.M_p * (3 * math.pi / 16 if code == "liggghts" else 1.0)
+    raise ValueError(f"mode {mode!r}: the break checks are axial, bending")
+
+
+def pair_breaks(code: str, m, mode: str, load_factor: float) -> bool:
+    """a free pair started in one mode so that its first peak load (tension, bending moment)
+    is load_factor times the code's breaking load: does the connector break?"""
     w0, dt, nsteps = pair_timing(m, mode)
+    k = {"axial": m.beam.k_axial, "bending": m.beam.k_bend}[mode]
+    # peak stretch (relative rotation) = relative velocity (spin) amplitude / omega; the decks
+    # give a relative velocity amp (axial) and relative spin 2 amp (bending)
+    amp = load_factor * breaking_load(code, m, mode) * w0 / k / (1 if mode == "axial" else 2)
+    return pair_stiffness(code, m, mode, amp=amp, nsteps=nsteps // PERIODS)["bonds_left"] == 0
+
+
+def pair_stiffness(code: str, m, mode: str, amp=None, nsteps=None) -> dict:
+    """the spring of one mode measured in one code, and the beam formula's value (amp, nsteps:
+    another start and length, for the break checks)"""
+    w0, dt, n_default = pair_timing(m, mode)
+    nsteps = nsteps or n_default
     b = m.beam
     # amplitudes 1e-4 L and 1e-3 rad: linear, and resolved by LAMMPS, whose bending and twist
     # angles come from acos of a quaternion product (below ~1e-7 rad they round to zero)
-    amp = (1e-4 * m.d_p if mode in ("axial", "shear") else 1e-3) * w0
+    if amp is None:
+        amp = (1e-4 * m.d_p if mode in ("axial", "shear") else 1e-3) * w0
     with tempfile.TemporaryDirectory(prefix=f"bondpair-{code}-") as work:
         out = os.path.join(work, "pair.csv")
         if code == "yade":
@@ -89,18 +116,22 @@ def pair_stiffness(code: str, m, mode: str) -> dict:
                                table], cwd=work, log_path=os.path.join(work, "log"))
         elif code == "lammps":
             lv = mapping.lammps_bond_vars(m)
-            codes.run("lammps", ["-in", os.path.join(codes.LAMMPS_DECKS, "in.bond_pair"),
-                                 "-echo", "none", "-log", "none"] + codes.var_args({
-                                     "d_p": m.d_p, "density": m.rho_p, "dt": dt,
-                                     "nsteps": nsteps, "mode": mode, "amp": amp, "out": out,
-                                     **{k: v for k, v in lv.items() if k.startswith("b_k")}}),
-                      cwd=work, log_path=os.path.join(work, "log"))
+            log = codes.run("lammps", ["-in", os.path.join(codes.LAMMPS_DECKS, "in.bond_pair"),
+                                       "-echo", "none", "-log", "none"] + codes.var_args({
+                                           "d_p": m.d_p, "density": m.rho_p, "dt": dt,
+                                           "nsteps": nsteps, "mode": mode, "amp": amp,
+                                           "out": out, "break": lv["break"],
+                                           **{k: v for k, v in lv.items()
+                                              if k.startswith("b_") and k != "b_intact"}}),
+                            cwd=work, log_path=os.path.join(work, "log")).log
         elif code == "liggghts":
-            _liggghts_pair(m, mode, work, out, dt, nsteps, amp)
+            log = _liggghts_pair(m, mode, work, out, dt, nsteps, amp)
         else:
             raise ValueError(f"code {code!r}: allowed yade, lammps, liggghts")
-        got = read_back(m, mode, out, dt, w0)
-        if code == "liggghts" and mode == "shear":
+        got = read_back(m, mode, out, dt, w0) if nsteps >= n_default else {"mode": mode}
+        if code != "yade":   # the bonds left: the last thermo line (step bonds)
+            got["bonds_left"] = int(re.findall(rf"^\s*{nsteps}\s+(\d+)\s*$", log, re.M)[-1])
+        if code == "liggghts" and mode == "shear" and "k_measured" in got:
             # bond_gran's shear spring is G A/L (mapping.liggghts_bond_vars), not the B31 chord
             # spring: read back against its own value, the beam's kept beside it
             k_own = m.beam.G * m.beam.A / m.beam.L
@@ -118,14 +149,14 @@ def _liggghts_pair(m, mode, work, out, dt, nsteps, amp) -> None:
     data = os.path.join(work, "pair.data")
     p.write_lammps_data(data, [(-0.01, 0.01)] * 3, style="hybrid granular bond/gran", ntypes=2)
     lv = mapping.liggghts_bond_vars(m)
-    codes.run(codes.LIGGGHTS_FF, ["-in", os.path.join(codes.LIGGGHTS_DECKS, "in.bond_pair"),
+    return codes.run(codes.LIGGGHTS_FF, ["-in", os.path.join(codes.LIGGGHTS_DECKS, "in.bond_pair"),
                                   "-echo", "none", "-log", "none"] + codes.var_args({
                                       "deck_dir": codes.LIGGGHTS_DECKS, "data": data,
                                       "ghost_cut": 3 * m.d_p, "d_p": m.d_p, "dt": dt,
                                       "nsteps": nsteps, "mode": mode, "amp": amp, "out": out,
                                       **{k: v for k, v in lv.items() if k.startswith("b_")},
                                       **mapping.liggghts_vars(m)}),
-              cwd=work, log_path=os.path.join(work, "log"))
+              cwd=work, log_path=os.path.join(work, "log")).log
 
 
 def main(argv=None) -> int:

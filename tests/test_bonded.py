@@ -46,6 +46,19 @@ def test_connector_springs_are_the_beams(code, mode):
     assert abs(r["rel_error"]) < 1e-5, r
 
 
+@pytest.mark.parametrize("code", ["lammps", "liggghts"])
+@pytest.mark.parametrize("mode", ["axial", "bending"])
+def test_brittle_connector_breaks_at_its_rules_load(code, mode):
+    # a free pair whose first peak load is 0.3% below / above the code's breaking load: in
+    # pure tension every code's rule is N_y; in pure bending M_p (bpm's sum, as YADE's) or the
+    # first fibre's M_e = 0.59 M_p (bond_gran). 0.3%: the peak is resolved by 400 steps a
+    # period, the integrator's error on it (w dt)^2 ~ 2.5e-4. YADE's brittle rule is its
+    # BondWatch in the slug scene (not in its pair script): checked through the single grains
+    m = make_model(grain="rod3-bonded", options={"bond_failure": "brittle"})
+    assert not bond_checks.pair_breaks(code, m, mode, 0.997)
+    assert bond_checks.pair_breaks(code, m, mode, 1.003)
+
+
 @pytest.mark.parametrize("code", ["yade", "lammps", "liggghts"])
 @pytest.mark.parametrize("grain", ["rod3", "cube8"])
 def test_intact_slow_broken_fast(code, grain, tmp_path):
