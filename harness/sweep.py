@@ -135,12 +135,28 @@ def _files_whole(d: str, s: dict) -> bool:
     names = ["forces.csv"] + [m["file"] for m in s.get("snapshots") or () if "file" in m]
     for name in names:
         f = os.path.join(d, name)
-        why = csv_fault(f) if os.path.exists(f) else None
+        why = _fault(f) if os.path.exists(f) else None
         if why:
             keep_aside(os.path.join(d, "summary.json"), f"its {name} is {why}",
                        also=[f])
             return False
     return True
+
+
+_WHOLE = {}   # (path, size, mtime) of files found whole: a lookup reads each file once
+
+
+def _fault(path: str):
+    """csv_fault, read once per version of the file (the figures look a case up many times,
+    and decompressing its snapshots each time dominated a regeneration)"""
+    st = os.stat(path)
+    sig = (path, st.st_size, st.st_mtime_ns)
+    if sig in _WHOLE:
+        return None
+    why = csv_fault(path)
+    if why is None:
+        _WHOLE[sig] = True
+    return why
 
 
 def run_one(case: Case) -> dict:
