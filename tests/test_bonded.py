@@ -332,3 +332,22 @@ def test_yade_connectors_gain_energy_at_large_rotations_known_limitation(tmp_pat
     # if this ever fails, YADE's elastic connectors may be usable: revisit the mapping
     ke = _rod_vibration(0.05, 0.025, tmp_path)
     assert not ke <= 1.5
+
+
+def test_psi_above_the_energy_bound_is_flagged(tmp_path, monkeypatch):
+    # eps_f = 200% at vbar0 = 0.226: a rod's kinetic energy pays for 6% of the plastic work
+    # that fails one connector (bonds.energy_bound); a run reporting every grain broken made
+    # energy and must not be a result (the code's bond state replaced by an all-broken one)
+    real = impact.fracture_summary
+
+    def all_broken(p, state):
+        return real(p, state.assign(intact=0))
+    monkeypatch.setattr(impact, "fracture_summary", all_broken)
+    s = impact.run_case("lammps", "rod3-bonded", 45.0, "single",
+                        make_model(grain="rod3-bonded", vbar0=0.226, alpha=45.0, eps_f=2.0,
+                                   options={"bond_failure": "plastic"}),
+                        str(tmp_path / "r"), packing=single_grain(
+                            "rod3", make_model(grain="rod3").d_p, 2700.0, [0, 0, 0],
+                            ORIENT["rod3"], [0, 0, -20.0]), max_time_over_L=40)
+    assert s["energy_bound"]["psi_max"] == pytest.approx(0.0605, abs=5e-4)
+    assert s["status"] == "unstable" and "exceeds" in s["reason"]

@@ -219,8 +219,19 @@ def _run_case(code, grain, alpha, scale, model, out_dir, max_time_over_L, snap_t
     }
     if m.bonded:
         summary.update(fracture_summary(s.p, r.bond_state))
+        if m.options["bond_failure"] == "plastic":
+            # the largest psi the slug's kinetic energy can pay for (bonds.energy_bound): a
+            # run above it made energy, and is no result
+            from ..bonds import energy_bound
+            summary["energy_bound"] = energy_bound(m)
+            if summary["psi"] > summary["energy_bound"]["psi_max"] * (1 + 1e-9) \
+                    and summary["status"] == "ok":
+                summary["status"] = "unstable"
+                summary["reason"] = (f"psi = {summary['psi']:.4g} exceeds the "
+                                     f"{summary['energy_bound']['psi_max']:.4g} the slug's "
+                                     "kinetic energy can pay for (bonds.energy_bound)")
     summary.update(r.summary)
-    if status != "ok" or yade_wrapper:     # a wrapper reports at the log's end (timed.py)
+    if summary["status"] != "ok" or yade_wrapper:   # a wrapper reports at its log's end
         summary["log_tail"] = log_tail
     os.makedirs(out_dir, exist_ok=True)
     if snaps:
