@@ -45,8 +45,10 @@ A1_KB_BAR = (1.0, 10.0, 100.0)
 FIG_GRAIN = {"fig9": "rod3", "fig11": "cube8"}
 
 
-# the codes of the brittle and elastic limits (plastic: YADE and the LAMMPS plugin)
+# the codes of the brittle and elastic limits, and of the paper's plastic connector (YADE's
+# BondWatch, the LAMMPS beam/plastic plugin)
 LIMIT_CODES = ("yade", "lammps", "liggghts")
+PLASTIC_CODES = ("yade", "lammps")
 
 
 def v0_of(grain: str, vbar0: float) -> float:
@@ -67,11 +69,13 @@ def _rigid(code, shape, scale, v0) -> sweep.Case:
 
 
 def eps_f_cases(shape: str, scale: str) -> List[sweep.Case]:
-    """Figs. 9/11 (and 12): plastic in YADE per eps_f; brittle, elastic and rigid in both codes"""
+    """Figs. 9/11 (and 12): plastic per eps_f in YADE and LAMMPS; brittle and elastic in the
+    three bonded codes; rigid in YADE and LIGGGHTS"""
     out = []
     for vb in sorted(VBAR0, reverse=True):   # the paper's velocity first, then the dearer ones
         v0 = v0_of(shape, vb)
-        out += [bonded_case("yade", shape, scale, v0, "plastic", eps_f=e) for e in EPS_F]
+        out += [bonded_case(c, shape, scale, v0, "plastic", eps_f=e) for c in PLASTIC_CODES
+                for e in EPS_F]
         out += [bonded_case(c, shape, scale, v0, f) for c in LIMIT_CODES
                 for f in ("brittle", "elastic")]
         out += [_rigid(c, shape, scale, v0) for c in ("yade", "liggghts")]
@@ -107,7 +111,7 @@ def _eps_f(c: sweep.Case) -> float:
 
 
 def _plastic_groups(cases):
-    """YADE plastic cases that differ only in eps_f, each group in rising eps_f"""
+    """plastic cases of one code that differ only in eps_f, each group in rising eps_f"""
     groups = {}
     for c in cases:
         if dict(c.options).get("bond_failure") == "plastic":

@@ -112,9 +112,9 @@ def limits_table(df, shape) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
-def plastic_wide(df, shape) -> pd.DataFrame:
-    """eps_f x vbar0 -> I_T/I0, (I_T^z - I_T^y)/I0, psi of YADE's plastic connectors"""
-    pl = df[(df.failure == "plastic") & (df.code == "yade")] if len(df) else df
+def plastic_wide(df, shape, code="yade") -> pd.DataFrame:
+    """eps_f x vbar0 -> I_T/I0, (I_T^z - I_T^y)/I0, psi of one code's plastic connectors"""
+    pl = df[(df.failure == "plastic") & (df.code == code)] if len(df) else df
     rows = []
     for vb in VBAR0:
         at = _at(pl, vb, shape)
@@ -354,6 +354,9 @@ def write() -> str:
                 for s, d in (("rod3", d9), ("cube8", d11))},
         plastic={s: _md(plastic_wide(d, s)) if len(d) else "(not run)"
                  for s, d in (("rod3", d9), ("cube8", d11))},
+        plastic_lammps={s: _md(plastic_wide(d, s, "lammps"))
+                        if len(d) and ((d.code == "lammps") & (d.failure == "plastic")).any()
+                        else "(not run yet)" for s, d in (("rod3", d9), ("cube8", d11))},
         cross={s: _md(x) for s, x in xc.items()},
         a1=_md(dA1[["code", "Kb_bar", "dp_over_db", "status", "IT_over_I0",
                     "IT_z_minus_y_over_I0"]]) if len(dA1) else "(not run)",

@@ -258,11 +258,11 @@ def test_fracture_cases_validate_and_have_their_own_folders(fig):
     for c in cases:   # nothing else is refused later
         if c not in refused:
             impact.validate_case(c.code, c.grain, c.alpha, c.model)
-    # the refused ones: YADE's elastic connectors (measured unstable in slugs), each listed
-    # with its reason, the same the run would give
-    assert refused and all(c.code == "yade" and dict(c.options)["bond_failure"] == "elastic"
-                           for c in refused)
-    assert len(refused) == (1 if fig == "figA1" else 3)
+    # the refused ones: YADE's and LIGGGHTS' elastic connectors (measured unstable in slugs),
+    # each listed with its reason, the same the run would give
+    assert refused and all(c.code in ("yade", "liggghts")
+                           and dict(c.options)["bond_failure"] == "elastic" for c in refused)
+    assert len(refused) == (1 if fig == "figA1" else 6)
     for c in refused:
         with pytest.raises(ParameterError, match="--code lammps"):
             impact.validate_case(c.code, c.grain, c.alpha, c.model)
