@@ -135,11 +135,15 @@ def cross_code(df, shape, spread) -> pd.DataFrame:
     pairs = (("brittle", "yade", "lammps"), ("elastic", "yade", "lammps"),
              ("brittle", "lammps", "liggghts"), ("elastic", "lammps", "liggghts"),
              ("rigid", "yade", "liggghts"))
+    # the plastic connector: YADE against the LAMMPS plugin at each eps_f
+    pairs += tuple(("plastic", "yade", "lammps", e) for e in EPS_F)
     for vb in VBAR0:
         at = _at(df, vb, shape)
-        for failure, a, b in pairs:
-            ra = at[(at.failure == failure) & (at.code == a) & (at.status == "ok")]
-            rb = at[(at.failure == failure) & (at.code == b) & (at.status == "ok")]
+        for failure, a, b, *eps in pairs:
+            sel = (at.failure == failure) & (at.status == "ok")
+            if eps:
+                sel &= np.isclose(at.eps_f, eps[0])
+            ra, rb = at[sel & (at.code == a)], at[sel & (at.code == b)]
             if not (len(ra) and len(rb)):
                 continue
             key = shape if failure == "rigid" else ("bonded" if shape == "rod3" else shape)
@@ -159,7 +163,8 @@ def cross_code(df, shape, spread) -> pd.DataFrame:
                        f"rigid {shape} (proxy), t_e/10")
                 verdict = ("-" if not math.isfinite(noise) else
                            "within noise" if abs(vb_ - va) <= noise else "outside noise")
-                rows.append({"vbar0": vb, "grains": failure, "codes": f"{b} - {a}",
+                rows.append({"vbar0": vb, "grains": failure + (f" {100 * eps[0]:g}%" if eps
+                                                              else ""), "codes": f"{b} - {a}",
                              "quantity": Q[q], "first": va, "second": vb_,
                              "difference": vb_ - va, "noise": noise,
                              "noise from": src, "verdict": verdict})
