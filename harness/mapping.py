@@ -142,9 +142,8 @@ def liggghts_bond_vars(m: Model) -> dict:
                              "gran is elastic up to a stress threshold, with no plastic strain; "
                              "allowed for liggghts: brittle, elastic (plastic: yade, lammps)")
     b = m.beam
-    Y = b.eps_y * b.E
     never = LIGGGHTS_NEVER_PA
-    sigma, tau = (Y, Y / 3 ** 0.5) if fail == "brittle" else (never, never)
+    sigma, tau = (b.Y, b.Y / 3 ** 0.5) if fail == "brittle" else (never, never)
     return {"b_ro": b.d / b.L, "b_E": b.E, "b_G": b.G, "b_sigma": sigma, "b_tau": tau,
             "b_sigma2": never, "b_tau2": never,
             "contact": 1 if m.options["bond_contact"] == "replace" else 0}
