@@ -325,7 +325,8 @@ def _cases_and_summaries(fig: str, a):
     for c in cases:       # every case validates before anything runs
         c.model, c.spec
     if a.codes:       # only these codes' cases not in the committed table yet (its rows stay)
-        kept = set(read_table(os.path.join(RESULTS, fig, f"{fig}.csv")).out_dir)
+        t = read_table(os.path.join(RESULTS, fig, f"{fig}.csv"))
+        kept = set(t[~t.status.isin(("not run", "failed"))].out_dir)   # results, not gaps
         cases = [c for c in cases if c.code in a.codes
                  and os.path.relpath(c.out_dir, REPO) not in kept]
     if a.cached_only:
@@ -358,7 +359,7 @@ def main(argv=None) -> int:
             df = table(*_cases_and_summaries(fig, a))
             if a.codes:   # the committed rows as they are, the new cases after them
                 kept = read_table(os.path.join(RESULTS, fig, f"{fig}.csv"))
-                df = pd.concat([kept, df], ignore_index=True)
+                df = pd.concat([kept[~kept.out_dir.isin(df.out_dir)], df], ignore_index=True)
             atomic_write(os.path.join(out, f"{fig}.csv"), df.to_csv(index=False))
         if fig == "figA1":
             plot_a1(df, os.path.join(out, f"{fig}.png"))
