@@ -40,6 +40,9 @@ DECKS = {
     # bonded rods, brittle connectors, vbar0 = 0.226 (Fig. 9's point): LIGGGHTS' bond package
     "in.bonded_impact": ("liggghts-ff", _bonded_case("liggghts", "brittle"),
                          ("forces", "watch", "final", "bonds_out", "escaped")),
+    # the same rods with the paper's plastic connector (eps_f = 10%): the LAMMPS plugin
+    "in.bonded_impact_plugin": ("lammps", _bonded_case("lammps", "plastic"),
+                                ("forces", "final", "bonds_out")),
 }
 
 
@@ -86,6 +89,8 @@ def _localised(deck: str, values: dict, work: str, out: str) -> dict:
             v = "0" if code != "yade" else "none"       # no snapshots by hand
         elif k == "snap_dir":
             v = "."
+        elif k == "plugin":       # the built plugin, where install.sh puts it
+            v = "${deck_dir}/../" + os.path.relpath(v, codes.REPO)
         elif os.path.isabs(v) and os.path.isfile(os.path.join(work, os.path.basename(v))):
             name = f"{stem}.{os.path.basename(v)}"       # an input the harness wrote
             shutil.copy(os.path.join(work, os.path.basename(v)), os.path.join(out, name))
@@ -144,9 +149,19 @@ def hand_run(deck: str, cwd: str, log: str = "none") -> subprocess.CompletedProc
 
 
 def _forces(deck: str, cwd: str) -> pd.DataFrame:
-    if DECKS[deck][0] == "yade":
+    code, case, _ = DECKS[deck]
+    if code == "yade":
         return pd.read_csv(os.path.join(cwd, "case.forces.csv"))
-    return pd.read_csv(os.path.join(cwd, f"{_stem(deck)}.forces.txt"), sep=" ", engine="c")
+    f = pd.read_csv(os.path.join(cwd, f"{_stem(deck)}.forces.txt"), sep=r"\s+", engine="c")
+    if code == "lammps":   # LAMMPS runs in the target's frame (rows x, t, n): back to the lab's
+        import numpy as np
+        from .run.scene import frame
+        n, t = frame(case.alpha)
+        R = np.vstack([[1.0, 0.0, 0.0], t, n])
+        for h in ("b", "u"):
+            cols = [f"f{h}{c}" for c in "xyz"]
+            f[cols] = f[cols].to_numpy() @ R
+    return f
 
 
 def momenta(deck: str, cwd: str) -> dict:
