@@ -208,19 +208,25 @@ def check_deck_defaults(args) -> None:
                          f"result")
 
 
+def dump_blocks(path: str):
+    """(step, rows) of each block of a LAMMPS/LIGGGHTS dump (local or custom), rows as lists of
+    floats; none when it was never written (nothing to log)"""
+    if not os.path.exists(path):
+        return
+    with open(path) as f:
+        text = f.read()
+    for block in text.split("ITEM: TIMESTEP\n")[1:]:
+        lines = block.splitlines()
+        head = next(k for k, x in enumerate(lines) if x.startswith(("ITEM: ENTRIES",
+                                                                      "ITEM: ATOMS")))
+        yield int(lines[0]), [[float(v) for v in x.split()] for x in lines[head + 1:]
+                              if x.strip()]
+
+
 def dump_local_rows(path: str) -> list:
-    """the rows (lists of floats) of every block of a LAMMPS `dump local` file; [] when it
-    was never written (nothing to log)"""
-    rows = []
-    if os.path.exists(path):
-        with open(path) as f:
-            for block in f.read().split("ITEM: ENTRIES")[1:]:
-                for x in block.splitlines()[1:]:
-                    if x.startswith("ITEM"):
-                        break
-                    if x.strip():
-                        rows.append([float(v) for v in x.split()])
-    return rows
+    """the rows (lists of floats) of every block of a `dump local` file; [] when it was never
+    written (nothing to log)"""
+    return [r for _, rows in dump_blocks(path) for r in rows]
 
 
 class Captured(Exception):
@@ -257,7 +263,8 @@ def run(code: str, args, *, cwd: str, log_path: str, timeout: float = 3600,
         raise Captured(code, list(args), _CAPTURE[-1])
     if code == "yade" and np > 1:
         args = ["-j", str(np)] + list(args)
-    cmd = (mpi_prefix(code, np) if code != "yade" else []) + [executable(code)] + list(args)
+    exe = executable(code)
+    cmd = (mpi_prefix(code, np) if code != "yade" else []) + [exe] + list(args)
     if code in ("liggghts", LIGGGHTS_FF) and shutil.which("stdbuf"):
         # line-buffered: LIGGGHTS' error line is otherwise lost in the buffer when it aborts
         cmd = ["stdbuf", "-oL"] + cmd
@@ -278,8 +285,7 @@ def run(code: str, args, *, cwd: str, log_path: str, timeout: float = 3600,
     if failed:
         raise CodeError(code, f"exited with status {rc}: {' '.join(cmd)}", out)
     # ru_maxrss is in KiB on Linux
-    return RunResult(out, wall, ru.ru_utime + ru.ru_stime, ru.ru_maxrss / 1024.0,
-                     executable(code))
+    return RunResult(out, wall, ru.ru_utime + ru.ru_stime, ru.ru_maxrss / 1024.0, exe)
 
 
 # what a scene file's key reads: its commands, not its comments, blank lines or indentation,

@@ -153,11 +153,9 @@ def _forces(deck: str, cwd: str) -> pd.DataFrame:
     if code == "yade":
         return pd.read_csv(os.path.join(cwd, "case.forces.csv"))
     f = pd.read_csv(os.path.join(cwd, f"{_stem(deck)}.forces.txt"), sep=r"\s+", engine="c")
-    if code == "lammps":   # LAMMPS runs in the target's frame (rows x, t, n): back to the lab's
-        import numpy as np
-        from .run.scene import frame
-        n, t = frame(case.alpha)
-        R = np.vstack([[1.0, 0.0, 0.0], t, n])
+    if code == "lammps":   # LAMMPS runs in the target's frame: back to the lab's
+        from .run.scene import target_rows
+        R = target_rows(case.alpha)
         for h in ("b", "u"):
             cols = [f"f{h}{c}" for c in "xyz"]
             f[cols] = f[cols].to_numpy() @ R

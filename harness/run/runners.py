@@ -12,7 +12,8 @@ import numpy as np
 import pandas as pd
 
 from .. import codes, mapping
-from .scene import MS_STRETCH, frame, half_triangles, multisphere_scene, target_size
+from .scene import (MS_STRETCH, frame, half_triangles, multisphere_scene, target_rows,
+                    target_size)
 from .watch import watch_steps
 
 V_TOL = 0.01            # impact over when no grain approaches faster than V_TOL v0 ...
@@ -220,21 +221,6 @@ def run_liggghts_bonded(s: Setup) -> Run:
                summary={"liggghts_deck": "in.bonded_impact", "bond_shear_run": "parallel_bond"})
 
 
-def _dump_blocks(path: str):
-    """(step, rows) of each block of a LIGGGHTS dump (local or custom), rows as lists of
-    numbers; none when it was never written"""
-    if not os.path.exists(path):
-        return
-    with open(path) as f:
-        text = f.read()
-    for block in text.split("ITEM: TIMESTEP\n")[1:]:
-        lines = block.splitlines()
-        head = next(k for k, x in enumerate(lines) if x.startswith(("ITEM: ENTRIES",
-                                                                      "ITEM: ATOMS")))
-        yield int(lines[0]), [[float(v) for v in x.split()] for x in lines[head + 1:]
-                              if x.strip()]
-
-
 def liggghts_bond_state(p, bonds_path: str, escaped_path: str) -> pd.DataFrame:
     """each connector's state when its grain left the box, or at the end: intact where the
     chunk's bond dump (id1 id2 broken-flag) lists it unbroken at the step its grain was
@@ -243,12 +229,12 @@ def liggghts_bond_state(p, bonds_path: str, escaped_path: str) -> pd.DataFrame:
     one is broken too."""
     listed = {step: {(min(int(a), int(b)) - 1, max(int(a), int(b)) - 1)
                      for a, b, broken in rows if broken == 0}
-              for step, rows in _dump_blocks(bonds_path)}
+              for step, rows in codes.dump_blocks(bonds_path)}
     if not listed:
         raise ValueError(f"{bonds_path}: no bond dump was written")
     last = max(listed)
     gone = {}   # grain -> the step it was deleted
-    for step, rows in _dump_blocks(escaped_path):
+    for step, rows in codes.dump_blocks(escaped_path):
         for (a,) in rows:
             gone.setdefault(int(p.grain[int(a) - 1]), step)
     when = [gone.get(int(p.grain[i]), last) for i in p.bonds[:, 0]]
@@ -310,8 +296,7 @@ def run_lammps(s: Setup) -> Run:
     in.bonded_impact_plugin with the beam/plastic plugin: the option lammps_bond), in the
     target's frame (rows of R: x, t, n), forces and momenta rotated back"""
     m, p, work, dt = s.m, s.p, s.work, s.m.dt
-    n, t = frame(s.alpha)
-    R = np.vstack([[1.0, 0.0, 0.0], t, n])
+    R = target_rows(s.alpha)
     q = replace(p, pos=p.pos @ R.T, vel=p.vel @ R.T)
     W, Lt = target_size(s.alpha)
     r = float(p.radius.max())

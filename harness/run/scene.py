@@ -100,6 +100,13 @@ def prepare(grain: str, alpha: float, scale: str, model, work: str, packing=None
     return spec, src, p, files, box
 
 
+def target_rows(alpha: float) -> np.ndarray:
+    """rows x, t, n: lab vectors to the target's frame (LAMMPS' scenes run in it); ``@ R``
+    takes a row vector of that frame back to the lab's"""
+    n, t = frame(alpha)
+    return np.vstack([[1.0, 0.0, 0.0], t, n])
+
+
 @dataclass(frozen=True)
 class GivenSpec:
     """the size of a given packing, where a slug's spec would be"""
