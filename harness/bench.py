@@ -1,12 +1,15 @@
 """``make bench``: what a case costs in each code -> results/bench/.
 
     python -m harness bench [--parts cost ranks tune grains profile] [--scales smoke study paper]
-                            [--grains sphere rod3 cube8 rod3-bonded] [--repeats 3]
+                            [--grains sphere rod3 cube8 rod3-bonded rod3-bonded-plastic]
+                            [--repeats 3]
                             [--paper-repeats 1] [--max-case-s S]
 
 The same scene per code, grain and scale: the 45 deg target, mu_T = 1, packing seed 1, dt =
-t_e/10 (rigid grains, YADE and LIGGGHTS) or the bonded rods of Fig. 9's brittle limit (vbar0 =
-0.226, t_e/40, YADE and LAMMPS). Five parts, run in this order:
+t_e/10 (rigid grains, YADE and LIGGGHTS) or the bonded rods of Fig. 9 at vbar0 = 0.226 and
+t_e/40: its brittle limit (YADE, LAMMPS bpm/rotational, LIGGGHTS bond_gran) and its plastic
+connectors at eps_f = 10% (rod3-bonded-plastic: YADE, the LAMMPS plugin). Five parts, run in
+this order:
 
 - cost: every code x grain x scale, ``repeats`` times (medians quoted; paper scale
   ``paper-repeats`` times);
@@ -54,6 +57,10 @@ from .io import atomic_write, out_path
 OUT = os.path.join(sweep.codes.REPO, "results", "bench")
 ALPHA, MU = 45.0, 1.0
 BONDED = "rod3-bonded"
+# the same rods with Fig. 9's plastic connectors (vbar0 = 0.226, eps_f = 10%: none fails, every
+# connector is watched the whole run), in the two codes that have them: YADE and the plugin
+BONDED_PLASTIC = "rod3-bonded-plastic"
+PLASTIC_EPS_F = 0.1
 RANKS_SCALE, RANKS_GRAINS = "study", ("sphere", "rod3")
 STACKS = (2, 4)                  # the paper's sphere slug, 2 and 4 times as long
 # the "tune" part: study-scale rods, each setting against the default (run/runners.TUNING)
@@ -92,13 +99,19 @@ def _machine() -> str:
 
 
 def _codes(grain: str):
-    return ("yade", "lammps", "liggghts") if grain == BONDED else sweep.CODES
+    return {BONDED: ("yade", "lammps", "liggghts"),
+            BONDED_PLASTIC: ("yade", "lammps")}.get(grain, sweep.CODES)
 
 
 def _case(code: str, grain: str, scale: str) -> sweep.Case:
     if grain == BONDED:
         from .error_runtime import bonded_case
         return bonded_case(code, scale)
+    if grain == BONDED_PLASTIC:    # at smoke scale exactly Fig. 9's case
+        from .error_runtime import BONDED_VBAR0
+        from .fracture import bonded_case, v0_of
+        return bonded_case(code, "rod3", scale, v0_of("rod3", BONDED_VBAR0), "plastic",
+                           eps_f=PLASTIC_EPS_F)
     return sweep.case(code, grain, ALPHA, MU, scale)
 
 
@@ -108,7 +121,7 @@ def plan(parts, scales, grains, repeats, paper_repeats):
     resumes where it stopped): rigid grains below paper scale, 2 ranks, tuning, rigid grains
     at paper scale, the grain-count series, bonded rods (study scale once: ~20 min a run in
     YADE). tuning is () for the defaults, else a tuple of (name, value)."""
-    rigid = [g for g in grains if g != BONDED]
+    rigid = [g for g in grains if g not in (BONDED, BONDED_PLASTIC)]
     small = [sc for sc in scales if sc != "paper"]
     todo = []
 
@@ -136,9 +149,10 @@ def plan(parts, scales, grains, repeats, paper_repeats):
     if "profile" in parts:
         todo += [(c, g, sc, 1, 1, 0, PROFILE) for g, sc in PROFILE_SCENES
                  if g in grains and sc in scales for c in sweep.CODES]
-    if "cost" in parts and BONDED in grains:
+    bonded = [g for g in (BONDED, BONDED_PLASTIC) if g in grains]
+    if "cost" in parts and bonded:
         # never at paper scale (hours per case here); study scale once
-        todo += cost([BONDED], small, lambda sc: repeats if sc == "smoke" else 1)
+        todo += cost(bonded, small, lambda sc: repeats if sc == "smoke" else 1)
     return todo
 
 
@@ -342,8 +356,10 @@ def medians(df: pd.DataFrame) -> pd.DataFrame:
     med["core_minutes"] = med.cpu_s / 60
     # YADE against the other code (LIGGGHTS rigid, LAMMPS bonded) on the identical case
     idx = ["grain", "scale", "stack", "ranks"]
+    bonded = med.grain.isin((BONDED, BONDED_PLASTIC))
     y = med[med.code == "yade"].set_index(idx).cpu_s
-    o = med[med.code != "yade"].set_index(idx).cpu_s
+    other = ((med.code == "lammps") & bonded) | ((med.code == "liggghts") & ~bonded)
+    o = med[other].set_index(idx).cpu_s
     med["yade_over_other_cpu"] = [(y / o).get(tuple(getattr(r, c) for c in idx), np.nan)
                                   for r in med.itertuples()]
     # a second rank or thread: wall-time speed-up against one
@@ -428,8 +444,9 @@ def main(argv=None) -> int:
                     choices=("cost", "ranks", "tune", "grains", "profile"))
     ap.add_argument("--scales", nargs="+", default=["smoke", "study", "paper"],
                     choices=("smoke", "study", "paper"))
-    ap.add_argument("--grains", nargs="+", default=["sphere", "rod3", "cube8", BONDED],
-                    choices=("sphere", "rod3", "cube8", BONDED))
+    ap.add_argument("--grains", nargs="+",
+                    default=["sphere", "rod3", "cube8", BONDED, BONDED_PLASTIC],
+                    choices=("sphere", "rod3", "cube8", BONDED, BONDED_PLASTIC))
     ap.add_argument("--codes", nargs="+", choices=("yade", "liggghts", "lammps"),
                     help="only these codes' runs (default: all)")
     ap.add_argument("--repeats", type=int, default=3)

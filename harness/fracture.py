@@ -55,10 +55,22 @@ def v0_of(grain: str, vbar0: float) -> float:
     return float(f"{make_model(grain=grain + '-bonded', vbar0=vbar0).v0:.6g}")
 
 
-def bonded_case(code, shape, scale, v0, failure, **values) -> sweep.Case:
+def bonded_case(code, shape, scale, v0, failure, lammps_bond=None, **values) -> sweep.Case:
+    """lammps_bond: the LAMMPS connector other than its default for the failure model (the
+    plugin's elastic mode beside bpm/rotational)"""
     ov = tuple(sorted({"v0": v0, **values}.items()))
-    return sweep.Case(code, shape + "-bonded", ALPHA, MU_T, scale, 1, (), ov,
-                      (("bond_failure", failure),))
+    opts = (("bond_failure", failure),) + ((("lammps_bond", lammps_bond),) if lammps_bond else ())
+    return sweep.Case(code, shape + "-bonded", ALPHA, MU_T, scale, 1, (), ov, opts)
+
+
+def connector(c: sweep.Case) -> str:
+    """which implementation carries the connectors: yade (CohFrictPhys + BondWatch), bpm or
+    plugin (LAMMPS), bond_gran (LIGGGHTS); '' for rigid grains"""
+    m = c.model
+    if not m.bonded:
+        return ""
+    return {"lammps": m.options.get("lammps_bond", ""), "liggghts": "bond_gran"}.get(c.code,
+                                                                                   c.code)
 
 
 def _rigid(code, shape, scale, v0) -> sweep.Case:
@@ -78,6 +90,8 @@ def eps_f_cases(shape: str, scale: str) -> List[sweep.Case]:
                 for e in EPS_F]
         out += [bonded_case(c, shape, scale, v0, f) for c in LIMIT_CODES
                 for f in ("brittle", "elastic")]
+        # the same springs in LAMMPS' second implementation (moments in total form, both)
+        out.append(bonded_case("lammps", shape, scale, v0, "elastic", lammps_bond="plugin"))
         out += [_rigid(c, shape, scale, v0) for c in ("yade", "liggghts")]
     return out
 
@@ -100,6 +114,8 @@ def a1_cases(scale: str) -> List[sweep.Case]:
         # point, as the record of it (refused before launch now: params.measured_unstable)
         out += [bonded_case("lammps", "rod3", scale, v0, "elastic", Kb_bar=kb, dp_over_db=r,
                         dt_over_te=dt) for r in A1_DP_OVER_DB]
+        out += [bonded_case("lammps", "rod3", scale, v0, "elastic", lammps_bond="plugin",
+                            Kb_bar=kb, dp_over_db=r, dt_over_te=dt) for r in A1_DP_OVER_DB]
         if kb == 10.0:
             out.append(bonded_case("yade", "rod3", scale, v0, "elastic", Kb_bar=kb,
                                dp_over_db=1.0, dt_over_te=dt))
@@ -209,7 +225,7 @@ def table(cases: List[sweep.Case], summaries: List[dict]) -> pd.DataFrame:
         ov = dict(c.overrides)
         bonded = m.bonded
         rows.append({
-            "code": c.code, "grain": c.grain, "scale": c.scale,
+            "code": c.code, "connector": connector(c), "grain": c.grain, "scale": c.scale,
             "failure": dict(c.options).get("bond_failure", "rigid"),
             "v0": m.v0, "vbar0": round(m.vbar0, 4) if bonded else np.nan,
             "eps_f": ov.get("eps_f", np.nan) if dict(c.options).get("bond_failure") == "plastic"
@@ -228,6 +244,14 @@ def table(cases: List[sweep.Case], summaries: List[dict]) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
+def who(df: pd.DataFrame) -> pd.Series:
+    """the series of each row: its code, "lammps plugin" for the plugin's elastic connectors
+    (bpm/rotational is LAMMPS' elastic and brittle default; the plugin its only plastic one)"""
+    conn = df["connector"] if "connector" in df else pd.Series("", index=df.index)
+    plug = (df.code == "lammps") & (conn == "plugin") & (df.failure != "plastic")
+    return df.code.where(~plug, "lammps plugin")
+
+
 def plot_eps_f(df: pd.DataFrame, shape: str, quantity: str, path: str, title: str) -> None:
     """I_T/I0 and psi (or (I_T^z - I_T^y)/I0) against eps_f as the paper draws them: eps_f in %
     on a log axis, psi in %, one colour per vbar0, the brittle and elastic limits at the ends,
@@ -237,6 +261,7 @@ def plot_eps_f(df: pd.DataFrame, shape: str, quantity: str, path: str, title: st
     import matplotlib.pyplot as plt
     from . import paper
     ok = df[(df.status == "ok") & (df.grain.str.startswith(shape))]
+    ok = ok.assign(who=who(ok))
     panels = [quantity] + (["psi"] if quantity == "IT_over_I0" else [])
     fig, axes = plt.subplots(1, len(panels), figsize=(5.6 * len(panels), 5.4), squeeze=False)
     colours = dict(zip(VBAR0, ("tab:blue", "tab:orange", "tab:red")))
@@ -252,9 +277,10 @@ def plot_eps_f(df: pd.DataFrame, shape: str, quantity: str, path: str, title: st
                 if len(pl):
                     ax.plot(pct * pl.eps_f, f * pl[q], mk + ls, color=col, ms=5,
                             label=f"vbar0 = {vb:g} ({v0:.1f} m/s), {code} plastic")
-            for code, mk in (("yade", "s"), ("lammps", "^"), ("liggghts", "v")):
+            for code, mk in (("yade", "s"), ("lammps", "^"), ("lammps plugin", "<"),
+                             ("liggghts", "v")):
                 for fail, x in (("brittle", lo), ("elastic", hi)):
-                    d = at[(at.failure == fail) & (at.code == code)]
+                    d = at[(at.failure == fail) & (at.who == code)]
                     if len(d):
                         ax.plot([x] * len(d), f * d[q], mk, color=col, mfc="none", ms=8,
                                 label=f"{fail} limit, {code}")
@@ -297,10 +323,12 @@ def plot_a1(df: pd.DataFrame, path: str) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     ok = df[df.status == "ok"]
+    ok = ok.assign(who=who(ok))
     fig, ax = plt.subplots(figsize=(5.4, 4.2))
     for kb, col in zip(A1_KB_BAR, ("tab:blue", "tab:green", "tab:red")):
-        for code, mk, ls in (("yade", "o", "-"), ("lammps", "^", "--")):
-            d = ok[(ok.failure == "elastic") & np.isclose(ok.Kb_bar, kb) & (ok.code == code)]
+        for code, mk, ls in (("yade", "o", "-"), ("lammps", "^", "--"),
+                             ("lammps plugin", "x", ":")):
+            d = ok[(ok.failure == "elastic") & np.isclose(ok.Kb_bar, kb) & (ok.who == code)]
             if len(d):          # no empty series
                 d = d.sort_values("dp_over_db")
                 ax.plot(d.dp_over_db, d.IT_z_minus_y_over_I0, mk + ls, color=col, mfc="none",
@@ -359,6 +387,10 @@ def main(argv=None) -> int:
             df = table(*_cases_and_summaries(fig, a))
             if a.codes:   # the committed rows as they are, the new cases after them
                 kept = read_table(os.path.join(RESULTS, fig, f"{fig}.csv"))
+                if "connector" not in kept:    # a table older than the column
+                    impl = {os.path.relpath(c.out_dir, REPO): connector(c)
+                            for c in FIGURE_CASES[fig](a.scale)}
+                    kept.insert(1, "connector", kept.out_dir.map(impl).fillna(""))
                 df = pd.concat([kept[~kept.out_dir.isin(df.out_dir)], df], ignore_index=True)
             atomic_write(os.path.join(out, f"{fig}.csv"), df.to_csv(index=False))
         if fig == "figA1":

@@ -42,7 +42,7 @@ DECKS = {
                          ("forces", "watch", "final", "bonds_out", "escaped")),
     # the same rods with the paper's plastic connector (eps_f = 10%): the LAMMPS plugin
     "in.bonded_impact_plugin": ("lammps", _bonded_case("lammps", "plastic"),
-                                ("forces", "final", "bonds_out")),
+                                ("forces", "watch", "final", "bonds_out")),
 }
 
 
@@ -198,7 +198,10 @@ def write_reference(deck: str) -> dict:
 
 
 def main(argv=None) -> int:
-    for deck in DECKS:
+    import argparse
+    ap = argparse.ArgumentParser(description="the hand-run defaults and references of the decks")
+    ap.add_argument("decks", nargs="*", choices=sorted(DECKS), help="these only (default: all)")
+    for deck in ap.parse_args(argv or []).decks or DECKS:
         print(f"hand-runs: {write_defaults(deck)}")
         ref = write_reference(deck)
         print(f"hand-runs: {deck}: I_T/I0 {ref['hand_run']['IT_over_I0']:.6f} by hand, "

@@ -19,7 +19,7 @@ import numpy as np
 import pandas as pd
 
 from . import paper
-from .fracture import A1_V_OVER_KN, EPS_F, VBAR0
+from .fracture import A1_V_OVER_KN, EPS_F, VBAR0, who
 from .io import atomic_write, out_path
 from .params import BONDED_DT_OVER_TE, make_model
 
@@ -55,9 +55,48 @@ WHY = {
 }
 
 
+# where the two LAMMPS implementations of the elastic connector differ, and why (measured on
+# the rows of two_lammps(); docs/bond-mapping.md)
+WHY_TWO_LAMMPS = "(to be measured)"
+
+
 def load(fig: str) -> pd.DataFrame:
+    """a figure's table without the plugin's elastic rows (the code comparisons are of each
+    code's default connector: bpm/rotational for LAMMPS' elastic limit); those: plugin_rows"""
+    d = _read(fig)
+    return d[who(d) != "lammps plugin"] if len(d) else d
+
+
+def _read(fig: str) -> pd.DataFrame:
     path = os.path.join(RES, fig, f"{fig}.csv")
     return pd.read_csv(path) if os.path.exists(path) else pd.DataFrame()
+
+
+def two_lammps(figs=("fig9", "fig11", "figA1")) -> pd.DataFrame:
+    """the same elastic springs in LAMMPS' two implementations, case by case: bpm/rotational
+    (moments from the orientations, bpm's own shear and damping-free bond) against the
+    beam/plastic plugin in its elastic mode"""
+    rows = []
+    for fig in figs:
+        d = _read(fig)
+        if not len(d):
+            continue
+        d = d.assign(who=who(d))
+        el = d[(d.failure == "elastic") & d.who.isin(("lammps", "lammps plugin"))]
+        keys = ["grain", "vbar0", "Kb_bar", "dp_over_db"]
+        for k, g in el.groupby(keys, dropna=False):
+            a, b = g[g.who == "lammps"], g[g.who == "lammps plugin"]
+            if not (len(a) and len(b)):
+                continue
+            a, b = a.iloc[0], b.iloc[0]
+            row = {"figure": fig, **dict(zip(keys, k)), "bpm": a.status, "plugin": b.status}
+            for q in ("IT_over_I0", "IT_z_minus_y_over_I0"):
+                both = a.status == "ok" and b.status == "ok"
+                row[f"{Q[q]} bpm"] = a[q] if a.status == "ok" else float("nan")
+                row[f"{Q[q]} plugin"] = b[q] if b.status == "ok" else float("nan")
+                row[f"{Q[q]} plugin - bpm"] = b[q] - a[q] if both else float("nan")
+            rows.append(row)
+    return pd.DataFrame(rows)
 
 
 def seed_spread() -> dict:
@@ -327,6 +366,7 @@ def write() -> str:
     import jinja2
     d9, d11, dA1 = load("fig9"), load("fig11"), load("figA1")
     spread = seed_spread()
+    two = two_lammps()
     m = make_model(grain="rod3-bonded")
     checks = paper_checks(d9, d11, dA1, spread)
     xc = {s: cross_code(d, s, spread) for s, d in (("rod3", d9), ("cube8", d11))}
@@ -334,7 +374,8 @@ def write() -> str:
         if any(len(x) for x in xc.values()) else pd.DataFrame()
     atomic_write(out_path("fracture_report.csv"),
                  pd.concat([allx.assign(table="cross_code"),
-                            checks.assign(table="paper")], ignore_index=True)
+                            checks.assign(table="paper"),
+                            two.assign(table="two_lammps")], ignore_index=True)
                  .to_csv(index=False, float_format="%.6g"))
     counts = {}
     for s, d in (("rod3", d9), ("cube8", d11), ("A1", dA1)):
@@ -365,6 +406,7 @@ def write() -> str:
         cross={s: _md(x) for s, x in xc.items()},
         a1=_md(dA1[["code", "Kb_bar", "dp_over_db", "status", "IT_over_I0",
                     "IT_z_minus_y_over_I0"]]) if len(dA1) else "(not run)",
+        two_lammps=_md(two), two_lammps_why=WHY_TWO_LAMMPS,
         checks=_md(checks), cumulative=_md(exp) if len(exp) else "",
         max_dpsi=float((exp["psi (cumulative axial)"] - exp["psi (Fig. 9)"]).abs().max())
         if len(exp) else float("nan"),

@@ -1,10 +1,11 @@
 """``make stability``: where the codes stop being trustworthy -> results/stability/.
 
-    python -m harness stability [--jobs N] [--grains sphere rod3]
+    python -m harness stability [--jobs N] [--grains sphere rod3] [--variants LABEL ...]
 
 Stiff and extreme variants of the paper's scene (45 deg target, mu_T = 1, smoke-scale slug)
-run in YADE and LIGGGHTS (bonded rods with stiff elastic connectors, Kb_bar 10 to 1000: YADE
-and LAMMPS) at time steps from a tenth of the critical step to twice it, the
+run in YADE and LIGGGHTS; bonded rods with stiff elastic connectors (Kb_bar 10 to 1000) in
+YADE, LAMMPS bpm/rotational and the LAMMPS beam/plastic plugin, and with Fig. 9's plastic
+connectors in YADE and the plugin; at time steps from a tenth of the critical step to twice it, the
 step set on purpose above the harness' safe bound (the explicit override). Each run ends ok,
 unstable (the run watch of harness/run/watch.py: NaN, kinetic energy gain, overlap above
 0.4 d_p, momentum balance) or failed (a crash); a variant the model refuses before any code
@@ -16,7 +17,8 @@ runs is listed as refused. Writes
     drift.csv         I_T/I0 and (I_T^z - I_T^y)/I0 against the variant's finest ok run
     stability.png     the map (status against dt / dt_crit, one column per code) and the drift
 
-Runs are cached in results/runs/smoke/ like every sweep (a killed study resumes).
+Runs are cached in results/runs/smoke/ like every sweep (a killed study resumes);
+``--variants`` runs only the named variants and keeps the committed table's other rows.
 """
 from __future__ import annotations
 
@@ -56,16 +58,31 @@ VARIANTS: List[Tuple[str, float, Dict[str, float]]] = [
 # t_e/10 is 0.18 of it for rods, 0.14 for spheres; the harness refuses above 0.5 unless told
 DT_FACTORS = (0.1, 0.25, 0.5, 0.75, 1.0, 1.25, 1.5, 2.0)
 STIFF_FACTORS = (0.25, 0.5, 0.75, 1.0, 1.25, 1.5, 2.0)   # Kn x 1000: 0.1 costs 300k steps
-# bonded rods Phi = 3 with elastic connectors (the issue's Kb_bar 10 to 1000), in YADE and
-# LAMMPS: dt_crit is then the grain's stiffest connector mode (harness/bonds.py)
+# bonded rods Phi = 3 (dt_crit is then the grain's stiffest connector mode, harness/bonds.py):
+# elastic connectors at v0 = 100 m/s, Kb_bar 10 to 1000, in YADE and LAMMPS bpm/rotational and
+# again through the beam/plastic plugin (the same springs, moments in total form); plastic
+# connectors at Fig. 9's case (vbar0 = 0.226, eps_f = 10%) in the two codes that have them
 BONDED_GRAIN = "rod3-bonded"
-BONDED_CODES = ("yade", "lammps")
-BONDED_OPTIONS = (("bond_failure", "elastic"),)
-BONDED_VARIANTS: List[Tuple[str, float, Dict[str, float]]] = [
-    ("connectors Kb_bar 10", 1.0, {"Kb_bar": 10.0}),
-    ("connectors Kb_bar 100", 1.0, {"Kb_bar": 100.0}),
-    ("connectors Kb_bar 1000", 1.0, {"Kb_bar": 1000.0}),
+ELASTIC = (("bond_failure", "elastic"),)
+PLUGIN_ELASTIC = (("bond_failure", "elastic"), ("lammps_bond", "plugin"))
+PLASTIC = (("bond_failure", "plastic"),)
+PLASTIC_VBAR0, PLASTIC_EPS_F = 0.226, 0.1
+
+
+def _plastic_overrides() -> Dict[str, float]:
+    from .fracture import v0_of
+    return {"v0": v0_of("rod3", PLASTIC_VBAR0), "eps_f": PLASTIC_EPS_F}
+
+
+# (label, mu_T, model overrides, options, codes)
+BONDED_VARIANTS: List[Tuple[str, float, Dict[str, float], tuple, tuple]] = [
+    *[(f"connectors Kb_bar {kb:g}", 1.0, {"Kb_bar": kb}, ELASTIC, ("yade", "lammps"))
+      for kb in (10.0, 100.0, 1000.0)],
+    *[(f"plugin elastic Kb_bar {kb:g}", 1.0, {"Kb_bar": kb}, PLUGIN_ELASTIC, ("lammps",))
+      for kb in (10.0, 100.0, 1000.0)],
+    ("plastic eps_f 10%, vbar0 0.226", 1.0, _plastic_overrides(), PLASTIC, ("yade", "lammps")),
 ]
+LABELS = [v[0] for v in VARIANTS] + [v[0] for v in BONDED_VARIANTS]
 
 
 class MeasuredCase(sweep.Case):
@@ -79,24 +96,30 @@ class MeasuredCase(sweep.Case):
         return replace(super().model, allow_unstable=True)
 
 
-def bonded_cases() -> List[sweep.Case]:
+def bonded_cases(labels=None) -> List[sweep.Case]:
     out = []
-    for label, mu, ov in BONDED_VARIANTS:
+    for label, mu, ov, opts, codes in BONDED_VARIANTS:
+        if labels and label not in labels:
+            continue
         m = make_model(grain=BONDED_GRAIN, mu_T=mu, alpha=ALPHA, allow_unsafe_dt=True,
-                       options=dict(BONDED_OPTIONS), **ov)
+                       options=dict(opts), **ov)
         ratio = m.dt_critical / m.t_e
-        for f in STIFF_FACTORS:
+        # the plastic scene runs at 0.15 dt_crit in Figs. 9-12 (t_e/40): its map starts below
+        for f in (DT_FACTORS if opts == PLASTIC else STIFF_FACTORS):
             o = tuple(sorted({**ov, "dt_over_te": float(f"{f * ratio:.6g}")}.items()))
-            out += [MeasuredCase(code, BONDED_GRAIN, ALPHA, mu, SCALE, 1, (), o, BONDED_OPTIONS)
-                    for code in BONDED_CODES]
+            out += [MeasuredCase(code, BONDED_GRAIN, ALPHA, mu, SCALE, 1, (), o, opts)
+                    for code in codes]
     return out
 
 
-def cases(grains=("sphere",), bonded=True) -> Tuple[List[sweep.Case], List[dict]]:
-    """the runs, and the variants the model refuses (with the reason)."""
+def cases(grains=("sphere",), bonded=True, labels=None) -> Tuple[List[sweep.Case], List[dict]]:
+    """the runs, and the variants the model refuses (with the reason); labels: only these
+    variants"""
     out, refused = [], []
     for grain in grains:
         for label, mu, ov in VARIANTS:
+            if labels and label not in labels:
+                continue
             try:
                 m = make_model(grain=grain, mu_T=mu, alpha=ALPHA, allow_unsafe_dt=True, **ov)
             except ParameterError as exc:
@@ -107,12 +130,16 @@ def cases(grains=("sphere",), bonded=True) -> Tuple[List[sweep.Case], List[dict]
                 o = tuple(sorted({**ov, "dt_over_te": float(f"{f * ratio:.6g}")}.items()))
                 out += [sweep.Case(code, grain, ALPHA, mu, SCALE, 1, (), o)
                         for code in sweep.CODES]
-    return out + (bonded_cases() if bonded else []), refused
+    return out + (bonded_cases(labels) if bonded else []), refused
 
 
 def _label(case: sweep.Case) -> str:
     ov = {k: v for k, v in case.overrides if k != "dt_over_te"}
-    for label, mu, o in (BONDED_VARIANTS if case.model.bonded else VARIANTS):
+    if case.model.bonded:
+        for label, mu, o, opts, _ in BONDED_VARIANTS:
+            if o == ov and mu == case.mu_T and tuple(opts) == tuple(case.options):
+                return label
+    for label, mu, o in VARIANTS:
         if o == ov and mu == case.mu_T:
             return label
     return "?"
@@ -164,7 +191,7 @@ def plot(df: pd.DataFrame, drift: pd.DataFrame, refused: List[dict], path: str) 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     colors = {"ok": "tab:green", "unstable": "tab:red", "failed": "black"}
-    labels = [v for v, _, _ in VARIANTS + BONDED_VARIANTS]
+    labels = LABELS
     codes = [c for c in ("yade", "liggghts", "lammps") if c in set(df.code)]
     fig, axs = plt.subplots(1, len(codes) + 1, figsize=(5 * len(codes) + 6, 4.8),
                             gridspec_kw={"width_ratios": [1] * len(codes) + [1.2]})
@@ -194,7 +221,8 @@ def plot(df: pd.DataFrame, drift: pd.DataFrame, refused: List[dict], path: str) 
     ax.set_ylabel("I_T/I0 change from the finest ok step (%)")
     ax.legend(fontsize=5.5, ncol=2)
     fig.suptitle("Stability: 45 deg target, mu_T = 1 (mu_T = 2 where marked), smoke-scale "
-                 "slug of spheres (connectors: of Phi = 3 rods, elastic, YADE and LAMMPS); "
+                 "slug of spheres (connectors: Phi = 3 rods; LAMMPS rows bpm/rotational unless "
+                 "'plugin'; plastic at vbar0 = 0.226); "
                  "status by the run watch of harness/run/watch.py", fontsize=9)
     fig.tight_layout()
     fig.savefig(path, dpi=120)
@@ -208,6 +236,8 @@ def main(argv=None) -> int:
     ap.add_argument("--no-bonded", action="store_true", help="leave out the connector variants")
     ap.add_argument("--from-table", action="store_true", help="the map from the committed "
                     "runs.csv and refused.csv alone: nothing run, no summary read")
+    ap.add_argument("--variants", nargs="+", choices=LABELS, metavar="LABEL",
+                    help="run only these variants; the committed table's other rows stay")
     args = ap.parse_args(argv)
     out = out_path("stability")
     os.makedirs(out, exist_ok=True)
@@ -215,11 +245,22 @@ def main(argv=None) -> int:
         df = read_table(os.path.join(RESULTS, "stability", "runs.csv"))
         refused = pd.read_csv(os.path.join(RESULTS, "stability", "refused.csv")).to_dict("records")
     else:
-        cs, refused = cases(tuple(args.grains), bonded=not args.no_bonded)
+        cs, refused = cases(tuple(args.grains), bonded=not args.no_bonded, labels=args.variants)
         for r in refused:
             print(f"stability: {r['grain']} {r['variant']}: refused by the model: {r['reason']}")
         res = sweep.run(cs, jobs=args.jobs, progress=lambda s: print(s, flush=True))
-        df = write_table(os.path.join(out, "runs.csv"), table(cs, res), "%.6g")
+        df = table(cs, res)
+        if args.variants:      # beside the committed rows of the other variants
+            kept = read_table(os.path.join(RESULTS, "stability", "runs.csv"))
+            kept = kept[~kept.variant.isin(args.variants)]
+            df = pd.concat([kept, df], ignore_index=True)
+            order = {v: i for i, v in enumerate(LABELS)}
+            df = df.sort_values(["grain", "variant", "code", "dt_over_dtcrit"],
+                                key=lambda c: c.map(order) if c.name == "variant" else c,
+                                kind="stable", ignore_index=True)
+            old = pd.read_csv(os.path.join(RESULTS, "stability", "refused.csv"))
+            refused = old.to_dict("records")
+        df = write_table(os.path.join(out, "runs.csv"), df, "%.6g")
         atomic_write(os.path.join(out, "refused.csv"), pd.DataFrame(refused).to_csv(index=False))
     lim, drift = summarise(df)
     atomic_write(os.path.join(out, "largest_stable.csv"), lim.to_csv(index=False,

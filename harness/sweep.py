@@ -37,7 +37,7 @@ SCENE_FILES = {"liggghts": [os.path.join(codes.LIGGGHTS_DECKS, f) for f in (
                "yade-bonded": [os.path.join(codes.YADE_SCRIPTS, f) for f in (
                    "bonded_impact.py", "bonds.py", "common.py")],
                "lammps": [os.path.join(codes.LAMMPS_DECKS, f) for f in (
-                   "in.bonded_impact", "impact_run.in", "contact_law.in")],
+                   "in.bonded_impact", "target_plate.in", "impact_run.in", "contact_law.in")],
                # bonded grains in LIGGGHTS_Flexible_Fibers: its deck, and its build at the
                # pinned commit (liggghts_fork/build.sh)
                "liggghts-bonded": [os.path.join(codes.LIGGGHTS_DECKS, f) for f in (
@@ -48,7 +48,8 @@ SCENE_FILES = {"liggghts": [os.path.join(codes.LIGGGHTS_DECKS, f) for f in (
                # the connectors through our beam/plastic plugin (option lammps_bond = plugin):
                # its own deck and the plugin's sources
                "lammps-plugin": [os.path.join(codes.LAMMPS_DECKS, f) for f in (
-                   "in.bonded_impact_plugin", "impact_run.in", "contact_law.in")]
+                   "in.bonded_impact_plugin", "target_plate.in", "impact_run.in",
+                   "contact_law.in")]
                + sorted(glob.glob(os.path.join(codes.REPO, "lammps_plugin", "*.[ch]*")))}
 
 

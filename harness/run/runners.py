@@ -307,7 +307,9 @@ def run_lammps(s: Setup) -> Run:
     keep_hi = np.maximum(q.pos.max(axis=0), [W / 2, Lt / 2, 0.0]) + 8 * r
     data = os.path.join(work, "slug.data")
     q.write_lammps_data(data, list(zip(keep_lo - fly, keep_hi + fly)), style="bpm/sphere")
-    files = {k: os.path.join(work, k) for k in ("forces.txt", "final.dump", "bonds.dump")}
+    files = {k: os.path.join(work, k) for k in ("forces.txt", "watch.txt", "final.dump",
+                                                 "bonds.dump")}
+    every = watch_steps(m)
     # bpm/rotational (in.bonded_impact) or the beam/plastic plugin (in.bonded_impact_plugin)
     style = m.options["lammps_bond"]
     deck = mapping.LAMMPS_BOND_DECK[style]
@@ -326,6 +328,7 @@ def run_lammps(s: Setup) -> Run:
                    for k, a in enumerate("xyz")},
                 "max_chunks": s.max_chunks, "v_tol": V_TOL * m.v0, "imp_tol": IMP_TOL * s.I0,
                 "t_tail": s.t_tail, "forces": files["forces.txt"],
+                "watch": files["watch.txt"], "watch_every": every,
                 "final": files["final.dump"], "bonds_out": files["bonds.dump"],
                 **bond, **mapping.lammps_vars(m)})
     res = codes.run("lammps", args, cwd=work, log_path=os.path.join(work, "log"),
@@ -342,7 +345,8 @@ def run_lammps(s: Setup) -> Run:
     fin = np.array([[float(v) for v in x.split()] for x in rows if x.strip()]).reshape(-1, 5)
     step_b, p_slug = last_whole_chunk(res.log, p.n_sub)
     got_v = re.search(r"LAMMPS \(([^)]+)\)", res.log)
-    return Run(forces=forces, watch=None, watch_every=1,
+    watch = pd.read_csv(files["watch.txt"], sep=r"\s+", engine="c")
+    return Run(forces=forces, watch=watch, watch_every=every,
                p_final=p_slug @ R if p_slug is not None else None, step_b=step_b,
                n_atoms=p.n_sub, n_final=len(fin), finished="IMPACT OVER" in res.log,
                version="LAMMPS " + (got_v.group(1) if got_v else codes.version("lammps")),
