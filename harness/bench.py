@@ -53,8 +53,10 @@ import pandas as pd
 from . import sweep
 from .run import impact
 from .io import atomic_write, out_path
+from .slug import SCALE_NAMES
+from .io import RESULTS
 
-OUT = os.path.join(sweep.codes.REPO, "results", "bench")
+OUT = os.path.join(RESULTS, "bench")
 ALPHA, MU = 45.0, 1.0
 BONDED = "rod3-bonded"
 # the same rods with Fig. 9's plastic connectors (vbar0 = 0.226, eps_f = 10%: none fails, every
@@ -334,7 +336,7 @@ SPREAD_SCENE = {"rod3": "inclined rods Phi = 3", "cube8": "inclined cubes",
 
 def _study_seed_spread() -> dict:
     """{(code, grain, scale): seed spread of I_T/I0} from results/error_vs_runtime"""
-    path = os.path.join(sweep.codes.REPO, "results", "error_vs_runtime", "errors.csv")
+    path = os.path.join(RESULTS, "error_vs_runtime", "errors.csv")
     if not os.path.exists(path):
         return {}
     e = pd.read_csv(path)
@@ -442,8 +444,8 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description="benchmark of each code on the identical case")
     ap.add_argument("--parts", nargs="+", default=["cost", "ranks", "tune", "grains", "profile"],
                     choices=("cost", "ranks", "tune", "grains", "profile"))
-    ap.add_argument("--scales", nargs="+", default=["smoke", "study", "paper"],
-                    choices=("smoke", "study", "paper"))
+    ap.add_argument("--scales", nargs="+", default=list(SCALE_NAMES),
+                    choices=SCALE_NAMES)
     ap.add_argument("--grains", nargs="+",
                     default=["sphere", "rod3", "cube8", BONDED, BONDED_PLASTIC],
                     choices=("sphere", "rod3", "cube8", BONDED, BONDED_PLASTIC))

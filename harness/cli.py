@@ -12,6 +12,7 @@ import sys
 
 from . import codes, hand_runs, params
 from .io import RESULTS, out_path
+from .slug import SCALE_NAMES
 
 
 def _model_args(p: argparse.ArgumentParser) -> None:
@@ -221,14 +222,14 @@ def build_parser() -> argparse.ArgumentParser:
     r.set_defaults(func=cmd_verify_report)
     pk = sub.add_parser("pack", help="build (or take from the cache) a slug packing")
     pk.add_argument("--grain", required=True, choices=params.GRAIN_SHAPES)
-    pk.add_argument("--scale", default="smoke", choices=("smoke", "study", "paper"))
+    pk.add_argument("--scale", default="smoke", choices=SCALE_NAMES)
     pk.add_argument("--seed", type=int, default=1)
     pk.add_argument("--out", required=True, help="packing CSV; sidecars beside it")
     pk.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
                     help="slug_D=... slug_L=... for any slug between the scales (D stays 600 um)")
     pk.set_defaults(func=cmd_pack)
     ps = sub.add_parser("packings", help="build every shape's packing at one scale (resumable)")
-    ps.add_argument("--scale", default="paper", choices=("smoke", "study", "paper"))
+    ps.add_argument("--scale", default="paper", choices=SCALE_NAMES)
     ps.add_argument("--seed", type=int, default=1)
     ps.add_argument("--grains", nargs="+", default=list(params.GRAIN_SHAPES),
                     choices=params.GRAIN_SHAPES)
@@ -236,7 +237,7 @@ def build_parser() -> argparse.ArgumentParser:
     sw = sub.add_parser("sweep", help="the impact cases of figures (cached, resumable)")
     sw.add_argument("figures", nargs="+", choices=("fig5", "fig6", "fig7", "fig8", "scale"),
                     help="scale: the scale check (the same cases at every scale; --scale unused)")
-    sw.add_argument("--scale", default="study", choices=("smoke", "study", "paper"))
+    sw.add_argument("--scale", default="study", choices=SCALE_NAMES)
     sw.add_argument("--keep-going", action="store_true",
                     help="exit 0 when some cases are not ok (they are listed, never used)")
     sw.add_argument("--seeds", type=int, nargs="+", default=[1],
@@ -261,7 +262,7 @@ def build_parser() -> argparse.ArgumentParser:
                          "(section 4); their values and options (Kb_bar, eps_f, vbar0, "
                          "bond_failure ...) go through --set")
     rn.add_argument("--alpha", type=float, default=90.0, help="target angle, deg (90: normal)")
-    rn.add_argument("--scale", default="smoke", choices=("smoke", "study", "paper"))
+    rn.add_argument("--scale", default="smoke", choices=SCALE_NAMES)
     rn.add_argument("--out", required=True, help="folder for summary.json and forces.csv")
     rn.add_argument("--snapshots", type=float, nargs="*", default=[], metavar="TBAR",
                     help="also write the grains at these normalised times t v0/L (figs 5, 7)")

@@ -35,8 +35,10 @@ import pandas as pd
 from . import sweep
 from .io import atomic_write, out_path, read_table, write_table
 from .params import BONDED_DT_OVER_TE as BONDED_DT, PAPER_DT_OVER_TE
+from .slug import SCALE_NAMES
+from .io import RESULTS
 
-OUT = os.path.join(sweep.codes.REPO, "results", "error_vs_runtime")
+OUT = os.path.join(RESULTS, "error_vs_runtime")
 # (label, grain, alpha, mu_T): the representative set; the frictionless inclined
 # spheres have an exact answer
 SCENES = [("normal spheres", "sphere", 90.0, 1.0),
@@ -235,7 +237,7 @@ def plot(err: pd.DataFrame, q: str, path: str) -> None:
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description="error against run time, both codes")
     ap.add_argument("--scales", nargs="+", default=["smoke", "study"],
-                    choices=("smoke", "study", "paper"))
+                    choices=SCALE_NAMES)
     ap.add_argument("--jobs", type=int, default=1)
     ap.add_argument("--from-table", action="store_true", help="errors, cheapest steps and "
                     "plots from the committed runs.csv alone (logging.csv needs the summaries)")

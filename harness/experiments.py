@@ -26,9 +26,9 @@ import pandas as pd
 
 from . import codes, fracture, sweep
 from .run import impact
-from .io import out_path, read_table, write_table
+from .io import RESULTS, out_path, read_table, write_table
 
-OUT = os.path.join(codes.REPO, "results", "experiments")
+OUT = os.path.join(RESULTS, "experiments")
 WRAPPER = "cumulative_axial.py"
 EPS_F = (0.001, 0.01, 0.1, 0.3, 1.0, 2.0)
 VBAR0 = 0.226

@@ -19,6 +19,7 @@ import pandas as pd
 
 from . import paper, sweep
 from .io import atomic_write, out_path
+from .slug import SCALE_NAMES
 
 STYLE = {"yade": dict(marker="o", ls="-", mfc=None, cube="D"),
          "liggghts": dict(marker="s", ls="--", mfc="none", cube="d"),
@@ -274,7 +275,7 @@ def flow(fig: str, scale: str) -> str:
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("figures", nargs="+", choices=("fig5", "fig6", "fig7", "fig8"))
-    ap.add_argument("--scale", default=sweep.DEFAULT_SCALE, choices=("smoke", "study", "paper"))
+    ap.add_argument("--scale", default=sweep.DEFAULT_SCALE, choices=SCALE_NAMES)
     ap.add_argument("--seeds", type=int, nargs="+", default=[1])
     args = ap.parse_args(argv)
     for f in args.figures:

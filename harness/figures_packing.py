@@ -13,6 +13,7 @@ from .grains import quat_to_matrix
 from .io import out_path, write_json
 from .packing import Packing
 from .params import GRAIN_SHAPES
+from .slug import SCALE_NAMES
 
 
 
@@ -102,7 +103,7 @@ def write_table() -> None:
             "| scale | grain | grains | sub-particles | volume fraction | D (mm) | L (mm) | S "
             "| deepest overlap / d_p | tries | build wall time (s) |",
             "|---|---|---|---|---|---|---|---|---|---|---|"]
-    for scale in ("smoke", "study", "paper"):
+    for scale in SCALE_NAMES:
         path = out_path("packings", f"summary_{scale}.json")
         if not os.path.exists(path):
             continue

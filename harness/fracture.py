@@ -34,6 +34,7 @@ import pandas as pd
 from . import sweep
 from .io import RESULTS, atomic_write, out_path, read_table
 from .params import BONDED_DT_OVER_TE, make_model, measured_unstable
+from .slug import SCALE_NAMES
 
 REPO = sweep.codes.REPO
 VBAR0 = (0.113, 0.170, 0.226)              # 0.226: the paper; 0.113, 0.170: ours
@@ -366,7 +367,7 @@ def _cases_and_summaries(fig: str, a):
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("figures", nargs="+", choices=sorted(FIGURE_CASES))
-    ap.add_argument("--scale", default="smoke", choices=("smoke", "study", "paper"))
+    ap.add_argument("--scale", default="smoke", choices=SCALE_NAMES)
     ap.add_argument("--jobs", type=int, default=1)
     ap.add_argument("--cached-only", action="store_true",
                     help="tables and figures from the finished cases only (a sweep in progress)")

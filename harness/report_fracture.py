@@ -20,11 +20,11 @@ import pandas as pd
 
 from . import paper
 from .fracture import A1_V_OVER_KN, EPS_F, VBAR0, who
-from .io import atomic_write, out_path
+from .io import RESULTS, atomic_write, out_path
 from .params import BONDED_DT_OVER_TE, make_model
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-RES = os.path.join(REPO, "results")
+RES = RESULTS
 TEMPLATES = os.path.join(REPO, "templates")
 SHAPES = {"rod3": ("fig9", "rods Phi = 3"), "cube8": ("fig11", "cubes n = 8")}
 Q = {"IT_over_I0": "I_T/I0", "IT_z_minus_y_over_I0": "(I_T^z - I_T^y)/I0", "psi": "psi"}

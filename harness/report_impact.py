@@ -25,6 +25,7 @@ from . import figures_impact as fi, paper, params, sweep
 from .run import scene
 from .io import atomic_write, out_path
 from .report_verification import TEMPLATES, markdown_table
+from .slug import SCALE_NAMES
 
 QUANT = {"IT_over_I0": "I_T/I0", "IT_z_over_I0": "I_T^z/I0", "IT_y_over_I0": "I_T^y/I0",
          "JT_y_over_I0": "J_T^y/I0", "IT_z_minus_y_over_I0": "(I_T^z-I_T^y)/I0"}
@@ -225,7 +226,7 @@ def _cube_ratio(agg) -> dict:
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description="cross-code report of Figs. 6 and 8")
-    ap.add_argument("--scale", default=sweep.DEFAULT_SCALE, choices=("smoke", "study", "paper"))
+    ap.add_argument("--scale", default=sweep.DEFAULT_SCALE, choices=SCALE_NAMES)
     ap.add_argument("--seeds", type=int, nargs="+", default=list(sweep.SPREAD_SEEDS))
     args = ap.parse_args(argv)
     print(f"report: {write(args.scale, tuple(args.seeds))}")

@@ -37,13 +37,13 @@ import numpy as np
 
 from . import codes, mapping
 from .grains import body_offsets, matrix_to_quat, quat_to_matrix, subparticle_positions
-from .io import json_fault, keep_aside
+from .io import RESULTS, json_fault, keep_aside
 from .packing import STORED, Packing, sidecar_path, stem
 from .params import GRAIN_SHAPES, Model, ParameterError, make_model
 
 REPO = codes.REPO
 CACHE = os.path.join(REPO, ".cache", "packings")          # every build, by key (not committed)
-COMMITTED = os.path.join(REPO, "results", "packings")     # <scale>/<grain>_seed<N>.grains.csv.gz (+ .json)
+COMMITTED = os.path.join(RESULTS, "packings")   # <scale>/<grain>_seed<N>.grains.csv.gz (+ .json)
 
 # slug sizes at D = 600 um; the aspect ratio stays the paper's 50 / 12.7
 SCALES = {
@@ -51,6 +51,7 @@ SCALES = {
     "study": (6.35e-3, 25e-3),                 # half the paper's size, ~1750 grains
     "paper": (12.7e-3, 50e-3),                 # ~14,000 grains
 }
+SCALE_NAMES = tuple(SCALES)
 
 BUILD = {
     "v_settle": 10.0,       # m/s, step (ii) (paper)

@@ -23,8 +23,10 @@ from . import codes, slug
 from .run import impact
 from .io import csv_fault, keep_aside, read_json, write_json
 from .params import make_model
+from .slug import SCALE_NAMES
+from .io import RESULTS
 
-RUNS = os.path.join(codes.REPO, "results", "runs")
+RUNS = os.path.join(RESULTS, "runs")
 SCENE_FILES = {"liggghts": [os.path.join(codes.LIGGGHTS_DECKS, f) for f in (
                    "in.slug_impact", "target_halves.in", "impact_run.in", "contact_law.in",
                    "integrate_sphere.in", "integrate_rigid.in")],
@@ -267,7 +269,7 @@ def fig7_cases(scale: str, seeds=(1,)) -> List[Case]:
     return [case(c, g, 45.0, 1.0, scale) for c in CODES for g in ("sphere", "rod3")]
 
 
-def scale_cases(scales=("smoke", "study", "paper")) -> List[Case]:
+def scale_cases(scales=SCALE_NAMES) -> List[Case]:
     """the scale check: spheres and Phi = 3 rods on the 45 deg target, mu_T = 1, seed 1, in
     both codes, at each scale (the study-scale ones are cases of Fig. 8)."""
     return [case(c, g, 45.0, 1.0, sc) for sc in scales for c in CODES for g in ("sphere", "rod3")]
