@@ -20,19 +20,19 @@ import pandas as pd
 
 from . import paper
 from .fracture import A1_V_OVER_KN, EPS_F, VBAR0, who
+from .fracture_checks import NOISE_K, SHAPES, paper_checks
+from .fracture_checks import at_vbar0 as _at
 from .io import RESULTS, atomic_write, out_path
 from .params import BONDED_DT_OVER_TE, make_model
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 RES = RESULTS
 TEMPLATES = os.path.join(REPO, "templates")
-SHAPES = {"rod3": ("fig9", "rods Phi = 3"), "cube8": ("fig11", "cubes n = 8")}
 Q = {"IT_over_I0": "I_T/I0", "IT_z_minus_y_over_I0": "(I_T^z - I_T^y)/I0", "psi": "psi"}
 # the seed spread of the same scene (results/error_vs_runtime, smoke scale): the yardstick of
 # a cross-code difference (two codes are two realisations of a chaotic impact)
 EVR_SCENE = {"rod3": "inclined rods Phi = 3", "cube8": "inclined cubes",
              "bonded": "inclined bonded rods Phi = 3, brittle"}
-NOISE_K = 2.0            # "within noise": |difference| <= 2 sqrt(s_a^2 + s_b^2)
 
 WHY = {
     "brittle": "the same springs (measured to 1e-9 in both, make bond-checks) and the same "
@@ -55,11 +55,6 @@ WHY = {
 }
 
 
-# where the two LAMMPS implementations of the elastic connector differ, and why (measured on
-# the rows of two_lammps(); docs/bond-mapping.md)
-WHY_TWO_LAMMPS = "(to be measured)"
-
-
 def load(fig: str) -> pd.DataFrame:
     """a figure's table without the plugin's elastic rows (the code comparisons are of each
     code's default connector: bpm/rotational for LAMMPS' elastic limit); those: plugin_rows"""
@@ -74,29 +69,82 @@ def _read(fig: str) -> pd.DataFrame:
 
 def two_lammps(figs=("fig9", "fig11", "figA1")) -> pd.DataFrame:
     """the same elastic springs in LAMMPS' two implementations, case by case: bpm/rotational
-    (moments from the orientations, bpm's own shear and damping-free bond) against the
-    beam/plastic plugin in its elastic mode"""
+    against the beam/plastic plugin in its elastic mode, in the figures' elastic cases and in
+    the stability map's (v0 = 100 m/s, Kb_bar 10 to 1000, each step)"""
     rows = []
+    keys = ["grain", "vbar0", "Kb_bar", "dp_over_db"]
     for fig in figs:
         d = _read(fig)
         if not len(d):
             continue
         d = d.assign(who=who(d))
         el = d[(d.failure == "elastic") & d.who.isin(("lammps", "lammps plugin"))]
-        keys = ["grain", "vbar0", "Kb_bar", "dp_over_db"]
         for k, g in el.groupby(keys, dropna=False):
             a, b = g[g.who == "lammps"], g[g.who == "lammps plugin"]
-            if not (len(a) and len(b)):
-                continue
-            a, b = a.iloc[0], b.iloc[0]
-            row = {"figure": fig, **dict(zip(keys, k)), "bpm": a.status, "plugin": b.status}
-            for q in ("IT_over_I0", "IT_z_minus_y_over_I0"):
-                both = a.status == "ok" and b.status == "ok"
-                row[f"{Q[q]} bpm"] = a[q] if a.status == "ok" else float("nan")
-                row[f"{Q[q]} plugin"] = b[q] if b.status == "ok" else float("nan")
-                row[f"{Q[q]} plugin - bpm"] = b[q] - a[q] if both else float("nan")
-            rows.append(row)
+            if len(a) and len(b):
+                rows.append(_pair(fig, dict(zip(keys, k)), a.iloc[0], b.iloc[0]))
+    st = os.path.join(RES, "stability", "runs.csv")
+    if os.path.exists(st):
+        d = pd.read_csv(st)
+        d = d[d.code == "lammps"]
+        for kb in (10, 100, 1000):
+            a = d[d.variant == f"connectors Kb_bar {kb}"]
+            b = d[d.variant == f"plugin elastic Kb_bar {kb}"]
+            for r in a.itertuples():
+                m = b[np.isclose(b.dt_over_dtcrit, r.dt_over_dtcrit, rtol=1e-4)]
+                if len(m) and (r.status == "ok" or m.iloc[0].status == "ok"):
+                    rows.append(_pair("stability", {"grain": "rod3-bonded", "vbar0": float("nan"),
+                                                    "Kb_bar": kb, "dp_over_db": 1.0,
+                                                    "dt/dt_crit": r.dt_over_dtcrit},
+                                      a.loc[r.Index], m.iloc[0]))
     return pd.DataFrame(rows)
+
+
+def _pair(fig, key, a, b) -> dict:
+    row = {"figure": fig, **key, "bpm": a.status, "plugin": b.status}
+    both = a.status == "ok" and b.status == "ok"
+    for q in ("IT_over_I0", "IT_z_minus_y_over_I0"):
+        row[f"{Q[q]} bpm"] = a[q] if a.status == "ok" else float("nan")
+        row[f"{Q[q]} plugin"] = b[q] if b.status == "ok" else float("nan")
+        row[f"{Q[q]} plugin - bpm"] = b[q] - a[q] if both else float("nan")
+    return row
+
+
+def two_lammps_summary(two: pd.DataFrame) -> str:
+    """the differences of two_lammps: their mean against its standard error (an offset
+    between the implementations), their spread against what two independent realisations
+    of the same case would give (sqrt 2 times one implementation's own spread over the
+    stable steps of one case in the stability map: the chaos of the scene)"""
+    if not len(two):
+        return "(not run yet)"
+    dd = two["I_T/I0 plugin - bpm"].dropna()
+    st = two[two.figure == "stability"]
+    own = [g[f"I_T/I0 {impl}"].dropna() for impl in ("bpm", "plugin")
+           for _, g in st.groupby("Kb_bar")]
+    own = [v - v.mean() for v in own if len(v) > 1]
+    n_own = sum(len(v) - 1 for v in own)
+    sd_own = math.sqrt(sum(float((v ** 2).sum()) for v in own) / n_own) if n_own else math.nan
+    se = float(dd.std(ddof=1)) / math.sqrt(len(dd)) if len(dd) > 1 else math.nan
+    same = bool((two.bpm == two.plugin).all())
+    text = (f"Over the {len(dd)} cases both ran ok, plugin - bpm in I_T/I0 is "
+            f"{dd.mean():+.4f} +- {se:.4f} (standard error) on average, from {dd.min():+.4f} "
+            f"to {dd.max():+.4f}, standard deviation {dd.std(ddof=1):.4f}; one "
+            f"implementation's own spread over the stable steps of one case is {sd_own:.4f} "
+            f"(pooled over Kb_bar and both implementations), so two independent realisations "
+            f"would differ by about {math.sqrt(2) * sd_own:.4f}. On single grains the two "
+            "agree to 1e-6-2e-4 I0 (tests/test_bonded.py, docs/bond-mapping.md section 9). "
+            + ("Both are stable and unstable at the same steps in every case. " if same else
+               "Where their status differs, the table says so. "))
+    if not (math.isfinite(se) and math.isfinite(sd_own)):
+        return text + "Verdict: not resolved until the stability map has both."
+    offset = abs(dd.mean()) <= 2 * se
+    ratio = float(dd.std(ddof=1)) / (math.sqrt(2) * sd_own)
+    return text + (f"Verdict: {'no' if offset else 'an'} offset between the implementations "
+                   f"({'within' if offset else 'beyond'} 2 standard errors); their case-to-case "
+                   f"differences are {ratio:.1f} times what the chaos alone gives"
+                   + (" (the figures' bpm rows were made on another machine, another "
+                      "realisation of the same case: docs/code-facts.md)." if ratio > 1
+                      else "."))
 
 
 def seed_spread() -> dict:
@@ -124,11 +172,6 @@ def _md(df: pd.DataFrame) -> str:
              "-" if isinstance(v, float) else str(v)) for v in r] for r in df.itertuples(False)]
     return "\n".join(["| " + " | ".join(cols) + " |", "|" + "---|" * len(cols)]
                      + ["| " + " | ".join(r) + " |" for r in fmt])
-
-
-def _at(df, vb, shape):
-    from .fracture import v0_of
-    return df[np.isclose(df.v0, v0_of(shape, vb))] if len(df) else df
 
 
 def limits_table(df, shape) -> pd.DataFrame:
@@ -210,158 +253,6 @@ def cross_code(df, shape, spread) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
-def _val(df, shape, vb, failure, code="yade", eps_f=None, q="IT_over_I0"):
-    at = _at(df, vb, shape)
-    if not len(at):
-        return float("nan")
-    r = at[(at.failure == failure) & (at.code == code) & (at.status == "ok")]
-    if eps_f is not None:
-        r = r[np.isclose(r.eps_f, eps_f)]
-    return float(r.iloc[0][q]) if len(r) else float("nan")
-
-
-def _rigid(df, shape, vb, q="IT_over_I0"):
-    v = [_val(df, shape, vb, "rigid", c, q=q) for c in ("yade", "liggghts")]
-    v = [x for x in v if math.isfinite(x)]
-    return float(np.mean(v)) if v else float("nan")
-
-
-def paper_checks(d9, d11, dA1, spread=None) -> pd.DataFrame:
-    """each statement of section 4.2 / the appendix: ours, with the criterion of 'agrees';
-    a trend smaller than the seed-spread noise everywhere gets no verdict"""
-    spread = spread or {}
-    rows = []
-
-    def add(statement, ours, agrees, criterion):
-        rows.append({"paper": statement, "here (smoke scale)": ours,
-                     "criterion": criterion,
-                     "verdict": "not resolved" if agrees is None else
-                     ("agrees" if agrees else "differs")})
-
-    lo, hi = min(EPS_F), max(EPS_F)
-    # rods, I_T
-    if len(d9):
-        deficits = []
-        for vb in VBAR0:
-            low = [_val(d9, "rod3", vb, "plastic", eps_f=e) for e in EPS_F if e <= 0.1]
-            low = np.nanmean(low) if np.isfinite(low).any() else float("nan")
-            deficits.append(100 * (low / _rigid(d9, "rod3", vb) - 1))
-        add("rods: I_T/I0 about 10% below the rigid value for eps_f < 10%",
-            ", ".join(f"{d:+.1f}% at {vb}" for d, vb in zip(deficits, VBAR0)),
-            bool(np.all([-15 <= d <= -5 for d in deficits])) if np.isfinite(deficits).all()
-            else None, "-15% to -5% at every vbar0")
-        brit = [100 * (_val(d9, "rod3", vb, "brittle", c) / _rigid(d9, "rod3", vb) - 1)
-                for vb in VBAR0 for c in ("yade", "lammps")]
-        add("(the same, at the brittle limit eps_f -> 0)",
-            ", ".join(f"{d:+.1f}%" for d in brit) + " (YADE, LAMMPS per vbar0)",
-            bool(np.all([-15 <= d <= -5 for d in brit])) if np.isfinite(brit).all() else None,
-            "-15% to -5%")
-        rise = [100 * (_val(d9, "rod3", vb, "plastic", eps_f=hi)
-                       / _val(d9, "rod3", vb, "plastic", eps_f=lo) - 1) for vb in VBAR0]
-        add("rods: I_T/I0 rises to the rigid value at large eps_f for the lower two vbar0, by "
-            "only ~1.5% at 0.226",
-            ", ".join(f"{d:+.1f}% at {vb}" for d, vb in zip(rise, VBAR0))
-            + f" (eps_f {100 * lo:g}% -> {100 * hi:g}%)",
-            bool(abs(rise[-1] - 1.5) <= 1.0) if np.isfinite(rise[-1]) else None,
-            "the 0.226 rise within 1 point of 1.5%")
-        p0 = [_val(d9, "rod3", vb, "plastic", eps_f=lo, q="psi") for vb in VBAR0]
-        pb = [_val(d9, "rod3", vb, "brittle", c, q="psi") for vb in VBAR0
-              for c in ("yade", "lammps")]
-        add("rods: psi near 100% at low eps_f",
-            ", ".join(f"{100 * p:.0f}% at {vb}" for p, vb in zip(p0, VBAR0))
-            + f" (eps_f = {100 * lo:g}%); brittle limit "
-            + ", ".join(f"{100 * p:.0f}%" for p in pb) + " (YADE, LAMMPS per vbar0)",
-            bool(np.all(np.array(p0) >= 0.8)) if np.isfinite(p0).all() else None, ">= 80%")
-        p1 = [_val(d9, "rod3", vb, "plastic", eps_f=1.0, q="psi") for vb in VBAR0[:2]]
-        add("rods: psi near 0 above eps_f = 100% for the lower two vbar0",
-            ", ".join(f"{100 * p:.1f}%" for p in p1),
-            bool(np.all(np.array(p1) <= 0.05)) if np.isfinite(p1).all() else None, "<= 5%")
-        p2 = _val(d9, "rod3", VBAR0[-1], "plastic", eps_f=2.0, q="psi")
-        add("rods: psi still ~30% at eps_f = 200% for vbar0 = 0.226",
-            f"{100 * p2:.1f}%", bool(0.15 <= p2 <= 0.45) if math.isfinite(p2) else None,
-            "15% to 45%")
-    # the trends of fragmentation: its two ends in each code, the most fragmented (brittle
-    # limit, eps_f -> 0) against the least (YADE plastic at the largest eps_f, LAMMPS elastic)
-    def ends(d, shape, vb, code, q):
-        least = (_val(d, shape, vb, "plastic", eps_f=hi, q=q) if code == "yade"
-                 else _val(d, shape, vb, "elastic", "lammps", q=q))
-        return _val(d, shape, vb, "brittle", code, q=q), least
-
-    def noise(shape, q):
-        sd = spread.get((shape, "yade", q))
-        return NOISE_K * math.sqrt(2) * sd if sd else 0.0
-
-    def trend(d, shape, q, sign, text, criterion_extra=""):
-        """sign: +1 if q should rise as eps_f grows (less fragmentation), -1 if it falls"""
-        deltas = [(vb, code, ends(d, shape, vb, code, q)) for vb in VBAR0
-                  for code in ("yade", "lammps")]
-        deltas = [(vb, c, lst - most) for vb, c, (most, lst) in deltas]
-        nz = noise(shape, q)
-        vals = np.array([x for *_, x in deltas])
-        if not np.isfinite(vals).all():
-            verdict = None
-        else:
-            resolved = np.abs(vals) > nz
-            # a verdict needs at least half the pairs beyond the noise
-            verdict = (bool(np.all(np.sign(vals[resolved]) == sign))
-                       if resolved.sum() * 2 >= len(vals) else None)
-        add(text, ", ".join(f"{x:+.4f} ({c} {vb})" for vb, c, x in deltas)
-            + " I0, least minus most fragmented",
-            verdict, f"the sign where beyond the noise {nz:.4f} I0, in at least half the "
-                     f"pairs (else not resolved){criterion_extra}")
-
-    if len(d11):
-        trend(d11, "cube8", "IT_over_I0", -1, "cubes: I_T/I0 decreases slightly as eps_f grows")
-        ps = [(code, *ends(d11, "cube8", VBAR0[-1], code, "psi")) for code in ("yade", "lammps")]
-        add("cubes: psi decreases strongly as eps_f grows",
-            ", ".join(f"{100 * a:.0f}% -> {100 * b:.0f}% ({c})" for c, a, b in ps)
-            + f" at vbar0 = {VBAR0[-1]}, brittle limit -> largest eps_f",
-            bool(all(a - b >= 0.3 for _, a, b in ps))
-            if np.isfinite([x for _, *ab in ps for x in ab]).all() else None,
-            "a fall of at least 30 points at the paper's vbar0")
-    for shape, d in (("rod3", d9), ("cube8", d11)):
-        if not len(d):
-            continue
-        ratios = []
-        for vb in VBAR0:
-            for code in ("yade", "lammps"):
-                zy = ends(d, shape, vb, code, "IT_z_minus_y_over_I0")
-                it = ends(d, shape, vb, code, "IT_over_I0")
-                ratios.append(abs(zy[1] / zy[0] - 1) / max(abs(it[1] / it[0] - 1), 1e-12))
-        add(f"{SHAPES[shape][1]}: (I_T^z - I_T^y)/I0 responds to fragmentation more strongly "
-            "than I_T/I0 (Fig. 12)",
-            "relative change from the most to the least fragmented, (I_T^z - I_T^y) over I_T: "
-            + ", ".join(f"{r:.1f}x" for r in ratios) + " (YADE, LAMMPS per vbar0)",
-            bool(np.all(np.array(ratios) > 1)) if np.isfinite(ratios).all() else None,
-            "more than 1x in every pair")
-        want = "falls" if shape == "rod3" else "rises"
-        trend(d, shape, "IT_z_minus_y_over_I0", +1 if shape == "rod3" else -1,
-              f"{SHAPES[shape][1]}: (I_T^z - I_T^y)/I0 {want} with fragmentation")
-    if len(dA1):
-        ok = dA1[dA1.status == "ok"]
-        el = ok[(ok.failure == "elastic") & (ok.code == "lammps")]
-
-        def a1(kb, r):
-            x = el[np.isclose(el.Kb_bar, kb) & np.isclose(el.dp_over_db, r)]
-            return float(x.IT_z_minus_y_over_I0.iloc[0]) if len(x) else float("nan")
-        rig = ok[ok.failure == "rigid"].IT_z_minus_y_over_I0.mean()
-        v = a1(10.0, 1.0)
-        add(paper.RIGID_LIMIT_A1.split(";")[0],
-            f"{v:.4f} against rigid {rig:.4f} ({100 * (v / rig - 1):+.1f}%)",
-            bool(abs(v / rig - 1) <= 0.05) if math.isfinite(v) else None, "within 5%")
-        add("appendix: (I_T^z - I_T^y)/I0 rises with Kb_bar",
-            f"d_p/d_b = 1: Kb_bar 10 {a1(10, 1):.4f}, 100 {a1(100, 1):.4f} "
-            "(Kb_bar = 1 unstable in LAMMPS)",
-            bool(a1(100, 1) > a1(10, 1)) if math.isfinite(a1(100, 1) + a1(10, 1)) else None,
-            "Kb_bar 100 above 10")
-        add("appendix: (I_T^z - I_T^y)/I0 falls with d_p/d_b",
-            "Kb_bar 10: " + ", ".join(f"{a1(10, r):.4f}" for r in (1, 2, 4))
-            + " at d_p/d_b 1, 2, 4",
-            bool(a1(10, 1) > a1(10, 2) > a1(10, 4))
-            if math.isfinite(a1(10, 1) + a1(10, 2) + a1(10, 4)) else None, "monotonic")
-    return pd.DataFrame(rows)
-
-
 def write() -> str:
     import jinja2
     d9, d11, dA1 = load("fig9"), load("fig11"), load("figA1")
@@ -406,7 +297,7 @@ def write() -> str:
         cross={s: _md(x) for s, x in xc.items()},
         a1=_md(dA1[["code", "Kb_bar", "dp_over_db", "status", "IT_over_I0",
                     "IT_z_minus_y_over_I0"]]) if len(dA1) else "(not run)",
-        two_lammps=_md(two), two_lammps_why=WHY_TWO_LAMMPS,
+        two_lammps=_md(two), two_lammps_why=two_lammps_summary(two),
         checks=_md(checks), cumulative=_md(exp) if len(exp) else "",
         max_dpsi=float((exp["psi (cumulative axial)"] - exp["psi (Fig. 9)"]).abs().max())
         if len(exp) else float("nan"),
