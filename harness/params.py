@@ -5,7 +5,9 @@ Goel, Wadley & Deshpande, section 2.4 (and 2.1-2.3 for geometry and the slug).
 Nothing derived is typed in by hand anywhere else in the repository.
 
 Where the paper is ambiguous, the reading is a named *option* (see ``OPTIONS``);
-every output records the options that produced it.
+every output records the options that produced it. The table itself (defaults, units, ranges,
+sources, options) is harness/specs.py; the bonded slugs refused as measured unstable,
+harness/measured_limits.py; both are re-exported here, the one import for the rest.
 """
 from __future__ import annotations
 
@@ -14,217 +16,12 @@ from dataclasses import dataclass
 from typing import Any, Dict, Mapping
 
 from . import contact_law as cl
-
-
-class ParameterError(ValueError):
-    """A parameter is outside its allowed range. Raised before any code runs."""
-
-
-# --------------------------------------------------------------------------------------
-# The paper's table. Each entry: default, unit, allowed (lo, hi, lo_open, hi_open), source.
-# --------------------------------------------------------------------------------------
-@dataclass(frozen=True)
-class Spec:
-    default: Any
-    unit: str
-    lo: float | None
-    hi: float | None
-    lo_open: bool
-    hi_open: bool
-    source: str
-    kind: type = float
-
-    def range_text(self) -> str:
-        lo = "-inf" if self.lo is None else repr(self.lo)
-        hi = "inf" if self.hi is None else repr(self.hi)
-        return f"{'(' if self.lo_open else '['}{lo}, {hi}{')' if self.hi_open else ']'}"
-
-    def admits(self, v: float) -> bool:
-        if not math.isfinite(v):
-            return False
-        if self.lo is not None and (v < self.lo or (self.lo_open and v == self.lo)):
-            return False
-        if self.hi is not None and (v > self.hi or (self.hi_open and v == self.hi)):
-            return False
-        return True
-
-
-SPECS: Dict[str, Spec] = {
-    # grains (section 2.4)
-    "D": Spec(600e-6, "m", 0.0, None, True, True, "2.4: reference sphere diameter 600 um"),
-    "rho_p": Spec(2700.0, "kg/m^3", 0.0, None, True, True, "2.4: sub-particle density"),
-    "Kn": Spec(0.69e6, "N/m", 0.0, None, True, True, "2.4: normal spring constant"),
-    "Ks_over_Kn": Spec(2.0 / 7.0, "-", 0.0, None, True, True, "2.4: Ks/Kn = 2/7"),
-    "e": Spec(0.7, "-", 0.0, 1.0, True, False, "2.4: coefficient of restitution"),
-    "mu_p": Spec(0.6, "-", 0.0, None, False, True, "2.4: sub-particle friction"),
-    "mu_T": Spec(1.0, "-", 0.0, None, False, True, "2.4: target friction, varied 0..2"),
-    # impact (sections 2, 3)
-    "v0": Spec(100.0, "m/s", 0.0, None, True, True, "3: slug velocity 100 m/s"),
-    "alpha": Spec(90.0, "deg", 0.0, 90.0, True, False, "2: target angle, 90 normal, 45 inclined"),
-    # slug (sections 2, 2.3, 2.4)
-    "slug_D": Spec(12.7e-3, "m", 0.0, None, True, True, "2: slug diameter 12.7 mm"),
-    "slug_L": Spec(50e-3, "m", 0.0, None, True, True, "2: slug length 50 mm"),
-    "volume_fraction": Spec(0.25, "-", 0.0, 0.64, True, False, "2.4: grain volume fraction"),
-    # numerics (section 2.2: dt < t_e/10)
-    "dt_over_te": Spec(0.1, "-", 0.0, None, True, True, "2.2: time step below t_e/10"),
-    "seed": Spec(1, "-", 0, None, False, True, "packing seed (ours)", int),
-}
-# the paper's step, t_e/10, for every study that varies the step around it
-PAPER_DT_OVER_TE = SPECS["dt_over_te"].default
-
-# Interpretation options: where the paper admits more than one reading.
-# value -> one-line meaning; the first listed is the default.
-OPTIONS: Dict[str, Dict[str, str]] = {
-    "normal_force": {
-        "clipped": "F_n = max(0, Kn*delta + m_eff*gamma_n*d(delta)/dt): no tension at the end of a "
-        "contact (what YADE always does; LIGGGHTS limitForce on; LAMMPS limit_damping)",
-        "unclipped": "eq. (2.1) as written, including the small attractive force at the end of a "
-        "contact (LIGGGHTS and LAMMPS only; YADE cannot do this)",
-    },
-    "damping": {
-        "match_e": "gamma_n re-solved so that the grain-grain contact, under the chosen normal-force "
-        "law, restitutes exactly e (identical to eq. 2.3 when unclipped)",
-        "eq2.3": "gamma_n from eq. (2.3) as printed, whatever the clipping does to the restitution",
-    },
-    "target_damping": {
-        "same_gamma": "eq. (2.1) read literally: the same gamma_n against the target, with m_eff = m_p "
-        "(so the grain-target restitution is lower than e)",
-        "same_e": "the target contact has its own gamma_n so that it restitutes e too",
-    },
-}
-
-GRAIN_SHAPES = ("sphere", "rod2", "rod3", "rod4", "cube8")
-# grains that fracture (section 4): the same sub-particles, joined by beam connectors
-BONDED_GRAINS = ("rod2-bonded", "rod3-bonded", "rod4-bonded", "cube8-bonded")
-ALL_GRAINS = GRAIN_SHAPES + BONDED_GRAINS
-
-# the connector (section 4, eq. 4.1, appendix); these values and options exist only in the
-# model of a bonded grain, so a rigid grain's record (and every cached rigid run) is unchanged
-BOND_SPECS: Dict[str, Spec] = {
-    "Kb_bar": Spec(10.0, "-", 0.0, None, True, True, "eq. 4.1: E_b A_b / (d_p K_n) = 10"),
-    "dp_over_db": Spec(1.0, "-", 0.0, None, True, True, "4: d_p / d_b = 1"),
-    "nu_b": Spec(0.17, "-", -1.0, 0.5, True, True, "4: connector Poisson ratio 0.17"),
-    "eps_y": Spec(1e-3, "-", 0.0, None, True, True, "4: yield strain Y_b / E_b = 0.1%"),
-    "eps_f": Spec(0.1, "-", 0.0, None, True, True, "4: plastic failure strain, varied (Figs 9-12)"),
-}
-BOND_OPTIONS: Dict[str, Dict[str, str]] = {
-    "bond_shear": {
-        "b31": "shear stiffness of one Abaqus B31 element (linear, one-point shear, slenderness "
-        "factor 0.25): the paper's single Timoshenko element per connector",
-        "timoshenko": "shear stiffness of the exact shear-flexible (Timoshenko) beam",
-        "euler_bernoulli": "12 E I / L^3: no shear flexibility (2.7x stiffer in shear)",
-        "parallel_bond": "G A / L on the chord slip, the parallel-bond spring (LIGGGHTS' "
-        "bond_gran has only this one: 1.5x the B31 spring)",
-    },
-    "bond_failure": {
-        "plastic": "elastic-perfectly plastic in tension (N_y), bending (M_p) and twist (T_p); "
-        "fails at plastic strain eps_f (YADE's BondWatch; LAMMPS: the beam/plastic plugin)",
-        "brittle": "elastic to failure, fails at the yield levels when F_r/N_y + |F_s|/V_p + "
-        "|M_b|/M_p + |M_t|/T_p >= 1 (LAMMPS bpm/rotational's criterion; both codes): the "
-        "eps_f -> 0 limit of the paper's connector",
-        "elastic": "elastic, never fails (the appendix's calibration, Fig. A1)",
-    },
-    "bond_contact": {
-        "replace": "while a connector lives it is the only force between its two sub-particles "
-        "(YADE keeps one interaction per pair; LAMMPS overlay/pair no)",
-        "sum": "connector and contact law act together (the paper, section 2.1; LAMMPS "
-        "overlay/pair yes only)",
-    },
-    # the velocity unit of vbar0: the paper defines vbar0 twice (issue 16)
-    "vbar0_unit": {
-        "yield": "vbar0 = v0 / sqrt(Y_b / rho_p) (section 4.1; vbar0 = 0.226 is 20.0 m/s for "
-        "rods)",
-        "contact": "vbar0 = v0 / sqrt(K_n / (d_p rho_p)) (the Appendix's unit: its 0.13 is "
-        "the 100 m/s of section 3; vbar0 = 0.226 is 177 m/s for rods)",
-    },
-    # LAMMPS only; its default follows bond_failure (LAMMPS_BOND_DEFAULT), not the first listed
-    "lammps_bond": {
-        "plugin": "LAMMPS runs the connectors with our beam/plastic plugin (lammps_plugin/, "
-        "docs/bond-mapping.md section 8): plastic as YADE's BondWatch, or elastic (never "
-        "failing); the default for bond_failure = plastic",
-        "bpm": "LAMMPS runs the connectors with bond_style bpm/rotational: brittle (its linear "
-        "failure rule) or elastic; the default for bond_failure = brittle, elastic",
-    },
-}
-# the LAMMPS bond style each failure model gets unless lammps_bond is given; a summary's record
-# leaves lammps_bond out where it is this default and the code is not LAMMPS (Model.record), so
-# that the keys of cases that never chose it stay as they were
-LAMMPS_BOND_DEFAULT = {"plastic": "plugin", "brittle": "bpm", "elastic": "bpm"}
-LAMMPS_BOND_ALLOWED = {"plastic": ("plugin",), "brittle": ("bpm",), "elastic": ("bpm", "plugin")}
-_WHY_NOT_LAMMPS_BOND = {"plastic": "bpm/rotational has no plastic strain",
-                        "brittle": "the plugin has no brittle rule: that is bpm/rotational's"}
-# the paper's step bound t_e/10 sits above half the bond's critical step (rods: 0.61 of it),
-# and t_e/20 (0.31 of it) is not enough either: measured, a YADE smoke slug of bonded rods gains
-# kinetic energy (x1000 after 45,000 steps) at t_e/20 and is stable at t_e/40, once grains spin
-# fast after rebounding (YADE's incremental shear spring is rotated with the contact each step;
-# LAMMPS, whose shear comes from the quaternions, is stable at t_e/20). Bonded grains default to
-# t_e/40 in both codes, so that the two codes run the same step
-BONDED_DT_OVER_TE = 0.025
-
-# a time step is refused above this fraction of the critical step (see dt_critical)
-DT_SAFETY = 0.5
-
-# Bonded slugs YADE was measured unstable on (the run watch: kinetic energy above its start, or
-# NaN), refused before launch (measured_unstable; run.impact.validate_case, the CLI, the
-# fracture sweep) unless run on purpose (allow_unstable: the stability study). Measured:
-# * elastic connectors: unstable at every step tried, 0.25-2 dt_crit, Kb_bar 10-1000, v0 = 100
-#   m/s (results/stability/runs.csv), at t_e/40 at vbar0 = 0.226 (results/fig9/fig9.csv) and
-#   v0 = 101.89 m/s (results/figA1/figA1.csv): CohFrictPhys' moments gain energy at finite
-#   rotations (docs/bond-mapping.md section 3; tests/test_bonded.py, the free rod). Cases that
-#   ended ok (fig9 rods at vbar0 0.113, 0.170; fig11 cubes) did not reach those rotations.
-# * plastic connectors: stable at t_e/40 up to vbar0 = 0.226 (every plastic case of
-#   results/fig9, fig11: rods 20.0 m/s, cubes 23.5 m/s); unstable at t_e/20 at vbar0 = 0.17
-#   (docs/bond-mapping.md section 6), and at t_e/40 at v0 = 100 m/s (issue 14: the plain
-#   default run, 583 of 874 connectors broken, kinetic energy above its start; 177 m/s was
-#   reported unstable too, not in results/).
-# One grain on its own was measured stable in every mode (tests/test_bonded.py, 5-100 m/s), so
-# the rule is for slugs. Brittle connectors: stable (fig9, results/error_vs_runtime to t_e/20).
-YADE_PLASTIC_VBAR0_STABLE = 0.226
-YADE_PLASTIC_DT_OVER_TE_STABLE = BONDED_DT_OVER_TE
-# LIGGGHTS' bond_gran (incremental shear and moments, rotated with the bond each step) does the
-# same with elastic connectors in a slug: smoke rods at t_e/40 gained kinetic energy (x5.6 at
-# vbar0 = 0.113; a sphere outran the box at 0.17; ok at 0.226: docs/bond-mapping.md); its
-# brittle connectors ran stable at all three speeds, one grain on its own in every test
-_ALTERNATIVE = ("run it with --code lammps (LAMMPS conserves the connectors' energy: "
-                "bpm/rotational, or the beam/plastic plugin, lammps_bond=plugin)")
-
-
-def measured_unstable(code: str, m: "Model", slug: bool = True) -> str | None:
-    """why this case was measured unstable and is refused (None: it is not): YADE's bonded
-    slugs with elastic connectors, or plastic ones above vbar0 = YADE_PLASTIC_VBAR0_STABLE or
-    above dt = t_e/40 (see above); a model made with allow_unstable is never refused"""
-    if code not in ("yade", "liggghts") or not m.bonded or not slug or m.allow_unstable:
-        return None
-    fail = m.options["bond_failure"]
-    if code == "liggghts":
-        if fail != "elastic":
-            return None
-        return ("bond_failure = elastic is refused for code liggghts in a slug: bond_gran's "
-                "incremental shear and moments were measured gaining energy in slugs of rods "
-                "(kinetic energy x5.6 at vbar0 = 0.113, t_e/40; docs/bond-mapping.md section "
-                "5); allowed for liggghts: brittle, or " + _ALTERNATIVE)
-    if fail == "elastic":
-        return ("bond_failure = elastic is refused for code yade in a slug: YADE's elastic "
-                "connectors were measured unstable at every step (moments gaining energy at "
-                "finite rotations; results/stability, docs/bond-mapping.md sections 3, 9); "
-                + _ALTERNATIVE)
-    if fail == "plastic":
-        vb = m.v0 / m.v_yield        # the limit was measured in section 4.1's unit
-        if vb > YADE_PLASTIC_VBAR0_STABLE * (1 + 1e-4):
-            return (f"bond_failure = plastic at vbar0 = {vb:.4g} in section 4.1's unit (v0 = "
-                    f"{m.v0:g} m/s) is refused "
-                    f"for code yade in a slug: YADE's plastic connectors were measured stable "
-                    f"up to vbar0 = {YADE_PLASTIC_VBAR0_STABLE} (v0 = "
-                    f"{YADE_PLASTIC_VBAR0_STABLE * m.v_yield:.3g} m/s for {m.grain}) and "
-                    f"unstable at 100 m/s (results/fig9, fig11; docs/bond-mapping.md section "
-                    f"9); allowed for "
-                    f"yade: vbar0 <= {YADE_PLASTIC_VBAR0_STABLE}, or " + _ALTERNATIVE)
-        if m.dt_over_te > YADE_PLASTIC_DT_OVER_TE_STABLE * (1 + 1e-9):
-            return (f"bond_failure = plastic at dt_over_te = {m.dt_over_te:g} is refused for "
-                    f"code yade in a slug: YADE's plastic connectors were measured unstable at "
-                    f"t_e/20 and stable at t_e/40 (docs/bond-mapping.md section 6); allowed for "
-                    f"yade: dt_over_te <= {YADE_PLASTIC_DT_OVER_TE_STABLE}, or " + _ALTERNATIVE)
-    return None
+from .measured_limits import (ALTERNATIVE, YADE_PLASTIC_DT_OVER_TE_STABLE,  # noqa: F401
+                              YADE_PLASTIC_VBAR0_STABLE, measured_unstable)
+from .specs import (ALL_GRAINS, BOND_OPTIONS, BOND_SPECS, BONDED_DT_OVER_TE,  # noqa: F401
+                    BONDED_GRAINS, DT_SAFETY, GRAIN_SHAPES, LAMMPS_BOND_ALLOWED,
+                    LAMMPS_BOND_DEFAULT, OPTIONS, PAPER_DT_OVER_TE, SPECS, WHY_NOT_LAMMPS_BOND,
+                    ParameterError, Spec)
 
 
 def base_shape(grain: str) -> str:
@@ -541,7 +338,7 @@ def make_model(grain: str = "sphere", options: Mapping[str, str] | None = None,
         elif opts["lammps_bond"] not in LAMMPS_BOND_ALLOWED[fail]:
             raise ParameterError(
                 f"option lammps_bond = {opts['lammps_bond']!r} cannot run bond_failure = {fail}"
-                f" ({_WHY_NOT_LAMMPS_BOND[fail]}); allowed with bond_failure = {fail}: "
+                f" ({WHY_NOT_LAMMPS_BOND[fail]}); allowed with bond_failure = {fail}: "
                 f"{', '.join(LAMMPS_BOND_ALLOWED[fail])}")
     m = Model(values=vals, options=opts, grain=grain, allow_unsafe_dt=allow_unsafe_dt,
               allow_unstable=allow_unstable)

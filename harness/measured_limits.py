@@ -1,0 +1,68 @@
+"""Bonded slugs measured unstable in a code: refused before launch with the reason and what
+runs instead (params.make_model's callers: run.impact.validate_case, the CLI, the fracture
+sweep), unless run on purpose (allow_unstable: the stability study)."""
+from __future__ import annotations
+
+from .specs import BONDED_DT_OVER_TE
+
+# Bonded slugs YADE was measured unstable on (the run watch: kinetic energy above its start, or
+# NaN), refused before launch (measured_unstable; run.impact.validate_case, the CLI, the
+# fracture sweep) unless run on purpose (allow_unstable: the stability study). Measured:
+# * elastic connectors: unstable at every step tried, 0.25-2 dt_crit, Kb_bar 10-1000, v0 = 100
+#   m/s (results/stability/runs.csv), at t_e/40 at vbar0 = 0.226 (results/fig9/fig9.csv) and
+#   v0 = 101.89 m/s (results/figA1/figA1.csv): CohFrictPhys' moments gain energy at finite
+#   rotations (docs/bond-mapping.md section 3; tests/test_bonded.py, the free rod). Cases that
+#   ended ok (fig9 rods at vbar0 0.113, 0.170; fig11 cubes) did not reach those rotations.
+# * plastic connectors: stable at t_e/40 up to vbar0 = 0.226 (every plastic case of
+#   results/fig9, fig11: rods 20.0 m/s, cubes 23.5 m/s); unstable at t_e/20 at vbar0 = 0.17
+#   (docs/bond-mapping.md section 6), and at t_e/40 at v0 = 100 m/s (issue 14: the plain
+#   default run, 583 of 874 connectors broken, kinetic energy above its start; 177 m/s was
+#   reported unstable too, not in results/).
+# One grain on its own was measured stable in every mode (tests/test_bonded.py, 5-100 m/s), so
+# the rule is for slugs. Brittle connectors: stable (fig9, results/error_vs_runtime to t_e/20).
+YADE_PLASTIC_VBAR0_STABLE = 0.226
+YADE_PLASTIC_DT_OVER_TE_STABLE = BONDED_DT_OVER_TE
+# LIGGGHTS' bond_gran (incremental shear and moments, rotated with the bond each step) does the
+# same with elastic connectors in a slug: smoke rods at t_e/40 gained kinetic energy (x5.6 at
+# vbar0 = 0.113; a sphere outran the box at 0.17; ok at 0.226: docs/bond-mapping.md); its
+# brittle connectors ran stable at all three speeds, one grain on its own in every test
+ALTERNATIVE = ("run it with --code lammps (LAMMPS conserves the connectors' energy: "
+                "bpm/rotational, or the beam/plastic plugin, lammps_bond=plugin)")
+
+
+def measured_unstable(code: str, m: "Model", slug: bool = True) -> str | None:
+    """why this case was measured unstable and is refused (None: it is not): YADE's bonded
+    slugs with elastic connectors, or plastic ones above vbar0 = YADE_PLASTIC_VBAR0_STABLE or
+    above dt = t_e/40 (see above); a model made with allow_unstable is never refused"""
+    if code not in ("yade", "liggghts") or not m.bonded or not slug or m.allow_unstable:
+        return None
+    fail = m.options["bond_failure"]
+    if code == "liggghts":
+        if fail != "elastic":
+            return None
+        return ("bond_failure = elastic is refused for code liggghts in a slug: bond_gran's "
+                "incremental shear and moments were measured gaining energy in slugs of rods "
+                "(kinetic energy x5.6 at vbar0 = 0.113, t_e/40; docs/bond-mapping.md section "
+                "5); allowed for liggghts: brittle, or " + ALTERNATIVE)
+    if fail == "elastic":
+        return ("bond_failure = elastic is refused for code yade in a slug: YADE's elastic "
+                "connectors were measured unstable at every step (moments gaining energy at "
+                "finite rotations; results/stability, docs/bond-mapping.md sections 3, 9); "
+                + ALTERNATIVE)
+    if fail == "plastic":
+        vb = m.v0 / m.v_yield        # the limit was measured in section 4.1's unit
+        if vb > YADE_PLASTIC_VBAR0_STABLE * (1 + 1e-4):
+            return (f"bond_failure = plastic at vbar0 = {vb:.4g} in section 4.1's unit (v0 = "
+                    f"{m.v0:g} m/s) is refused "
+                    f"for code yade in a slug: YADE's plastic connectors were measured stable "
+                    f"up to vbar0 = {YADE_PLASTIC_VBAR0_STABLE} (v0 = "
+                    f"{YADE_PLASTIC_VBAR0_STABLE * m.v_yield:.3g} m/s for {m.grain}) and "
+                    f"unstable at 100 m/s (results/fig9, fig11; docs/bond-mapping.md section "
+                    f"9); allowed for "
+                    f"yade: vbar0 <= {YADE_PLASTIC_VBAR0_STABLE}, or " + ALTERNATIVE)
+        if m.dt_over_te > YADE_PLASTIC_DT_OVER_TE_STABLE * (1 + 1e-9):
+            return (f"bond_failure = plastic at dt_over_te = {m.dt_over_te:g} is refused for "
+                    f"code yade in a slug: YADE's plastic connectors were measured unstable at "
+                    f"t_e/20 and stable at t_e/40 (docs/bond-mapping.md section 6); allowed for "
+                    f"yade: dt_over_te <= {YADE_PLASTIC_DT_OVER_TE_STABLE}, or " + ALTERNATIVE)
+    return None
