@@ -41,7 +41,6 @@ Run it on an otherwise idle machine: the numbers are timings.
 from __future__ import annotations
 
 import argparse
-import json
 import os
 import platform
 import sys
@@ -51,10 +50,12 @@ import numpy as np
 import pandas as pd
 
 from . import sweep
+from .bench_tables import (GROUP, engine_times, local_scaling,  # noqa: F401
+                           profile_table, scaling, study_seed_spread)
+from .bench_tables import medians as _medians
 from .run import impact
-from .io import atomic_write, out_path
+from .io import RESULTS, atomic_write, out_path
 from .slug import SCALE_NAMES
-from .io import RESULTS
 
 OUT = os.path.join(RESULTS, "bench")
 ALPHA, MU = 45.0, 1.0
@@ -236,7 +237,7 @@ def run(parts, scales, grains, repeats: int, paper_repeats: int, max_case_s=None
                 kw["yade_wrapper"] = "timed.py"
             if stack > 1:   # (the run's time bound follows the given packing's length)
                 kw["packing"] = _stacked(case, stack)
-            s = impact.run_case(code, grain, ALPHA, scale, case.model, out, extra=extra, **kw)
+            s = impact.run_case(code, case.grain, ALPHA, scale, case.model, out, extra=extra, **kw)
             ran += 1
         if s.get("status") != "ok":
             progress(f"bench: {case.name} {tag}: {s.get('status')} ({s.get('reason')})")
@@ -250,7 +251,7 @@ def run(parts, scales, grains, repeats: int, paper_repeats: int, max_case_s=None
                      "cpu_s": s.get("cpu_s"), "solver_s": s.get("solver_s"),
                      "harness_s": s.get("harness_s"), "max_rss_mb": s.get("max_rss_mb"),
                      "IT_over_I0": s.get("IT_over_I0"), "code_version": s["code_version"],
-                     "engine_times": _engine_times(s) if tune == PROFILE else None})
+                     "engine_times": engine_times(s) if tune == PROFILE else None})
     for line in skipped:
         progress(f"bench: skipped: {line}")
     df = pd.DataFrame(rows)
@@ -258,42 +259,6 @@ def run(parts, scales, grains, repeats: int, paper_repeats: int, max_case_s=None
         df["subparticle_steps_per_s"] = df.n_subparticles * df.steps / df.solver_s
         df["outside_solver_share"] = df.harness_s / df.solver_s
     return df
-
-
-GROUP = ["code", "grain", "scale", "stack", "ranks"]
-
-
-def _engine_times(summary: dict) -> dict:
-    """{part: seconds, "total": seconds} of a profiled run: LIGGGHTS' own breakdown of its
-    loop (code_timers_s), or the ENGINE TIMES line of YADE's (yade_scripts/timed.py)"""
-    if summary.get("code") == "liggghts":
-        t = dict(summary.get("code_timers_s") or {})
-        if not t:
-            raise ValueError("a profiled LIGGGHTS run without its timer breakdown")
-        return {**t, "total": sum(t.values())}
-    for line in reversed((summary.get("log_tail") or "").splitlines()):
-        if line.startswith("ENGINE TIMES "):
-            return json.loads(line[len("ENGINE TIMES "):])
-    raise ValueError("a profiled run without its ENGINE TIMES line (yade_scripts/timed.py)")
-
-
-def profile_table(df: pd.DataFrame) -> pd.DataFrame:
-    """per profiled scene and engine (YADE) or timer (LIGGGHTS): seconds, their share of the
-    run, and microseconds per step and grain (what grows faster than the grain count shows
-    there); YADE's "scene Python" is the rest: the scene's own loop between steps and loading
-    the packing. LIGGGHTS' shares are of its loop time (its timers add up to it)."""
-    rows = []
-    for r in df[df.tuning == "profile"].itertuples():
-        t = dict(r.engine_times)
-        total = t.pop("total")
-        if r.code == "yade":
-            t["scene Python"] = total - sum(t.values())
-        for engine, sec in sorted(t.items(), key=lambda kv: -kv[1]):
-            rows.append({"code": r.code, "grain": r.grain, "scale": r.scale,
-                         "n_grains": r.n_grains, "steps": r.steps, "engine": engine,
-                         "cpu_s": sec, "share": sec / total,
-                         "us_per_step_grain": 1e6 * sec / (r.steps * r.n_grains)})
-    return pd.DataFrame(rows)
 
 
 def tuning_table(df: pd.DataFrame, spread: dict) -> pd.DataFrame:
@@ -330,79 +295,6 @@ def tuning_table(df: pd.DataFrame, spread: dict) -> pd.DataFrame:
 # the error-against-run-time scene whose seed spread (seeds 1-3) judges a setting on a grain;
 # the spheres' scene is frictionless (the tightest spread measured), and a paper-scale check
 # is judged by the study-scale spread (no paper-scale seeds are run)
-SPREAD_SCENE = {"rod3": "inclined rods Phi = 3", "cube8": "inclined cubes",
-                "sphere": "inclined spheres, mu_T = 0"}
-
-
-def _study_seed_spread() -> dict:
-    """{(code, grain, scale): seed spread of I_T/I0} from results/error_vs_runtime"""
-    path = os.path.join(RESULTS, "error_vs_runtime", "errors.csv")
-    if not os.path.exists(path):
-        return {}
-    e = pd.read_csv(path)
-    out = {}
-    for grain, scene in SPREAD_SCENE.items():
-        for code, d in e[(e.scale == "study") & (e.scene == scene)].groupby("code"):
-            v = d.IT_over_I0_seed_spread.dropna()
-            if len(v):
-                out[(code, grain, "study")] = out[(code, grain, "paper")] = float(v.iloc[0])
-    return out
-
-
-def medians(df: pd.DataFrame) -> pd.DataFrame:
-    df = df[df.tuning == "default"] if "tuning" in df else df
-    g = df.groupby(GROUP)
-    med = g[["n_grains", "n_subparticles", "steps", "wall_s", "cpu_s", "solver_s", "harness_s",
-             "max_rss_mb", "subparticle_steps_per_s", "outside_solver_share"]].median()
-    med = med.join(g.size().rename("runs")).reset_index()
-    med["core_minutes"] = med.cpu_s / 60
-    # YADE against the other code (LIGGGHTS rigid, LAMMPS bonded) on the identical case
-    idx = ["grain", "scale", "stack", "ranks"]
-    bonded = med.grain.isin((BONDED, BONDED_PLASTIC))
-    y = med[med.code == "yade"].set_index(idx).cpu_s
-    other = ((med.code == "lammps") & bonded) | ((med.code == "liggghts") & ~bonded)
-    o = med[other].set_index(idx).cpu_s
-    med["yade_over_other_cpu"] = [(y / o).get(tuple(getattr(r, c) for c in idx), np.nan)
-                                  for r in med.itertuples()]
-    # a second rank or thread: wall-time speed-up against one
-    one = med[med.ranks == 1].set_index(["code", "grain", "scale", "stack"]).wall_s
-    med["speedup_wall_vs_1"] = [one.get((r.code, r.grain, r.scale, r.stack), np.nan) / r.wall_s
-                                for r in med.itertuples()]
-    return med
-
-
-def scaling(med: pd.DataFrame) -> pd.DataFrame:
-    """log-log fits against the grain count N, one rank: CPU per step (the solver's per-step
-    cost) and CPU per case (steps grow with the slug's length too)."""
-    rows = []
-    for (code, grain), d in med[med.ranks == 1].groupby(["code", "grain"]):
-        if d.n_grains.nunique() < 2:
-            continue
-        x = np.log(d.n_grains.to_numpy(float))
-        per_step = np.polyfit(x, np.log((d.cpu_s / d.steps).to_numpy(float)), 1)[0]
-        per_case = np.polyfit(x, np.log(d.cpu_s.to_numpy(float)), 1)[0]
-        rows.append({"code": code, "grain": grain, "points": len(d),
-                     "n_min": int(d.n_grains.min()), "n_max": int(d.n_grains.max()),
-                     "exponent_cpu_per_step": per_step, "exponent_cpu_per_case": per_case})
-    return pd.DataFrame(rows)
-
-
-def local_scaling(med: pd.DataFrame) -> pd.DataFrame:
-    """the per-step exponent between neighbouring grain counts: a fit over all points is
-    pulled down by the fixed cost per step of the small slugs, so the slope at the large end
-    (the one that decides what a bigger slug costs) is told apart"""
-    rows = []
-    for (code, grain), d in med[med.ranks == 1].groupby(["code", "grain"]):
-        d = d.sort_values("n_grains")
-        n, c = d.n_grains.to_numpy(float), (d.cpu_s / d.steps).to_numpy(float)
-        for k in range(len(d) - 1):
-            rows.append({"code": code, "grain": grain, "n_from": int(n[k]),
-                         "n_to": int(n[k + 1]),
-                         "exponent_cpu_per_step": np.log(c[k + 1] / c[k])
-                         / np.log(n[k + 1] / n[k])})
-    return pd.DataFrame(rows)
-
-
 def plot(med: pd.DataFrame, path: str, machine: str) -> None:
     import matplotlib
     matplotlib.use("Agg")
@@ -438,6 +330,11 @@ def plot(med: pd.DataFrame, path: str, machine: str) -> None:
     fig.tight_layout()
     fig.savefig(path, dpi=120)
     plt.close(fig)
+
+
+def medians(df: pd.DataFrame) -> pd.DataFrame:
+    """bench_tables.medians with the bonded grains of this benchmark"""
+    return _medians(df, bonded=(BONDED, BONDED_PLASTIC))
 
 
 def main(argv=None) -> int:
@@ -480,7 +377,7 @@ def main(argv=None) -> int:
     if len(pt):
         atomic_write(os.path.join(out, "profile.csv"), pt.to_csv(index=False,
                                                                  float_format="%.4g"))
-    tt = tuning_table(df, _study_seed_spread())
+    tt = tuning_table(df, study_seed_spread())
     if len(tt):
         atomic_write(os.path.join(out, "tuning.csv"), tt.to_csv(index=False,
                                                                 float_format="%.5g"))

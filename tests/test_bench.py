@@ -127,7 +127,7 @@ def test_profile_table_reads_engine_times():
     log = "IMPACT OVER case\nENGINE TIMES " + json.dumps(
         {"ForceResetter": 1.0, "InsertionSortCollider": 3.0, "InteractionLoop": 4.0,
          "NewtonIntegrator": 1.0, "total": 10.0})
-    t = bench._engine_times({"log_tail": log})
+    t = bench.engine_times({"log_tail": log})
     df = pd.DataFrame([{"code": "yade", "grain": "sphere", "scale": "paper",
                         "tuning": "profile", "n_grains": 100, "steps": 1000,
                         "engine_times": t},
@@ -138,10 +138,10 @@ def test_profile_table_reads_engine_times():
     assert p.share.sum() == pytest.approx(1.0)
     assert p.loc["scene Python", "cpu_s"] == pytest.approx(1.0)
     assert p.loc["InteractionLoop", "us_per_step_grain"] == pytest.approx(4e6 / 1e5)
-    lig = bench._engine_times({"code": "liggghts", "code_timers_s": {"Pair": 1.0, "Other": 3.0}})
+    lig = bench.engine_times({"code": "liggghts", "code_timers_s": {"Pair": 1.0, "Other": 3.0}})
     assert lig == {"Pair": 1.0, "Other": 3.0, "total": 4.0}
     with pytest.raises(ValueError, match="ENGINE TIMES"):
-        bench._engine_times({"log_tail": "IMPACT OVER case"})
+        bench.engine_times({"log_tail": "IMPACT OVER case"})
 
 
 def test_liggghts_timers_summed_over_chunks():
