@@ -19,7 +19,8 @@ import numpy as np
 import pandas as pd
 
 from . import paper
-from .fracture import A1_V_OVER_KN, EPS_F, VBAR0, who
+from .figures_fracture import who
+from .fracture import A1_V_OVER_KN, EPS_F, VBAR0
 from .fracture_checks import NOISE_K, SHAPES, paper_checks
 from .fracture_checks import at_vbar0 as _at
 from .io import RESULTS, atomic_write, out_path
