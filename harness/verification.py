@@ -31,6 +31,9 @@ from . import codes, contact_law as cl, mapping
 from .grains import body_offsets, quat_between, quat_to_matrix
 from .packing import Packing, concat, single_grain
 from .params import PAPER_DT_OVER_TE, Model, make_model
+from . import verification_checks as _checks
+from .verification_checks import (CROSS_CODE_IDENTICAL, TOLERANCES,  # noqa: F401
+                                  UNCLIPPED_FACTOR, check, tolerance)
 
 E_VALUES = (0.3, 0.5, 0.7, 0.9)
 MU_VALUES = (0.0, 0.5, 1.0, 2.0)
@@ -319,92 +322,9 @@ def _record(c: Case, m: Model, q: str, meas: float, ana: float) -> dict:
             "dt_over_te": m.dt_over_te, "dt": m.dt}
 
 
-# ------------------------------------------------------------------------------------------
-# tolerances: declared per family and quantity, each with its reason
-# ------------------------------------------------------------------------------------------
-# Every code integrates with the same leap-frog/velocity-Verlet step; the dashpot force jumps
-# from 0 to c*v at the first contact, so the error is first order in dt (measured: it falls
-# 5x for each 5x smaller step). The bounds are C * dt/t_e with C from that measurement, plus
-# the issue's 1% on e at dt <= t_e/50 for e >= 0.5.
-TOLERANCES = {
-    # (family, quantity): (C, reason)
-    ("normal", "restitution"): (1.0, "first order in dt; measured C = 0.95 for e = 0.3..0.9"),
-    ("normal", "contact_time"): (2.0, "counted in whole steps (+-1 step) plus first-order "
-                                      "error; measured C = 1.7"),
-    ("phase", "restitution"): (1.0, "as normal; the onset phase moves e by up to 0.4 dt/t_e"),
-    ("phase", "contact_time"): (2.0, "as normal"),
-    ("grain", "restitution"): (1.0, "as normal (a heavier body: smaller error, measured 0.11)"),
-    ("grain", "contact_time"): (2.0, "as normal"),
-    ("oblique", "rebound_tangential_velocity"): (0.5, "first order; measured C = 0.39"),
-    ("oblique", "rebound_spin"): (0.5, "first order; measured C = 0.45"),
-    ("oblique_v0", "rebound_tangential_velocity"): (0.5, "against the code's own lever arm; "
-                                                         "measured C = 0.33"),
-    ("oblique_v0", "rebound_spin"): (0.5, "against the code's own lever arm; measured C = 0.28"),
-}
-# unclipped, the contact also *ends* on a force jump (the tensile dashpot force -c v drops to
-# zero when the overlap does): a second first-order term; measured C = 2.7 at e = 0.3
-UNCLIPPED_FACTOR = 3.0
-# same step, same force: two codes can differ only by rounding, unless the physics differs
-# (body-mass damping in a rod, say, moves e by 3%)
-CROSS_CODE_IDENTICAL = 1e-6
-
-
-def tolerance(t: dict) -> float:
-    C, _ = TOLERANCES[(t["family"], t["quantity"])]
-    if t["normal_force"] == "unclipped":
-        C *= UNCLIPPED_FACTOR
-    tol = C * t["dt_over_te"]
-    if t["quantity"] == "restitution" and t["e"] >= 0.5 and t["dt_over_te"] <= 1 / 50 + 1e-12:
-        tol = min(tol, 0.01)
-    return tol
-
-
-def check(doc: dict) -> dict:
-    """add ``tolerance`` and ``passed`` to every test of a ``run_suite`` document."""
-    for t in doc["tests"]:
-        t["tolerance"] = tolerance(t)
-        t["passed"] = bool(t["rel_error"] <= t["tolerance"])
-    return doc
+CODES_ORDER = ("yade", "liggghts", "lammps")
 
 
 def cross_code(docs: List[dict]) -> List[dict]:
-    """pairwise comparison of the same test in different codes.
-
-    Codes with the same lever arm (LEVER) run the same step with the same forces: the same
-    numbers to rounding (CROSS_CODE_IDENTICAL) in every case. Codes with different lever arms
-    agree to rounding on the head-on cases; on the oblique cases at 1% of v0 to the largest
-    overlap over the radius (plus both step errors); on oblique_v0 their difference must be the
-    difference of their analytic values, to the sum of their step errors.
-    """
-    by = {d["code"]: {(t["name"], t["quantity"]): t for t in d["tests"]} for d in docs}
-    out = []
-    names = [c for c in CODES_ORDER if c in by]
-    for i, a in enumerate(names):
-        for b in names[i + 1:]:
-            same_arm = LEVER[a] == LEVER[b]
-            for key, ta in by[a].items():
-                tb = by[b].get(key)
-                if tb is None:
-                    continue
-                diff = ta["measured"] - tb["measured"]
-                expected = 0.0
-                scale = abs(ta["analytic"]) or 1.0
-                fam = ta["family"]
-                if same_arm or fam in ("normal", "grain", "phase"):
-                    tol = CROSS_CODE_IDENTICAL
-                elif fam == "oblique":
-                    tol = ta["max_overlap_over_radius"] + tolerance(ta) + tolerance(tb)
-                else:  # oblique_v0
-                    expected = ta["analytic"] - tb["analytic"]
-                    tol = tolerance(ta) + tolerance(tb)
-                rel = abs(diff - expected) / scale
-                out.append({"name": key[0], "quantity": key[1], "family": fam,
-                            "dt_over_te": ta["dt_over_te"], "code_a": a, "code_b": b,
-                            "measured_a": ta["measured"], "measured_b": tb["measured"],
-                            "difference_over_value": diff / scale,
-                            "expected_difference_over_value": expected / scale,
-                            "rel_error": rel, "tolerance": tol, "passed": bool(rel <= tol)})
-    return out
-
-
-CODES_ORDER = ("yade", "liggghts", "lammps")
+    """the codes' records against each other (verification_checks.cross_code)"""
+    return _checks.cross_code(docs, LEVER, CODES_ORDER)
