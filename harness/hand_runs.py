@@ -4,9 +4,12 @@ parameter table) are the values the harness passes for one smoke case, in
 beside them, and a reference made by the hand run itself (LAMMPS' examples/ convention: input
 + log.*.ref).
 
-    python -m harness hand-runs            write the defaults and references of every deck
+    python -m harness hand-runs [DECK ...]   write the defaults and references (of every deck)
     liggghts -in liggghts_decks/in.slug_impact       (from the repository root) hand runs
     yade -n -x yade_scripts/slug_impact.py
+    yade -n -x yade_scripts/bonded_impact.py
+    .venv/bin/lmp -in lammps_decks/in.bonded_impact
+    .venv/bin/lmp -in lammps_decks/in.bonded_impact_plugin   (our plugin, built by install.sh)
     .venv/liggghts_ff/lmp_auto -in liggghts_decks/in.bonded_impact   (LIGGGHTS' bond package)
 
 The harness passes every variable a default exists for (codes.check_deck_defaults; a YADE
@@ -30,31 +33,38 @@ def _bonded_case(code: str, failure: str):
     return bonded_case(code, "rod3", "smoke", v0_of("rod3", 0.226), failure)
 
 
-# deck -> (code, the case it runs by hand, the outputs it writes into the working folder)
+# deck (its path in the repository) -> (code, the case it runs by hand, the outputs it writes
+# into the working folder)
 DECKS = {
-    "in.slug_impact": ("liggghts", sweep.Case("liggghts", "sphere", 45.0, 1.0, "smoke"),
-                       ("forces", "watch", "final")),
-    "in.slug_impact_multisphere": ("liggghts", sweep.Case("liggghts-ms", "rod3", 45.0, 1.0,
-                                                           "smoke"), ("forces", "watch", "final")),
-    "slug_impact.py": ("yade", sweep.Case("yade", "sphere", 45.0, 1.0, "smoke"), ("outdir",)),
-    # bonded rods, brittle connectors, vbar0 = 0.226 (Fig. 9's point): LIGGGHTS' bond package
-    "in.bonded_impact": ("liggghts-ff", _bonded_case("liggghts", "brittle"),
-                         ("forces", "watch", "final", "bonds_out", "escaped")),
+    "liggghts_decks/in.slug_impact": ("liggghts", sweep.Case("liggghts", "sphere", 45.0, 1.0,
+                                                             "smoke"), ("forces", "watch", "final")),
+    "liggghts_decks/in.slug_impact_multisphere": (
+        "liggghts", sweep.Case("liggghts-ms", "rod3", 45.0, 1.0, "smoke"),
+        ("forces", "watch", "final")),
+    "yade_scripts/slug_impact.py": ("yade", sweep.Case("yade", "sphere", 45.0, 1.0, "smoke"),
+                                    ("outdir",)),
+    # bonded rods, brittle connectors, vbar0 = 0.226 (Fig. 9's point), in each code: YADE,
+    # LAMMPS bpm/rotational, LIGGGHTS' bond package
+    "yade_scripts/bonded_impact.py": ("yade", _bonded_case("yade", "brittle"), ("outdir",)),
+    "lammps_decks/in.bonded_impact": ("lammps", _bonded_case("lammps", "brittle"),
+                                      ("forces", "watch", "final", "bonds_out")),
+    "liggghts_decks/in.bonded_impact": ("liggghts-ff", _bonded_case("liggghts", "brittle"),
+                                        ("forces", "watch", "final", "bonds_out", "escaped")),
     # the same rods with the paper's plastic connector (eps_f = 10%): the LAMMPS plugin
-    "in.bonded_impact_plugin": ("lammps", _bonded_case("lammps", "plastic"),
-                                ("forces", "watch", "final", "bonds_out")),
+    "lammps_decks/in.bonded_impact_plugin": ("lammps", _bonded_case("lammps", "plastic"),
+                                             ("forces", "watch", "final", "bonds_out")),
 }
 
 
 def _dirs(deck: str):
-    code = DECKS[deck][0]
-    decks = {"lammps": codes.LAMMPS_DECKS, "liggghts": codes.LIGGGHTS_DECKS,
-             codes.LIGGGHTS_FF: codes.LIGGGHTS_DECKS, "yade": codes.YADE_SCRIPTS}[code]
-    return code, decks, os.path.join(decks, "defaults")
+    """(code, the deck's folder, its defaults folder)"""
+    decks = os.path.join(codes.REPO, os.path.dirname(deck))
+    return DECKS[deck][0], decks, os.path.join(decks, "defaults")
 
 
 def _stem(deck: str) -> str:
-    return deck.replace("in.", "", 1) if deck.startswith("in.") else deck[:-len(".py")]
+    name = os.path.basename(deck)
+    return name.replace("in.", "", 1) if name.startswith("in.") else name[:-len(".py")]
 
 
 def captured_args(deck: str, work: str) -> dict:
@@ -92,11 +102,23 @@ def _localised(deck: str, values: dict, work: str, out: str) -> dict:
         elif k == "plugin":       # the built plugin, where install.sh puts it
             v = "${deck_dir}/../" + os.path.relpath(v, codes.REPO)
         elif os.path.isabs(v) and os.path.isfile(os.path.join(work, os.path.basename(v))):
-            name = f"{stem}.{os.path.basename(v)}"       # an input the harness wrote
-            shutil.copy(os.path.join(work, os.path.basename(v)), os.path.join(out, name))
+            name = _input_copy(os.path.join(work, os.path.basename(v)), out,
+                               f"{stem}.{os.path.basename(v)}")   # an input the harness wrote
             v = name if code == "yade" else "${deck_dir}/defaults/" + name
         got[k] = v
     return got
+
+
+def _input_copy(src: str, out: str, name: str) -> str:
+    """the name of src's copy in the defaults folder: its own (name), or another deck's input
+    with the same bytes (two decks of one case read one file), else src copied as name"""
+    import filecmp
+    for other in [name] + sorted(os.listdir(out)):
+        if os.path.isfile(os.path.join(out, other)) and filecmp.cmp(
+                src, os.path.join(out, other), shallow=False):
+            return other
+    shutil.copy(src, os.path.join(out, name))
+    return name
 
 
 def write_defaults(deck: str) -> str:
@@ -137,13 +159,15 @@ def hand_run(deck: str, cwd: str, log: str = "none") -> subprocess.CompletedProc
     """the deck as a user runs it, with only its folder given (cwd: where its outputs go)"""
     code, decks, _ = _dirs(deck)
     if code == "yade":
-        res = subprocess.run([codes.executable(code), "-n", "-x", os.path.join(decks, deck)],
+        res = subprocess.run([codes.executable(code), "-n", "-x",
+                              os.path.join(decks, os.path.basename(deck))],
                              cwd=cwd, capture_output=True, text=True, env=codes.env_for(code))
         if log != "none":
             with open(log, "w") as f:
                 f.write(res.stdout)
         return res
-    cmd = [codes.executable(code), "-in", os.path.join(decks, deck), "-var", "deck_dir", decks,
+    cmd = [codes.executable(code), "-in", os.path.join(decks, os.path.basename(deck)),
+           "-var", "deck_dir", decks,
            "-log", log]
     return subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, env=codes.env_for(code))
 
@@ -200,8 +224,13 @@ def write_reference(deck: str) -> dict:
 def main(argv=None) -> int:
     import argparse
     ap = argparse.ArgumentParser(description="the hand-run defaults and references of the decks")
-    ap.add_argument("decks", nargs="*", choices=sorted(DECKS), help="these only (default: all)")
-    for deck in ap.parse_args(argv or []).decks or DECKS:
+    ap.add_argument("decks", nargs="*", metavar="DECK",
+                    help="these only (default: all): " + ", ".join(sorted(DECKS)))
+    decks = ap.parse_args(argv or []).decks
+    unknown = [d for d in decks if d not in DECKS]
+    if unknown:
+        ap.error(f"no hand run for {', '.join(unknown)}; allowed: {', '.join(sorted(DECKS))}")
+    for deck in decks or DECKS:
         print(f"hand-runs: {write_defaults(deck)}")
         ref = write_reference(deck)
         print(f"hand-runs: {deck}: I_T/I0 {ref['hand_run']['IT_over_I0']:.6f} by hand, "
