@@ -155,34 +155,38 @@ def zy_checks(c: Checks, shape, d) -> None:
             f"{SHAPES[shape][1]}: (I_T^z - I_T^y)/I0 {want} with fragmentation")
 
 
-def a1_checks(c: Checks, dA1) -> None:
-    """the appendix (Fig. A1): elastic connectors against the rigid grains"""
+def a1_checks(c: Checks, dA1, series="lammps") -> None:
+    """the appendix (Fig. A1): elastic connectors against the rigid grains, in one series of
+    the table (figures_fracture.who: "lammps" is bpm/rotational, "lammps plugin" ours)"""
+    from .figures_fracture import who
     ok = dA1[dA1.status == "ok"]
-    el = ok[(ok.failure == "elastic") & (ok.code == "lammps")]
+    el = ok[(ok.failure == "elastic") & (who(ok) == series)]
+    tag = "" if series == "lammps" else f" [{series}]"
 
     def a1(kb, r):
         x = el[np.isclose(el.Kb_bar, kb) & np.isclose(el.dp_over_db, r)]
         return float(x.IT_z_minus_y_over_I0.iloc[0]) if len(x) else float("nan")
     rig = ok[ok.failure == "rigid"].IT_z_minus_y_over_I0.mean()
     v = a1(10.0, 1.0)
-    c.add(paper.RIGID_LIMIT_A1.split(";")[0],
+    c.add(paper.RIGID_LIMIT_A1.split(";")[0] + tag,
           f"{v:.4f} against rigid {rig:.4f} ({100 * (v / rig - 1):+.1f}%)",
           bool(abs(v / rig - 1) <= 0.05) if math.isfinite(v) else None, "within 5%")
-    c.add("appendix: (I_T^z - I_T^y)/I0 rises with Kb_bar",
-          f"d_p/d_b = 1: Kb_bar 10 {a1(10, 1):.4f}, 100 {a1(100, 1):.4f} "
-          "(Kb_bar = 1 unstable in LAMMPS)",
+    c.add("appendix: (I_T^z - I_T^y)/I0 rises with Kb_bar" + tag,
+          f"d_p/d_b = 1: Kb_bar 1 {a1(1, 1):.4f}, 10 {a1(10, 1):.4f}, 100 {a1(100, 1):.4f} "
+          "(nan: that run was unstable)",
           bool(a1(100, 1) > a1(10, 1)) if math.isfinite(a1(100, 1) + a1(10, 1)) else None,
           "Kb_bar 100 above 10")
-    c.add("appendix: (I_T^z - I_T^y)/I0 falls with d_p/d_b",
+    c.add("appendix: (I_T^z - I_T^y)/I0 falls with d_p/d_b" + tag,
           "Kb_bar 10: " + ", ".join(f"{a1(10, r):.4f}" for r in (1, 2, 4))
           + " at d_p/d_b 1, 2, 4",
           bool(a1(10, 1) > a1(10, 2) > a1(10, 4))
           if math.isfinite(a1(10, 1) + a1(10, 2) + a1(10, 4)) else None, "monotonic")
 
 
-def paper_checks(d9, d11, dA1, spread=None) -> pd.DataFrame:
+def paper_checks(d9, d11, dA1, spread=None, dA1_plugin=None) -> pd.DataFrame:
     """each statement of section 4.2 / the appendix: ours, with the criterion of 'agrees';
-    a trend smaller than the seed-spread noise everywhere gets no verdict"""
+    a trend smaller than the seed-spread noise everywhere gets no verdict; dA1_plugin: Fig.
+    A1 with the plugin's rows, checked again in that series"""
     c = Checks(spread)
     if len(d9):
         rod_checks(c, d9)
@@ -193,4 +197,6 @@ def paper_checks(d9, d11, dA1, spread=None) -> pd.DataFrame:
             zy_checks(c, shape, d)
     if len(dA1):
         a1_checks(c, dA1)
+    if dA1_plugin is not None and len(dA1_plugin):
+        a1_checks(c, dA1_plugin, "lammps plugin")
     return pd.DataFrame(c.rows)

@@ -260,7 +260,7 @@ def write() -> str:
     spread = seed_spread()
     two = two_lammps()
     m = make_model(grain="rod3-bonded")
-    checks = paper_checks(d9, d11, dA1, spread)
+    checks = paper_checks(d9, d11, dA1, spread, dA1_plugin=_read("figA1"))
     xc = {s: cross_code(d, s, spread) for s, d in (("rod3", d9), ("cube8", d11))}
     allx = pd.concat([x.assign(shape=s) for s, x in xc.items() if len(x)], ignore_index=True) \
         if any(len(x) for x in xc.values()) else pd.DataFrame()
