@@ -90,7 +90,7 @@ def plot_a1(df: pd.DataFrame, path: str) -> None:
     import matplotlib.pyplot as plt
     ok = df[df.status == "ok"]
     ok = ok.assign(who=who(ok))
-    fig, ax = plt.subplots(figsize=(5.4, 4.2))
+    fig, ax = plt.subplots(figsize=(7.6, 4.2))
     for kb, col in zip(A1_KB_BAR, ("tab:blue", "tab:green", "tab:red")):
         for code, mk, ls in (("yade", "o", "-"), ("lammps", "^", "--"),
                              ("lammps plugin", "x", ":")):
@@ -98,7 +98,8 @@ def plot_a1(df: pd.DataFrame, path: str) -> None:
             if len(d):          # no empty series
                 d = d.sort_values("dp_over_db")
                 ax.plot(d.dp_over_db, d.IT_z_minus_y_over_I0, mk + ls, color=col, mfc="none",
-                        label=f"Kb_bar = {kb:g}, {code}")
+                        label=f"Kb_bar = {kb:g}, "
+                        f"{ {'lammps': 'lammps bpm/rotational'}.get(code, code)}")
     r = ok[ok.failure == "rigid"]
     if len(r):
         ax.axhline(r.IT_z_minus_y_over_I0.mean(), color="k", ls=":", label="rigid grains")
@@ -106,9 +107,11 @@ def plot_a1(df: pd.DataFrame, path: str) -> None:
     ax.set_xlabel("d_p / d_b")
     ax.set_ylabel("(I_T^z - I_T^y) / I_0")
     ax.grid(alpha=0.3, which="both")
-    ax.legend(fontsize=7)
-    ax.set_title("Fig. A1: elastic connectors, rods Phi = 3, v0/sqrt(Kn/(d_p rho_p)) = 0.13",
-                 fontsize=9)
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.02, 1.0))   # off the data
+    n = ok.n_grains.dropna()
+    ax.set_title("Fig. A1: elastic connectors, rods Phi = 3, v0/sqrt(Kn/(d_p rho_p)) = 0.13\n"
+                 f"({ok.scale.iloc[0] if len(ok) else ''} scale, "
+                 f"{int(n.iloc[0]) if len(n) else 0} grains, 45 deg, mu_T = 1)", fontsize=9)
     fig.tight_layout()
     fig.savefig(path, dpi=130)
     plt.close(fig)
