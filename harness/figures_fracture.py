@@ -13,8 +13,7 @@ from .params import BONDED_DT_OVER_TE
 def who(df: pd.DataFrame) -> pd.Series:
     """the series of each row: its code, "lammps plugin" for the plugin's elastic connectors
     (bpm/rotational is LAMMPS' elastic and brittle default; the plugin its only plastic one)"""
-    conn = df["connector"] if "connector" in df else pd.Series("", index=df.index)
-    plug = (df.code == "lammps") & (conn == "plugin") & (df.failure != "plastic")
+    plug = (df.code == "lammps") & (df.connector == "plugin") & (df.failure != "plastic")
     return df.code.where(~plug, "lammps plugin")
 
 

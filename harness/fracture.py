@@ -285,10 +285,6 @@ def main(argv=None) -> int:
             df = table(*_cases_and_summaries(fig, a))
             if a.codes:   # the committed rows as they are, the new cases after them
                 kept = read_table(os.path.join(RESULTS, fig, f"{fig}.csv"))
-                if "connector" not in kept:    # a table older than the column
-                    impl = {os.path.relpath(c.out_dir, REPO): connector(c)
-                            for c in FIGURE_CASES[fig](a.scale)}
-                    kept.insert(1, "connector", kept.out_dir.map(impl).fillna(""))
                 df = pd.concat([kept[~kept.out_dir.isin(df.out_dir)], df], ignore_index=True)
             atomic_write(os.path.join(out, f"{fig}.csv"), df.to_csv(index=False))
         if fig == "figA1":

@@ -9,6 +9,7 @@ import numpy as np
 import pandas as pd
 
 from . import paper
+from .figures_fracture import who
 from .fracture import EPS_F, VBAR0
 
 SHAPES = {"rod3": ("fig9", "rods Phi = 3"), "cube8": ("fig11", "cubes n = 8")}
@@ -158,7 +159,6 @@ def zy_checks(c: Checks, shape, d) -> None:
 def a1_checks(c: Checks, dA1, series="lammps") -> None:
     """the appendix (Fig. A1): elastic connectors against the rigid grains, in one series of
     the table (figures_fracture.who: "lammps" is bpm/rotational, "lammps plugin" ours)"""
-    from .figures_fracture import who
     ok = dA1[dA1.status == "ok"]
     el = ok[(ok.failure == "elastic") & (who(ok) == series)]
     tag = "" if series == "lammps" else f" [{series}]"

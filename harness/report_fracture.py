@@ -18,16 +18,13 @@ import sys
 import numpy as np
 import pandas as pd
 
-from . import paper
 from .figures_fracture import who
 from .fracture import A1_V_OVER_KN, EPS_F, VBAR0
-from .fracture_checks import NOISE_K, SHAPES, paper_checks
-from .fracture_checks import at_vbar0 as _at
+from .fracture_checks import NOISE_K, SHAPES, at_vbar0, paper_checks
 from .io import RESULTS, atomic_write, out_path
 from .params import BONDED_DT_OVER_TE, make_model
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-RES = RESULTS
 TEMPLATES = os.path.join(REPO, "templates")
 Q = {"IT_over_I0": "I_T/I0", "IT_z_minus_y_over_I0": "(I_T^z - I_T^y)/I0", "psi": "psi"}
 # the seed spread of the same scene (results/error_vs_runtime, smoke scale): the yardstick of
@@ -56,26 +53,26 @@ WHY = {
 }
 
 
-def load(fig: str) -> pd.DataFrame:
-    """a figure's table without the plugin's elastic rows (the code comparisons are of each
-    code's default connector: bpm/rotational for LAMMPS' elastic limit); those: plugin_rows"""
-    d = _read(fig)
-    return d[who(d) != "lammps plugin"] if len(d) else d
-
-
-def _read(fig: str) -> pd.DataFrame:
-    path = os.path.join(RES, fig, f"{fig}.csv")
+def read(fig: str) -> pd.DataFrame:
+    """a figure's whole table (every connector; empty when not made yet)"""
+    path = os.path.join(RESULTS, fig, f"{fig}.csv")
     return pd.read_csv(path) if os.path.exists(path) else pd.DataFrame()
 
 
-def two_lammps(figs=("fig9", "fig11", "figA1")) -> pd.DataFrame:
+def without_plugin_elastic(d: pd.DataFrame) -> pd.DataFrame:
+    """a table without the plugin's elastic rows: the code comparisons are of each code's
+    default connector (bpm/rotational for LAMMPS' elastic limit); two_lammps compares those"""
+    return d[who(d) != "lammps plugin"] if len(d) else d
+
+
+def two_lammps(tables: dict) -> pd.DataFrame:
     """the same elastic springs in LAMMPS' two implementations, case by case: bpm/rotational
-    against the beam/plastic plugin in its elastic mode, in the figures' elastic cases and in
-    the stability map's (v0 = 100 m/s, Kb_bar 10 to 1000, each step)"""
+    against the beam/plastic plugin in its elastic mode, in the figures' elastic cases
+    (tables: figure -> whole table) and in the stability map's (v0 = 100 m/s, Kb_bar 10 to
+    1000, each step)"""
     rows = []
     keys = ["grain", "vbar0", "Kb_bar", "dp_over_db"]
-    for fig in figs:
-        d = _read(fig)
+    for fig, d in tables.items():
         if not len(d):
             continue
         d = d.assign(who=who(d))
@@ -84,7 +81,7 @@ def two_lammps(figs=("fig9", "fig11", "figA1")) -> pd.DataFrame:
             a, b = g[g.who == "lammps"], g[g.who == "lammps plugin"]
             if len(a) and len(b):
                 rows.append(_pair(fig, dict(zip(keys, k)), a.iloc[0], b.iloc[0]))
-    st = os.path.join(RES, "stability", "runs.csv")
+    st = os.path.join(RESULTS, "stability", "runs.csv")
     if os.path.exists(st):
         d = pd.read_csv(st)
         d = d[d.code == "lammps"]
@@ -150,7 +147,7 @@ def two_lammps_summary(two: pd.DataFrame) -> str:
 
 def seed_spread() -> dict:
     """(scene key, code, quantity) -> sample std over packing seeds 1-3, smoke scale"""
-    path = os.path.join(RES, "error_vs_runtime", "errors.csv")
+    path = os.path.join(RESULTS, "error_vs_runtime", "errors.csv")
     out = {}
     if not os.path.exists(path):
         return out
@@ -178,7 +175,7 @@ def _md(df: pd.DataFrame) -> str:
 def limits_table(df, shape) -> pd.DataFrame:
     rows = []
     for vb in VBAR0:
-        at = _at(df, vb, shape)
+        at = at_vbar0(df, vb, shape)
         for failure, codes in (("rigid", ("yade", "liggghts")),
                                ("brittle", ("yade", "lammps", "liggghts")),
                                ("elastic", ("yade", "lammps", "liggghts"))):
@@ -200,7 +197,7 @@ def plastic_wide(df, shape, code="yade") -> pd.DataFrame:
     pl = df[(df.failure == "plastic") & (df.code == code)] if len(df) else df
     rows = []
     for vb in VBAR0:
-        at = _at(pl, vb, shape)
+        at = at_vbar0(pl, vb, shape)
         for e in EPS_F:
             r = at[np.isclose(at.eps_f, e)]
             st = r.iloc[0].status if len(r) else "missing"
@@ -221,7 +218,7 @@ def cross_code(df, shape, spread) -> pd.DataFrame:
     # the plastic connector: YADE against the LAMMPS plugin at each eps_f
     pairs += tuple(("plastic", "yade", "lammps", e) for e in EPS_F)
     for vb in VBAR0:
-        at = _at(df, vb, shape)
+        at = at_vbar0(df, vb, shape)
         for failure, a, b, *eps in pairs:
             sel = (at.failure == failure) & (at.status == "ok")
             if eps:
@@ -256,11 +253,12 @@ def cross_code(df, shape, spread) -> pd.DataFrame:
 
 def write() -> str:
     import jinja2
-    d9, d11, dA1 = load("fig9"), load("fig11"), load("figA1")
+    tables = {f: read(f) for f in ("fig9", "fig11", "figA1")}
+    d9, d11, dA1 = (without_plugin_elastic(tables[f]) for f in ("fig9", "fig11", "figA1"))
     spread = seed_spread()
-    two = two_lammps()
+    two = two_lammps(tables)
     m = make_model(grain="rod3-bonded")
-    checks = paper_checks(d9, d11, dA1, spread, dA1_plugin=_read("figA1"))
+    checks = paper_checks(d9, d11, dA1, spread, dA1_plugin=tables["figA1"])
     xc = {s: cross_code(d, s, spread) for s, d in (("rod3", d9), ("cube8", d11))}
     allx = pd.concat([x.assign(shape=s) for s, x in xc.items() if len(x)], ignore_index=True) \
         if any(len(x) for x in xc.values()) else pd.DataFrame()
@@ -273,7 +271,7 @@ def write() -> str:
     for s, d in (("rod3", d9), ("cube8", d11), ("A1", dA1)):
         counts[s] = (int((d.status == "ok").sum()), len(d)) if len(d) else (0, 0)
     versions = sorted({v for d in (d9, d11, dA1) if len(d) for v in d.code_version.dropna()})
-    exp = os.path.join(RES, "experiments", "cumulative_axial", "cumulative_axial.csv")
+    exp = os.path.join(RESULTS, "experiments", "cumulative_axial", "cumulative_axial.csv")
     exp = pd.read_csv(exp) if os.path.exists(exp) else pd.DataFrame()
     if len(exp):
         exp = exp.assign(eps_f=[f"{100 * e:g}%" for e in exp.eps_f])[

@@ -136,9 +136,8 @@ def cases(grains=("sphere",), bonded=True, labels=None) -> Tuple[List[sweep.Case
 def _label(case: sweep.Case) -> str:
     ov = {k: v for k, v in case.overrides if k != "dt_over_te"}
     if case.model.bonded:
-        for label, mu, o, opts, _ in BONDED_VARIANTS:
-            if o == ov and mu == case.mu_T and tuple(opts) == tuple(case.options):
-                return label
+        return next((label for label, mu, o, opts, _ in BONDED_VARIANTS
+                     if o == ov and mu == case.mu_T and tuple(opts) == tuple(case.options)), "?")
     for label, mu, o in VARIANTS:
         if o == ov and mu == case.mu_T:
             return label
