@@ -138,6 +138,10 @@ def cmd_run(args) -> int:
     import os
     from . import slug
     from .run import impact
+    if any(kv.split("=", 1)[0].strip() == "alpha" for kv in (args.set or [])):
+        # --alpha sets the scene's target; a --set alpha would be overwritten by its default
+        raise params.ParameterError("parameter alpha: give the target angle with --alpha "
+                                    "(deg, 90 normal), not --set alpha=")
     model = _model(args, grain=args.grain).with_values(alpha=args.alpha)  # validates alpha too
     impact.validate_case(args.code, args.grain, args.alpha, model)
     slug.spec_for(model.shape, args.scale, model.seed)      # validates before anything runs

@@ -241,15 +241,32 @@ def table(cases: List[sweep.Case], summaries: List[dict]) -> pd.DataFrame:
             "n_grains": s.get("n_grains"), "wall_s": s.get("wall_s", np.nan),
             "cpu_s": s.get("cpu_s", np.nan), "code_version": s.get("code_version", ""),
             "same_run_as": os.path.basename(s.get("same_run_as", "")),
+            **budget_columns(s.get("energy_budget")),
             "out_dir": os.path.relpath(c.out_dir, REPO)})
     return pd.DataFrame(rows)
+
+
+def budget_columns(b: dict | None) -> dict:
+    """the energy budget's main terms over the initial kinetic energy (run/energy.py; NaN where
+    a code has none)"""
+    keys = {"energy_residual": "residual", "plastic_work": "plastic_work",
+            "friction": ("friction_grain_grain", "friction_grain_target"),
+            "dashpots": ("dashpot_grain_grain", "dashpot_grain_target"),
+            "kinetic_end": "kinetic_end"}
+    out = {}
+    for col, k in keys.items():
+        ks = (k,) if isinstance(k, str) else k
+        out[f"{col}_over_ke0"] = (sum(b[f"{x}_over_ke0"] for x in ks) if b else np.nan)
+    return out
 
 
 def _cases_and_summaries(fig: str, a):
     cases = list(dict.fromkeys(FIGURE_CASES[fig](a.scale)))
     for c in cases:       # every case validates before anything runs
         c.model, c.spec
-    if a.codes:       # only these codes' cases not in the committed table yet (its rows stay)
+    if a.rerun_codes:   # these codes' cases, all of them, to replace their committed rows
+        cases = [c for c in cases if c.code in a.rerun_codes]
+    elif a.codes:       # only these codes' cases not in the committed table yet (its rows stay)
         t = read_table(os.path.join(RESULTS, fig, f"{fig}.csv"))
         kept = set(t[~t.status.isin(("not run", "failed"))].out_dir)   # results, not gaps
         cases = [c for c in cases if c.code in a.codes
@@ -272,9 +289,15 @@ def main(argv=None) -> int:
     ap.add_argument("--codes", nargs="+", choices=("yade", "lammps", "liggghts"),
                     help="add these codes' cases that the committed table lacks (its rows stay "
                          "as they are: a rerun on another machine is another realisation)")
+    ap.add_argument("--rerun-codes", nargs="+", choices=("yade", "lammps", "liggghts"),
+                    help="run these codes' cases again (all of them: a scene file changed) and "
+                         "replace their rows of the committed table; the other rows stay")
     a = ap.parse_args(argv)
-    if a.codes and a.from_table:
-        ap.error("--codes adds runs to the committed table; --from-table runs nothing")
+    if (a.codes or a.rerun_codes) and a.from_table:
+        ap.error("--codes and --rerun-codes add runs to the committed table; --from-table "
+                 "runs nothing")
+    if a.codes and a.rerun_codes:
+        ap.error("--codes adds missing cases, --rerun-codes replaces rows: give one")
     from .figures_fracture import plot_a1, plot_eps_f
     for fig in a.figures:
         out = out_path(fig)
@@ -283,7 +306,7 @@ def main(argv=None) -> int:
             df = read_table(os.path.join(RESULTS, fig, f"{fig}.csv"))
         else:
             df = table(*_cases_and_summaries(fig, a))
-            if a.codes:   # the committed rows as they are, the new cases after them
+            if a.codes or a.rerun_codes:   # the committed rows as they are, the new after them
                 kept = read_table(os.path.join(RESULTS, fig, f"{fig}.csv"))
                 df = pd.concat([kept[~kept.out_dir.isin(df.out_dir)], df], ignore_index=True)
             atomic_write(os.path.join(out, f"{fig}.csv"), df.to_csv(index=False))

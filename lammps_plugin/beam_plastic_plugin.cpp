@@ -2,6 +2,7 @@
    bond_style beam/plastic and its internal fix BEAM/PLASTIC/STATE. */
 #include "bond_beam_plastic.h"
 #include "fix_beam_plastic_state.h"
+#include "fix_contact_energy.h"
 #include "lammps.h"
 
 // the wheel does not ship lammpsplugin.h; this is the descriptor of the LAMMPS manual's
@@ -37,6 +38,11 @@ static Fix *beam_plastic_state_creator(LAMMPS *lmp, int argc, char **argv)
   return new FixBeamPlasticState(lmp, argc, argv);
 }
 
+static Fix *contact_energy_creator(LAMMPS *lmp, int argc, char **argv)
+{
+  return new FixContactEnergy(lmp, argc, argv);
+}
+
 extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
 {
   auto register_plugin = (lammpsplugin_regfunc) regfunc;
@@ -55,5 +61,10 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.name = "BEAM/PLASTIC/STATE";
   plugin.info = "per-bond state of bond style beam/plastic (internal)";
   plugin.creator.v2 = (lammpsplugin_factory2 *) &beam_plastic_state_creator;
+  (*register_plugin)(&plugin, lmp);
+
+  plugin.name = "contact/energy";
+  plugin.info = "energy budget of granular contacts and bonds (reads the state, changes nothing)";
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &contact_energy_creator;
   (*register_plugin)(&plugin, lmp);
 }

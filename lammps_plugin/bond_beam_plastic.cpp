@@ -369,10 +369,18 @@ void BondBeamPlastic::compute(int eflag, int vflag)
                    x[i1][0] - x[i2][0], x[i1][1] - x[i2][1], x[i1][2] - x[i2][2]);
 
     if (st[FS::EPS] >= epsf[type]) {    // failure: this step's forces acted, none from now on
-      fix_state->break_bond(i1, i2, st, Lb[type], db[type]);
+      double wp[3];
+      plastic_work(type, st, wp);
+      fix_state->break_bond(i1, i2, st, Lb[type], db[type], o.energy, wp);
       bondlist[n][2] = 0;
     }
   }
+}
+
+void BondBeamPlastic::plastic_work(int type, const double *st, double *w) const
+{
+  const double lv[3] = {Ny[type], Mp[type], Tp[type]}, pl[3] = {st[FS::UP], st[FS::THP], st[FS::PHP]};
+  for (int k = 0; k < 3; k++) w[k] = (pl[k] != 0.0) ? lv[k] * pl[k] : 0.0;    // inf * 0
 }
 
 /* ----------------------------------------------------------------------

@@ -25,6 +25,10 @@ class BondBeamPlastic : public Bond {
   void write_restart_settings(FILE *) override;
   void read_restart_settings(FILE *) override;
   double single(int, double, int, int, double &) override;
+  // the plastic work a connector of this type with state st has done, per mode (tension,
+  // bending, twist): N_y u_p, M_p theta_p, T_p phi_p (perfectly plastic: the yield level
+  // times the accumulated plastic part)
+  void plastic_work(int type, const double *st, double *w) const;
   double memory_usage() override;
 
   struct Out {

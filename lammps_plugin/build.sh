@@ -13,7 +13,7 @@ inc="$("$py" -c 'import lammps, os; print(os.path.join(os.path.dirname(lammps.__
 mkdir -p "$out"
 ${CXX:-g++} -std=c++17 -O2 -fPIC -shared -Wall -Wno-unused-result \
     -I"$inc" -I"$repo/.venv/include" -I"$here" \
-    "$here"/beam_plastic_plugin.cpp "$here"/bond_beam_plastic.cpp "$here"/fix_beam_plastic_state.cpp \
+    "$here"/beam_plastic_plugin.cpp "$here"/bond_beam_plastic.cpp "$here"/fix_beam_plastic_state.cpp "$here"/fix_contact_energy.cpp \
     -o "$out/beam_plastic.so.tmp"
 mv "$out/beam_plastic.so.tmp" "$out/beam_plastic.so"
 echo "built $out/beam_plastic.so"

@@ -2,6 +2,7 @@
 #include "fix_beam_plastic_state.h"
 
 #include "atom.h"
+#include "bond_beam_plastic.h"
 #include "comm.h"
 #include "error.h"
 #include "force.h"
@@ -17,8 +18,9 @@ using namespace LAMMPS_NS;
 using namespace FixConst;
 
 FixBeamPlasticState::FixBeamPlasticState(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), state(nullptr), nbroken_local(0), eps_broken_max(0.0), nmax_local(0)
+    Fix(lmp, narg, arg), state(nullptr), nbroken_local(0), eps_broken_max(0.0), e_released(0.0), nmax_local(0)
 {
+  w_broken[0] = w_broken[1] = w_broken[2] = 0.0;
   if (narg != 4) error->all(FLERR, "Illegal fix BEAM/PLASTIC/STATE command (made by bond style beam/plastic)");
   nevery = utils::inumeric(FLERR, arg[3], false, lmp);
   if (nevery <= 0) error->all(FLERR, "fix BEAM/PLASTIC/STATE: the log interval must be > 0");
@@ -32,7 +34,7 @@ FixBeamPlasticState::FixBeamPlasticState(LAMMPS *lmp, int narg, char **arg) :
   scalar_flag = 1;
   extscalar = 0;
   vector_flag = 1;
-  size_vector = 7;
+  size_vector = 14;
   extvector = 0;
   global_freq = 1;
   local_flag = 1;
@@ -91,7 +93,8 @@ void FixBeamPlasticState::remove_slot(int i, int m)
   num_bond[i]--;
 }
 
-void FixBeamPlasticState::break_bond(int i1, int i2, const double *st, double L, double d)
+void FixBeamPlasticState::break_bond(int i1, int i2, const double *st, double L, double d,
+                                     double energy, const double *work)
 {
   const int nlocal = atom->nlocal;
   tagint *tag = atom->tag;
@@ -102,13 +105,16 @@ void FixBeamPlasticState::break_bond(int i1, int i2, const double *st, double L,
   if (i1 < nlocal) {
     nbroken_local++;
     if (st[EPS] > eps_broken_max) eps_broken_max = st[EPS];
+    e_released += energy;
+    for (int k = 0; k < 3; k++) w_broken[k] += work[k];
     const double row[NLOG] = {(double) t1,
                               (double) t2,
                               (double) update->ntimestep,
                               st[UP] / L,
                               st[THP],
                               st[PHP],
-                              st[EPS]};
+                              st[EPS],
+                              energy};
     pending.insert(pending.end(), row, row + NLOG);
   }
   for (int k = 0; k < 2; k++) {
@@ -191,7 +197,7 @@ void FixBeamPlasticState::pre_force(int)
 }
 
 /* ----------------------------------------------------------------------
-   the broken-bond log (dump local f_ID[1..7]): the rows since the last output
+   the broken-bond log (dump local f_ID[1..8]): the rows since the last output
 ------------------------------------------------------------------------- */
 
 void FixBeamPlasticState::end_of_step()
@@ -209,6 +215,25 @@ void FixBeamPlasticState::end_of_step()
   pending.clear();
 }
 
+// the live bonds' plastic work in one mode, each bond once (from its lower tag's owner)
+double FixBeamPlasticState::live_plastic_work(int mode)
+{
+  auto bond = dynamic_cast<BondBeamPlastic *>(force->bond);
+  double s = 0.0, all = 0.0, w[3];
+  tagint *tag = atom->tag;
+  if (bond)
+    for (int i = 0; i < atom->nlocal; i++)
+      for (int m = 0; m < atom->num_bond[i]; m++) {
+        if (atom->bond_atom[i][m] < tag[i]) continue;
+        const double *st = slot(i, m);
+        if (st[FLAG] == 0.0 || atom->bond_type[i][m] <= 0) continue;
+        bond->plastic_work(atom->bond_type[i][m], st, w);
+        s += w[mode];
+      }
+  MPI_Allreduce(&s, &all, 1, MPI_DOUBLE, MPI_SUM, world);
+  return all;
+}
+
 double FixBeamPlasticState::compute_scalar()
 {
   double mine = (double) nbroken_local, all = 0.0;
@@ -217,10 +242,18 @@ double FixBeamPlasticState::compute_scalar()
 }
 
 // 1 broken bonds, 2 live bonds with a state, 3 their largest eps_p, 4-6 their sums of u_p,
-// theta_p, phi_p, 7 the largest eps_p a bond had when it broke
+// theta_p, phi_p, 7 the largest eps_p a bond had when it broke, 8 the elastic energy the
+// broken bonds held when they broke (their sum), 9-11 the live bonds' plastic work per mode
+// (tension, bending, twist), 12-14 the broken bonds' (all evaluated when asked)
 double FixBeamPlasticState::compute_vector(int n)
 {
   if (n == 0) return compute_scalar();
+  if (n == 7 || n >= 11) {
+    double mine = (n == 7) ? e_released : w_broken[n - 11], all;
+    MPI_Allreduce(&mine, &all, 1, MPI_DOUBLE, MPI_SUM, world);
+    return all;
+  }
+  if (n >= 8) return live_plastic_work(n - 8);
   if (n == 6) {
     double all;
     MPI_Allreduce(&eps_broken_max, &all, 1, MPI_DOUBLE, MPI_MAX, world);
@@ -308,11 +341,12 @@ int FixBeamPlasticState::maxsize_restart()
 
 void FixBeamPlasticState::write_restart(FILE *fp)
 {
-  double list[3] = {compute_scalar(), (double) nslot, compute_vector(6)};
+  double list[7] = {compute_scalar(), (double) nslot, compute_vector(6), compute_vector(7),
+                    compute_vector(11), compute_vector(12), compute_vector(13)};
   if (comm->me == 0) {
-    int size = 3 * sizeof(double);
+    int size = 7 * sizeof(double);
     fwrite(&size, sizeof(int), 1, fp);
-    fwrite(list, sizeof(double), 3, fp);
+    fwrite(list, sizeof(double), 7, fp);
   }
 }
 
@@ -324,6 +358,8 @@ void FixBeamPlasticState::restart(char *buf)
   // the totals so far are carried by rank 0
   nbroken_local = (comm->me == 0) ? (bigint) list[0] : 0;
   eps_broken_max = (comm->me == 0) ? list[2] : 0.0;
+  e_released = (comm->me == 0) ? list[3] : 0.0;
+  for (int k = 0; k < 3; k++) w_broken[k] = (comm->me == 0) ? list[4 + k] : 0.0;
 }
 
 double FixBeamPlasticState::memory_usage()

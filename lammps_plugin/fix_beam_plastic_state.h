@@ -26,7 +26,7 @@ class FixBeamPlasticState : public Fix {
     EPS = 15,      // plastic strain eps_p at the last evaluation
     NV = 16
   };
-  static constexpr int NLOG = 7;    // columns of the broken-bond log
+  static constexpr int NLOG = 8;    // columns of the broken-bond log
 
   FixBeamPlasticState(class LAMMPS *, int, char **);
   ~FixBeamPlasticState() override;
@@ -57,17 +57,21 @@ class FixBeamPlasticState : public Fix {
   int find_slot(int i, tagint partner) const;
   // a connector failed: drop it from both spheres' bond lists (where owned), log it once,
   // and let the pair style see the two spheres again
-  void break_bond(int i1, int i2, const double *st, double L, double d);
+  void break_bond(int i1, int i2, const double *st, double L, double d, double energy,
+                  const double *work);
 
  private:
   int nslot;          // bond slots per atom (atom->bond_per_atom at creation)
   double **state;     // [atom][nslot * NV]
   bigint nbroken_local;    // bonds this rank logged as broken (all time)
   double eps_broken_max;   // largest eps_p among them
+  double e_released;       // their elastic energy when they broke (sum)
+  double w_broken[3];      // their plastic work per mode (tension, bending, twist)
   std::vector<double> pending;    // log rows since the last output
   int nmax_local;
   std::vector<std::pair<tagint, tagint>> new_broken, broken_since_exchange;
   void remove_slot(int i, int m);
+  double live_plastic_work(int mode);
 };
 
 }    // namespace LAMMPS_NS

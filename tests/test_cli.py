@@ -37,6 +37,15 @@ def test_refused_before_any_code_runs(tmp_path, args, needle):
     assert "verify: running" not in r.stderr  # no code launched
 
 
+def test_run_refuses_alpha_through_set(tmp_path):
+    # --alpha sets the target; a --set alpha= was overwritten by --alpha's default (90 deg)
+    out = tmp_path / "out"
+    r = harness("run", "--code", "lammps", "--grain", "rod3-bonded", "--set", "alpha=45",
+                "--out", str(out))
+    assert r.returncode == 2 and "give the target angle with --alpha" in r.stderr
+    assert not out.exists()
+
+
 def test_unknown_code_refused():
     r = harness("verify", "--code", "abaqus")
     assert r.returncode == 2 and "invalid choice: 'abaqus'" in r.stderr

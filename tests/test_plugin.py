@@ -264,3 +264,31 @@ def test_plugin_broken_connector_gives_the_contact_back(tmp_path):
         str(tmp_path))
     n_broken, v1, sep = map(float, open(out).read().split())
     assert n_broken == 1 and v1 < -0.95 and sep > m.d_p * 0.99
+
+
+# ------------------------------------------------------------------------------------------
+def _energy_scene(tmp_path, budget: int):
+    out = str(tmp_path / f"energy{budget}.txt")
+    plugin.run_deck("in.plugin_energy", {"budget": budget, "out": out}, str(tmp_path))
+    return out
+
+
+def test_plugin_energy_budget_closes_and_changes_nothing(tmp_path):
+    # lammps_decks/in.plugin_energy: spinning spheres colliding and sliding on the plate, a
+    # plastic connector that yields and breaks. Every sink measured on its own (dashpot,
+    # friction, plastic work, the broken connector's energy): the start's energy is found to
+    # 2e-3 of it, velocity Verlet's energy error at t_e/40 (measured 5e-4; 1e-4 with no
+    # dashpot), each sink at least 1% (so none can hide the residual); and the fix only reads:
+    # the same scene without it ends bit for bit in the same state
+    from harness.run import energy
+    out = _energy_scene(tmp_path, 1)
+    rows = open(out).read().splitlines()
+    b = energy.from_log("ENERGY " + rows[0] + "\nPLUGIN WORK " + " ".join(rows[1].split()[1:8]))
+    assert abs(b["residual_over_ke0"]) < 2e-3, b
+    assert int(float(rows[1].split()[-1])) == 1          # the connector broke
+    for k in ("dashpot_grain_grain", "dashpot_grain_target", "friction_grain_grain",
+              "friction_grain_target", "released_by_broken"):
+        assert b[f"{k}_over_ke0"] > 0.01, k
+    assert b["plastic_work_over_ke0"] > 0.01
+    plain = _energy_scene(tmp_path, 0)
+    assert open(out + ".final").read() == open(plain + ".final").read()

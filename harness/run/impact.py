@@ -15,7 +15,7 @@ import pandas as pd
 
 from .. import codes
 from ..io import atomic_write, write_gz, write_json
-from . import impulse
+from . import energy, impulse
 from .runners import IMP_TOL, RUNNERS, TUNING, V_TOL, Run, Setup, tuning_values
 from .scene import SNAP_DTBAR, contact_time, frame, prepare, read_snapshots, target_size
 from .watch import tail_of, verdict, watch_run
@@ -231,6 +231,10 @@ def _run_case(code, grain, alpha, scale, model, out_dir, max_time_over_L, snap_t
                                      f"{summary['energy_bound']['psi_max']:.4g} the slug's "
                                      "kinetic energy can pay for (bonds.energy_bound)")
     summary.update(r.summary)
+    if m.bonded and summary["status"] == "ok":   # an energy budget that stays open (run/energy.py)
+        status, why = energy.verdict(summary.get("energy_budget"))
+        if status:
+            summary["status"], summary["reason"] = status, why
     if summary["status"] != "ok" or yade_wrapper:   # a wrapper reports at its log's end
         summary["log_tail"] = log_tail
     os.makedirs(out_dir, exist_ok=True)

@@ -11,7 +11,8 @@ from typing import Optional
 import numpy as np
 import pandas as pd
 
-from .. import codes, mapping
+from .. import codes, mapping, plugin
+from . import energy
 from .scene import (MS_STRETCH, frame, half_triangles, multisphere_scene, target_rows,
                     target_size)
 from .watch import watch_steps
@@ -316,9 +317,8 @@ def run_lammps(s: Setup) -> Run:
     bond = mapping.lammps_bond_vars(m)
     extra = {"lammps_bond": style, "lammps_deck": deck}
     if style == "plugin":
-        from .. import plugin
-        bond["plugin"] = plugin.ensure_built()
         extra["plugin_source_hash"] = plugin.source_hash()
+    bond["plugin"] = plugin.ensure_built()   # both decks: its fix contact/energy
     args = ["-in", os.path.join(codes.LAMMPS_DECKS, deck), "-echo", "none",
             "-log", "none"] + codes.var_args({
                 "deck_dir": codes.LAMMPS_DECKS, "data": data, "dt": dt,
@@ -336,6 +336,7 @@ def run_lammps(s: Setup) -> Run:
     got = re.search(r"^PLUGIN BROKEN (\S+)", res.log, re.M)
     if got:   # the plugin's own count (the log's rows are the result: the same number)
         extra["plugin_broken_count"] = int(float(got.group(1)))
+    extra["energy_budget"] = energy.from_log(res.log)
     forces = pd.read_csv(files["forces.txt"], sep=r"\s+", engine="c")
     for h in ("b", "u"):   # to the lab frame
         cols = [f"f{h}{c}" for c in "xyz"]
