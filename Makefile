@@ -16,7 +16,7 @@ SWEEP = $(HARNESS) sweep --scale $(SCALE) --seeds $(SEEDS) --jobs $(JOBS) --keep
 FIGS = $(HARNESS) figures --scale $(SCALE) --seeds $(SEEDS)
 
 .PHONY: install test test-all check-results verify packings packing-figures fig5 fig6 fig7 fig8 report \
-        scale-check fig9 fig11 fig12 figA1 fracture-report exp-cumulative-axial bond-checks stability error-vs-runtime bench clean
+        scale-check fig9 fig11 fig12 figA1 readings fracture-report exp-cumulative-axial bond-checks stability error-vs-runtime bench clean
 
 # fracture figures: FSCALE=smoke (default, committed: a bonded slug at vbar0 = 0.113 lasts
 # 4x longer than a rigid one at 100 m/s, at half the step, with YADE's connector watch in Python)
@@ -101,6 +101,11 @@ figA1: install
 
 ## the fracture report (both codes, every difference, the paper's statements checked) from the
 ## tables of fig9, fig11 and figA1 -> results/fracture_report.md (runs nothing)
+## the readings study: Figs. 9, 11 at vbar0 = 0.226 under each reading of the velocity unit and
+## of the connector's yield, LAMMPS plugin -> results/readings/
+readings: install
+	$(HARNESS) readings --scale $(FSCALE) --jobs $(JOBS)
+
 fracture-report: install
 	$(HARNESS) fracture-report
 

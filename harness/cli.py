@@ -293,6 +293,8 @@ STUDIES = {
     "report": ("harness.report_impact", "the cross-code report of Figs. 6 and 8"),
     "fracture": ("harness.fracture", "Figs. 9, 11, 12, A1: the bonded cases and their figures"),
     "fracture-report": ("harness.report_fracture", "the fracture report"),
+    "readings": ("harness.readings", "Figs. 9, 11's vbar0 = 0.226 curves under each reading "
+                 "(vbar0 unit, connector yield)"),
     "stability": ("harness.stability", "the stability map of the codes"),
     "error-vs-runtime": ("harness.error_runtime", "error against run time"),
     "bench": ("harness.bench", "cost per case in each code"),

@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from .fracture import A1_KB_BAR, EPS_F, VBAR0, v0_of
+from .fracture import A1_KB_BAR, EPS_F, RIGID_REF_V0, VBAR0, v0_of
 from .params import BONDED_DT_OVER_TE
 
 
@@ -20,7 +20,8 @@ def who(df: pd.DataFrame) -> pd.Series:
 def plot_eps_f(df: pd.DataFrame, shape: str, quantity: str, path: str, title: str) -> None:
     """I_T/I0 and psi (or (I_T^z - I_T^y)/I0) against eps_f as the paper draws them: eps_f in %
     on a log axis, psi in %, one colour per vbar0, the brittle and elastic limits at the ends,
-    the rigid line of each vbar0 labelled with its v0, the paper's stated values marked"""
+    the rigid line of each vbar0 labelled with its v0 and the paper's rigid reference at
+    100 m/s, the paper's stated values marked"""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -53,6 +54,11 @@ def plot_eps_f(df: pd.DataFrame, shape: str, quantity: str, path: str, title: st
             if q != "psi" and len(r):
                 ax.axhline(r[q].mean(), color=col, ls=":", lw=1,
                            label=f"rigid grains at {v0:.1f} m/s (YADE, LIGGGHTS)")
+        r = ok[(ok.failure == "rigid") & np.isclose(ok.v0, RIGID_REF_V0)]
+        if q != "psi" and len(r):   # the paper's own rigid line
+            ax.axhline(r[q].mean(), color="k", ls="-.", lw=1,
+                       label=f"rigid grains at {RIGID_REF_V0:g} m/s, the paper's reference "
+                             "(YADE, LIGGGHTS)")
         for sh, qq, vb, e, v, what in paper.FRACTURE_MARKS:
             if sh == shape and qq == q:
                 ax.plot(pct * e, f * v, "*", color=colours.get(vb, "k"), mec="k", ms=14,

@@ -74,6 +74,11 @@ def connector(c: sweep.Case) -> str:
                                                                                    c.code)
 
 
+# the paper's rigid reference in Fig. 9a: its rigid grains were run at 100 m/s (section 3; it
+# treats them as independent of v0), ours at each vbar0's v0 as well
+RIGID_REF_V0 = 100.0
+
+
 def _rigid(code, shape, scale, v0) -> sweep.Case:
     # at the bonded grains' step: at t_e/10 the rigid clumps' own step error (2-3%,
     # results/error_vs_runtime) would be mistaken for the connectors' effect
@@ -83,7 +88,7 @@ def _rigid(code, shape, scale, v0) -> sweep.Case:
 
 def eps_f_cases(shape: str, scale: str) -> List[sweep.Case]:
     """Figs. 9/11 (and 12): plastic per eps_f in YADE and LAMMPS; brittle and elastic in the
-    three bonded codes; rigid in YADE and LIGGGHTS"""
+    three bonded codes; rigid in YADE and LIGGGHTS at each v0 and at the paper's 100 m/s"""
     out = []
     for vb in sorted(VBAR0, reverse=True):   # the paper's velocity first, then the dearer ones
         v0 = v0_of(shape, vb)
@@ -94,7 +99,7 @@ def eps_f_cases(shape: str, scale: str) -> List[sweep.Case]:
         # the same springs in LAMMPS' second implementation (moments in total form, both)
         out.append(bonded_case("lammps", shape, scale, v0, "elastic", lammps_bond="plugin"))
         out += [_rigid(c, shape, scale, v0) for c in ("yade", "liggghts")]
-    return out
+    return out + [_rigid(c, shape, scale, RIGID_REF_V0) for c in ("yade", "liggghts")]
 
 
 def a1_v0() -> float:

@@ -106,7 +106,8 @@ def lammps_bond_vars(m: Model) -> dict:
     overlay = m.options["bond_contact"] == "sum"
     if style == "plugin":
         from .plugin import bond_values
-        return {**bond_values(m), "lj12": 1.0 if overlay else 0.0}
+        return {**bond_values(m), "lj12": 1.0 if overlay else 0.0,
+                "bond_yield": m.options["bond_yield"]}
     if fail == "plastic":   # params refuses the pair; kept for models built without it
         raise ParameterError("option bond_failure = plastic cannot run in LAMMPS bpm/rotational: "
                              "it is elastic up to a force/torque threshold, with no plastic "

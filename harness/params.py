@@ -263,8 +263,9 @@ class Model:
         """values, options and derived numbers; lammps_bond only where it says something: for
         code lammps, or where it is not the default of the failure model (LAMMPS_BOND_DEFAULT)"""
         opts = dict(self.options)
-        if opts.get("vbar0_unit") == "yield":   # the default: keys as before the option
-            del opts["vbar0_unit"]
+        for k, default in (("vbar0_unit", "yield"), ("bond_yield", "hinge")):
+            if opts.get(k) == default:   # the default: keys as before the option
+                del opts[k]
         if (code != "lammps" and "lammps_bond" in opts
                 and opts["lammps_bond"] == LAMMPS_BOND_DEFAULT[opts["bond_failure"]]):
             del opts["lammps_bond"]
@@ -340,6 +341,11 @@ def make_model(grain: str = "sphere", options: Mapping[str, str] | None = None,
                 f"option lammps_bond = {opts['lammps_bond']!r} cannot run bond_failure = {fail}"
                 f" ({WHY_NOT_LAMMPS_BOND[fail]}); allowed with bond_failure = {fail}: "
                 f"{', '.join(LAMMPS_BOND_ALLOWED[fail])}")
+        if opts["bond_yield"] == "fibre" and (fail != "plastic" or opts["lammps_bond"] != "plugin"):
+            raise ParameterError(
+                f"option bond_yield = fibre needs bond_failure = plastic in the LAMMPS plugin "
+                f"(lammps_bond = plugin): it is a yield reading; here bond_failure = {fail}, "
+                f"lammps_bond = {opts['lammps_bond']}")
     m = Model(values=vals, options=opts, grain=grain, allow_unsafe_dt=allow_unsafe_dt,
               allow_unstable=allow_unstable)
     if vbar0 is not None:

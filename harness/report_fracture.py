@@ -300,12 +300,34 @@ def write() -> str:
         checks=_md(checks), cumulative=_md(exp) if len(exp) else "",
         max_dpsi=float((exp["psi (cumulative axial)"] - exp["psi (Fig. 9)"]).abs().max())
         if len(exp) else float("nan"),
-        bounds=_md(energy_bounds()),
+        bounds=_md(energy_bounds()), budget=_budget_md(measured_budget(tables)),
         n_agree=int((checks.verdict == "agrees").sum()) if len(checks) else 0,
         n_checks=int((checks.verdict != "not resolved").sum()) if len(checks) else 0)
     out = out_path("fracture_report.md")
     atomic_write(out, text)
     return out
+
+
+def _budget_md(b: pd.DataFrame) -> str:
+    return _md(b) if len(b) else "(no plugin run with a budget in the committed tables yet)"
+
+
+def measured_budget(tables: dict) -> pd.DataFrame:
+    """where the energy went in the LAMMPS plugin's plastic runs of Figs. 9 and 11 (the
+    tables' budget columns, run/energy.py), in % of the initial kinetic energy"""
+    cols = ["plastic_work", "friction", "dashpots", "kinetic_end", "energy_residual"]
+    rows = []
+    for fig in ("fig9", "fig11"):
+        d = tables[fig]
+        if "plastic_work_over_ke0" not in d:
+            continue
+        d = d[(d.connector == "plugin") & (d.failure == "plastic") & (d.status == "ok")
+              & d.plastic_work_over_ke0.notna()]
+        for _, r in d.sort_values(["vbar0", "eps_f"]).iterrows():
+            rows.append({"grain": r.grain, "vbar0": r.vbar0, "eps_f": f"{100 * r.eps_f:g}%",
+                         "psi %": 100 * r.psi,
+                         **{f"{c} %": 100 * r[f"{c}_over_ke0"] for c in cols}})
+    return pd.DataFrame(rows)
 
 
 def energy_bounds() -> pd.DataFrame:

@@ -130,6 +130,16 @@ BOND_OPTIONS: Dict[str, Dict[str, str]] = {
         "contact": "vbar0 = v0 / sqrt(K_n / (d_p rho_p)) (the Appendix's unit: its 0.13 is "
         "the 100 m/s of section 3; vbar0 = 0.226 is 177 m/s for rods)",
     },
+    # where a connector starts to yield (issue 16): the paper's B31 beam with an elastic-
+    # perfectly plastic material yields fibre by fibre; our connector per mode at once
+    "bond_yield": {
+        "hinge": "each mode yields as a whole at N_y, M_p, T_p (a plastic hinge; YADE's "
+        "BondWatch and the plugin's default); fails on eps_p = u_p/L + theta_p d/2L + "
+        "phi_p d/(2 sqrt3 L)",
+        "fibre": "the section's fibres are elastic-perfectly plastic: bending yields first at "
+        "the elastic moment (0.59 M_p), axial force and bending interact; fails on the "
+        "outermost fibre's equivalent plastic strain (plus twist's); the LAMMPS plugin only",
+    },
     # LAMMPS only; its default follows bond_failure (LAMMPS_BOND_DEFAULT), not the first listed
     "lammps_bond": {
         "plugin": "LAMMPS runs the connectors with our beam/plastic plugin (lammps_plugin/, "

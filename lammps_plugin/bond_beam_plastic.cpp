@@ -46,7 +46,8 @@ static const char *FIX_STYLE = "BEAM/PLASTIC/STATE";
 
 BondBeamPlastic::BondBeamPlastic(LAMMPS *_lmp) :
     Bond(_lmp), ka(nullptr), ks(nullptr), kb(nullptr), kt(nullptr), Ny(nullptr), Mp(nullptr),
-    Tp(nullptr), epsf(nullptr), Lb(nullptr), db(nullptr), log_every(1), fix_state(nullptr)
+    Tp(nullptr), epsf(nullptr), Lb(nullptr), db(nullptr), log_every(1), fibre(0),
+    fix_state(nullptr)
 {
   partial_flag = 1;    // broken bonds leave the bond lists
   writedata = 0;
@@ -91,7 +92,8 @@ void BondBeamPlastic::allocate()
 }
 
 /* ----------------------------------------------------------------------
-   bond_style beam/plastic [log N]   (N: steps between the broken-bond log's outputs)
+   bond_style beam/plastic [log N] [yield hinge|fibre]   (N: steps between the broken-bond
+   log's outputs; yield: the reading of first yield, docs/bond-mapping.md section 11)
 ------------------------------------------------------------------------- */
 
 void BondBeamPlastic::settings(int narg, char **arg)
@@ -103,6 +105,15 @@ void BondBeamPlastic::settings(int narg, char **arg)
       log_every = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
       if (log_every <= 0) error->all(FLERR, "bond_style beam/plastic: log N needs N > 0");
       iarg += 2;
+    } else if (strcmp(arg[iarg], "yield") == 0) {
+      if (iarg + 2 > narg) error->all(FLERR, "bond_style beam/plastic: yield needs hinge or fibre");
+      if (strcmp(arg[iarg + 1], "hinge") == 0)
+        fibre = 0;
+      else if (strcmp(arg[iarg + 1], "fibre") == 0)
+        fibre = 1;
+      else
+        error->all(FLERR, "bond_style beam/plastic: yield {} (allowed: hinge, fibre)", arg[iarg + 1]);
+      iarg += 2;
     } else
       error->all(FLERR, "bond_style beam/plastic: unknown keyword {}", arg[iarg]);
   }
@@ -112,11 +123,14 @@ void BondBeamPlastic::settings(int narg, char **arg)
 void BondBeamPlastic::ensure_fix()
 {
   Fix *f = modify->get_fix_by_id(FIX_ID);
-  if (!f) f = modify->add_fix(fmt::format("{} all {} {}", FIX_ID, FIX_STYLE, log_every));
+  const int nv = fibre ? FS::NVMAX : FS::NV0;
+  if (!f) f = modify->add_fix(fmt::format("{} all {} {} {}", FIX_ID, FIX_STYLE, log_every, nv));
   if (strcmp(f->style, FIX_STYLE) != 0)
     error->all(FLERR, "Bond style beam/plastic: fix ID {} is taken by another fix style", FIX_ID);
   fix_state = dynamic_cast<FixBeamPlasticState *>(f);
   if (!fix_state) error->all(FLERR, "Bond style beam/plastic: cannot use its fix {}", FIX_ID);
+  if (fix_state->nv != nv)
+    error->all(FLERR, "Bond style beam/plastic: its state was made for the other yield reading");
   f->nevery = log_every;
   f->local_freq = log_every;
 }
@@ -198,6 +212,91 @@ double BondBeamPlastic::equilibrium_distance(int i)
 
 /* ---------------------------------------------------------------------- */
 
+/* ----------------------------------------------------------------------
+   the fibre reading (bond_style ... yield fibre): the circular section as NFIB fibres of
+   elastic-perfectly plastic material (E from k_a, yield stress from N_y), each strained by
+   the axial stretch and the bending rotation over the length L (uniform curvature); the
+   section's axial force and bending moment are their sums, so yield begins at the outermost
+   fibre (the elastic moment, 0.59 M_p for a circle) and the moment tends to M_p, axial
+   force and bending interacting. Layout (unit radius): a centre fibre and 6 rings at r = k/6
+   of 16 fibres; ring areas by the trapezoid rule in r, the outer ring's and the centre's
+   set so that the area and the second moment are exact (first yield exact where a fibre
+   lies on the bending plane, else within cos(pi/16); M_p within 2%)
+------------------------------------------------------------------------- */
+
+namespace {
+constexpr int NRING = 6, NSECT = 16;
+struct Layout {
+  double y[FS::NFIB], z[FS::NFIB], w[FS::NFIB];    // position (unit radius), area / section
+  Layout()
+  {
+    const double pi = 3.14159265358979323846;
+    double ring[NRING + 1], r[NRING + 1];
+    double area = 0.0, inner_I = 0.0;
+    for (int k = 1; k <= NRING; k++) {
+      r[k] = double(k) / NRING;
+      ring[k] = 2.0 * pi * r[k] / NRING * (k == NRING ? 0.5 : 1.0);
+      if (k < NRING) inner_I += ring[k] * r[k] * r[k] / 2.0;
+    }
+    ring[NRING] = (pi / 4.0 - inner_I) / 0.5;    // the outer ring at r = 1 carries I = pi/4
+    for (int k = 1; k <= NRING; k++) area += ring[k];
+    int f = 0;
+    y[f] = z[f] = 0.0;
+    w[f++] = (pi - area) / pi;    // the centre: the rest of the area
+    for (int k = 1; k <= NRING; k++)
+      for (int j = 0; j < NSECT; j++, f++) {
+        const double th = (j + 0.5) * 2.0 * pi / NSECT;
+        y[f] = r[k] * std::cos(th);
+        z[f] = r[k] * std::sin(th);
+        w[f] = ring[k] / NSECT / pi;
+      }
+  }
+};
+const Layout &layout()
+{
+  static const Layout l;
+  return l;
+}
+}    // namespace
+
+double BondBeamPlastic::fibres(int type, double sbar, const double *a1, const double *b,
+                               double *st, double &N, double *M) const
+{
+  const Layout &ly = layout();
+  const double L = Lb[type], R = 0.5 * db[type], A = 0.25 * 3.14159265358979323846 * db[type] * db[type];
+  const double E = ka[type] * L / A, Y = Ny[type] / A;
+  // the section's frame in sphere 1's body frame: e1 _|_ a1, e2 = a1 x e1
+  double e1[3], e2[3], ref[3] = {1.0, 0.0, 0.0};
+  if (std::fabs(a1[0]) > 0.9) ref[0] = 0.0, ref[1] = 1.0;
+  cross(a1, ref, e1);
+  const double ne = norm(e1);
+  for (int k = 0; k < 3; k++) e1[k] /= ne;
+  cross(a1, e1, e2);
+  const double b1 = dot(b, e1), b2 = dot(b, e2), ea = sbar / L;
+  double *ep = st + FS::FIB, *eq = st + FS::FIB + FS::NFIB;
+  double Nsum = 0.0, my = 0.0, mz = 0.0, energy = 0.0, eqmax = 0.0;
+  for (int f = 0; f < FS::NFIB; f++) {
+    const double eps = ea + R * (ly.y[f] * b2 - ly.z[f] * b1) / L;
+    double sig = E * (eps - ep[f]);
+    if (std::fabs(sig) > Y) {    // return to the yield stress
+      const double dp = (std::fabs(sig) - Y) / E;
+      ep[f] += std::copysign(dp, sig);
+      eq[f] += dp;
+      sig = std::copysign(Y, sig);
+    }
+    if (eq[f] > eqmax) eqmax = eq[f];
+    const double Af = ly.w[f] * A;
+    Nsum += sig * Af;
+    my += sig * Af * R * ly.y[f];
+    mz += sig * Af * R * ly.z[f];
+    energy += 0.5 * Af * L * sig * sig / E;
+  }
+  N = Nsum;
+  for (int k = 0; k < 3; k++) M[k] = my * e2[k] - mz * e1[k];    // sum sig A_f (a1 x r_f)
+  st[FS::THP] = eqmax;    // the fibre reading's theta_p: the outermost fibre's plastic strain
+  return energy;
+}
+
 void BondBeamPlastic::init_state(int i1, int i2, double *st)
 {
   double **x = atom->x, **quat = atom->quat;
@@ -205,7 +304,7 @@ void BondBeamPlastic::init_state(int i1, int i2, double *st)
   const double r0 = norm(d);
   if (!(r0 > 0.0)) error->one(FLERR, "Bond style beam/plastic: two bonded spheres at one point");
   double n0[3] = {d[0] / r0, d[1] / r0, d[2] / r0};
-  for (int k = 0; k < FS::NV; k++) st[k] = 0.0;
+  for (int k = 0; k < fix_state->nv; k++) st[k] = 0.0;
   st[FS::FLAG] = 1.0;
   st[FS::R0] = r0;
   qrot_inv(quat[i1], n0, st + FS::A1);
@@ -235,8 +334,23 @@ void BondBeamPlastic::evaluate(int type, int i1, int i2, double *st, Out &o)
   qrot_inv(q2, D, e2);
   const double s1 = dot(e1, a1), s2 = dot(e2, a2), sbar = 0.5 * (s1 + s2);
   double up = st[FS::UP];
-  if (ka[type] * (sbar - up) > Ny[type]) up = sbar - Ny[type] / ka[type];    // tension yield
-  st[FS::UP] = up;
+  // the fibre reading: the section's axial force and bending moment from its fibres, at the
+  // relative rotation phi = log(R1^T R2 C^T) (below); k_a (sbar - up) is then that force
+  double q1c[4], qcc[4], tmp[4], Dq[4], phi[3], Mfib[3] = {0.0, 0.0, 0.0}, Efib = 0.0;
+  qconj(q1, q1c);
+  qconj(st + FS::QC, qcc);
+  qmul(q1c, q2, tmp);
+  qmul(tmp, qcc, Dq);
+  qlog(Dq, phi);
+  if (fibre) {
+    const double tw = dot(phi, a1);
+    double bb[3], Nf;
+    for (int k = 0; k < 3; k++) bb[k] = phi[k] - tw * a1[k];
+    Efib = fibres(type, sbar, a1, bb, st, Nf, Mfib);
+    up = sbar - Nf / ka[type];
+  } else if (ka[type] * (sbar - up) > Ny[type])
+    up = sbar - Ny[type] / ka[type];    // tension yield
+  st[FS::UP] = fibre ? 0.0 : up;
 
   double f1[3], f2[3], F1[3], F2[3], t1[3], t2[3];
   double E = 0.0;
@@ -246,8 +360,12 @@ void BondBeamPlastic::evaluate(int type, int i1, int i2, double *st, Out &o)
     f1[k] = 0.5 * (ka[type] * (s1 - up) * a1[k] + ks[type] * t1[k]);
     f2[k] = 0.5 * (ka[type] * (s2 - up) * a2[k] + ks[type] * t2[k]);
   }
-  E += 0.25 * (ka[type] * ((s1 - up) * (s1 - up) + (s2 - up) * (s2 - up)) +
-               ks[type] * (dot(t1, t1) + dot(t2, t2)));
+  if (fibre)    // the fibres hold the axial (and bending) energy; the ends' difference stays
+    E += Efib + 0.25 * (ka[type] * ((s1 - sbar) * (s1 - sbar) + (s2 - sbar) * (s2 - sbar)) +
+                        ks[type] * (dot(t1, t1) + dot(t2, t2)));
+  else
+    E += 0.25 * (ka[type] * ((s1 - up) * (s1 - up) + (s2 - up) * (s2 - up)) +
+                 ks[type] * (dot(t1, t1) + dot(t2, t2)));
   qrot(q1, f1, F1);
   qrot(q2, f2, F2);
   double F[3] = {F1[0] + F2[0], F1[1] + F2[1], F1[2] + F2[2]};
@@ -260,18 +378,12 @@ void BondBeamPlastic::evaluate(int type, int i1, int i2, double *st, Out &o)
   cross(D, F2, c);
   for (int k = 0; k < 3; k++) o.T2[k] = 0.5 * r0 * o.T2[k] + c[k];
 
-  // ---- bending and twist: phi = log(R1^T R2 C^T) in sphere 1's frame --------------------
-  double q1c[4], qcc[4], tmp[4], Dq[4], phi[3];
-  qconj(q1, q1c);
-  qconj(st + FS::QC, qcc);
-  qmul(q1c, q2, tmp);
-  qmul(tmp, qcc, Dq);
-  qlog(Dq, phi);
+  // ---- bending and twist: phi = log(R1^T R2 C^T) in sphere 1's frame (above) -----------
   double t = dot(phi, a1), b[3];
   for (int k = 0; k < 3; k++) b[k] = phi[k] - t * a1[k];
   double bm = norm(b);
   bool flowed = false;
-  if (kb[type] * bm > Mp[type]) {    // bending yield: |M_b| capped at M_p
+  if (!fibre && kb[type] * bm > Mp[type]) {    // bending yield: |M_b| capped at M_p
     const double bnew = Mp[type] / kb[type];
     st[FS::THP] += bm - bnew;
     for (int k = 0; k < 3; k++) b[k] *= bnew / bm;
@@ -294,19 +406,21 @@ void BondBeamPlastic::evaluate(int type, int i1, int i2, double *st, Out &o)
     qnormalize(st + FS::QC);
   }
   double g[3], m[3], M[3];
-  for (int k = 0; k < 3; k++) g[k] = kt[type] * t * a1[k] + kb[type] * b[k];
+  for (int k = 0; k < 3; k++) g[k] = kt[type] * t * a1[k] + (fibre ? Mfib[k] : kb[type] * b[k]);
   jlinvT(phi, g, m);
   qrot(q1, m, M);
   for (int k = 0; k < 3; k++) {
     o.T1[k] += M[k];
     o.T2[k] -= M[k];
   }
-  E += 0.5 * kt[type] * t * t + 0.5 * kb[type] * bm * bm;
+  E += 0.5 * kt[type] * t * t + (fibre ? 0.0 : 0.5 * kb[type] * bm * bm);
 
   // ---- what it carries, and its plastic strain ------------------------------------------
   const double L = Lb[type], dd = db[type];
-  st[FS::EPS] = st[FS::UP] / L + st[FS::THP] * dd / (2.0 * L) +
-      st[FS::PHP] * dd / (2.0 * std::sqrt(3.0) * L);
+  // the fibre reading: the outermost fibre's equivalent plastic strain (in THP) and twist's
+  st[FS::EPS] = fibre ? st[FS::THP] + st[FS::PHP] * dd / (2.0 * std::sqrt(3.0) * L)
+                      : st[FS::UP] / L + st[FS::THP] * dd / (2.0 * L) +
+                        st[FS::PHP] * dd / (2.0 * std::sqrt(3.0) * L);
   o.energy = E;
   o.N = ka[type] * (sbar - up);
   const double r = norm(d);
@@ -314,7 +428,7 @@ void BondBeamPlastic::evaluate(int type, int i1, int i2, double *st, Out &o)
   double Fs[3];
   for (int k = 0; k < 3; k++) Fs[k] = F[k] - Fn * d[k] / r;
   o.V = norm(Fs);
-  o.Mb = kb[type] * bm;
+  o.Mb = fibre ? norm(Mfib) : kb[type] * bm;
   o.Mt = kt[type] * t;
 }
 
@@ -330,7 +444,8 @@ void BondBeamPlastic::compute(int eflag, int vflag)
   const int nbondlist = neighbor->nbondlist;
   const int nlocal = atom->nlocal;
   const int newton_bond = force->newton_bond;
-  double st[FS::NV];
+  double st[FS::NVMAX];
+  const size_t bytes = sizeof(double) * fix_state->nv;
   Out o;
 
   for (int n = 0; n < nbondlist; n++) {
@@ -343,14 +458,13 @@ void BondBeamPlastic::compute(int eflag, int vflag)
     const int m2 = (i2 < nlocal) ? fix_state->find_slot(i2, tag[i1]) : -1;
     if (m1 < 0 && m2 < 0)
       error->one(FLERR, "Bond style beam/plastic: bond {}-{} has no owner here", tag[i1], tag[i2]);
-    memcpy(st, (m1 >= 0) ? fix_state->slot(i1, m1) : fix_state->slot(i2, m2),
-           sizeof(double) * FS::NV);
+    memcpy(st, (m1 >= 0) ? fix_state->slot(i1, m1) : fix_state->slot(i2, m2), bytes);
     if (st[FS::FLAG] == 0.0) init_state(i1, i2, st);
 
     evaluate(type, i1, i2, st, o);
 
-    if (m1 >= 0) memcpy(fix_state->slot(i1, m1), st, sizeof(double) * FS::NV);
-    if (m2 >= 0) memcpy(fix_state->slot(i2, m2), st, sizeof(double) * FS::NV);
+    if (m1 >= 0) memcpy(fix_state->slot(i1, m1), st, bytes);
+    if (m2 >= 0) memcpy(fix_state->slot(i2, m2), st, bytes);
 
     if (newton_bond || i1 < nlocal) {
       for (int k = 0; k < 3; k++) {
@@ -381,6 +495,13 @@ void BondBeamPlastic::plastic_work(int type, const double *st, double *w) const
 {
   const double lv[3] = {Ny[type], Mp[type], Tp[type]}, pl[3] = {st[FS::UP], st[FS::THP], st[FS::PHP]};
   for (int k = 0; k < 3; k++) w[k] = (pl[k] != 0.0) ? lv[k] * pl[k] : 0.0;    // inf * 0
+  if (fibre) {    // the fibres' work (axial and bending together) in the bending slot
+    const Layout &ly = layout();
+    const double A = 0.25 * 3.14159265358979323846 * db[type] * db[type], Y = Ny[type] / A;
+    w[0] = w[1] = 0.0;
+    for (int f = 0; f < FS::NFIB; f++)
+      if (st[FS::FIB + FS::NFIB + f] != 0.0) w[1] += Y * ly.w[f] * A * Lb[type] * st[FS::FIB + FS::NFIB + f];
+  }
 }
 
 /* ----------------------------------------------------------------------
@@ -400,9 +521,9 @@ double BondBeamPlastic::single(int type, double rsq, int i, int j, double &fforc
   const int m1 = (i1 < nlocal) ? fix_state->find_slot(i1, tag[i2]) : -1;
   const int m2 = (i2 < nlocal) ? fix_state->find_slot(i2, tag[i1]) : -1;
   if (m1 < 0 && m2 < 0) return 0.0;
-  double st[FS::NV];
+  double st[FS::NVMAX];
   memcpy(st, (m1 >= 0) ? fix_state->slot(i1, m1) : fix_state->slot(i2, m2),
-         sizeof(double) * FS::NV);
+         sizeof(double) * fix_state->nv);
   if (st[FS::FLAG] == 0.0) return 0.0;
   Out o;
   evaluate(type, i1, i2, st, o);
@@ -443,12 +564,17 @@ void BondBeamPlastic::read_restart(FILE *fp)
 void BondBeamPlastic::write_restart_settings(FILE *fp)
 {
   fwrite(&log_every, sizeof(int), 1, fp);
+  fwrite(&fibre, sizeof(int), 1, fp);
 }
 
 void BondBeamPlastic::read_restart_settings(FILE *fp)
 {
-  if (comm->me == 0) utils::sfread(FLERR, &log_every, sizeof(int), 1, fp, nullptr, error);
+  if (comm->me == 0) {
+    utils::sfread(FLERR, &log_every, sizeof(int), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &fibre, sizeof(int), 1, fp, nullptr, error);
+  }
   MPI_Bcast(&log_every, 1, MPI_INT, 0, world);
+  MPI_Bcast(&fibre, 1, MPI_INT, 0, world);
 }
 
 double BondBeamPlastic::memory_usage()

@@ -45,6 +45,7 @@ class BondBeamPlastic : public Bond {
  protected:
   double *ka, *ks, *kb, *kt, *Ny, *Mp, *Tp, *epsf, *Lb, *db;
   int log_every;
+  int fibre;    // yield reading: 0 hinge per mode (default), 1 fibres of the section
   FixBeamPlasticState *fix_state;
 
   void allocate();
@@ -52,6 +53,11 @@ class BondBeamPlastic : public Bond {
   void init_state(int i1, int i2, double *st);
   // forces, torques and energy of one connector; updates st (plastic parts) in place
   void evaluate(int type, int i1, int i2, double *st, Out &o);
+  // the fibre reading: axial force and bending moment (body-1 frame) of the section at axial
+  // stretch sbar and bending rotation b; updates the fibres' plastic strains in st; returns
+  // the fibres' elastic energy
+  double fibres(int type, double sbar, const double *a1, const double *b, double *st, double &N,
+                double *M) const;
 };
 
 }    // namespace LAMMPS_NS

@@ -21,8 +21,11 @@ FixBeamPlasticState::FixBeamPlasticState(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), state(nullptr), nbroken_local(0), eps_broken_max(0.0), e_released(0.0), nmax_local(0)
 {
   w_broken[0] = w_broken[1] = w_broken[2] = 0.0;
-  if (narg != 4) error->all(FLERR, "Illegal fix BEAM/PLASTIC/STATE command (made by bond style beam/plastic)");
+  if (narg != 4 && narg != 5)
+    error->all(FLERR, "Illegal fix BEAM/PLASTIC/STATE command (made by bond style beam/plastic)");
   nevery = utils::inumeric(FLERR, arg[3], false, lmp);
+  nv = (narg == 5) ? utils::inumeric(FLERR, arg[4], false, lmp) : NV0;
+  if (nv != NV0 && nv != NVMAX) error->all(FLERR, "fix BEAM/PLASTIC/STATE: values per slot {} or {}", (int) NV0, (int) NVMAX);
   if (nevery <= 0) error->all(FLERR, "fix BEAM/PLASTIC/STATE: the log interval must be > 0");
   nslot = atom->bond_per_atom;
   if (nslot <= 0) error->all(FLERR, "Bond style beam/plastic needs atoms with bonds (bond/per/atom > 0)");
@@ -30,7 +33,7 @@ FixBeamPlasticState::FixBeamPlasticState(LAMMPS *lmp, int narg, char **arg) :
   restart_global = 1;
   restart_peratom = 1;
   create_attribute = 1;
-  maxexchange = nslot * NV;
+  maxexchange = nslot * nv;
   scalar_flag = 1;
   extscalar = 0;
   vector_flag = 1;
@@ -87,8 +90,8 @@ void FixBeamPlasticState::remove_slot(int i, int m)
   const int last = num_bond[i] - 1;
   atom->bond_type[i][m] = atom->bond_type[i][last];
   atom->bond_atom[i][m] = atom->bond_atom[i][last];
-  if (m != last) memcpy(slot(i, m), slot(i, last), NV * sizeof(double));
-  memset(slot(i, last), 0, NV * sizeof(double));
+  if (m != last) memcpy(slot(i, m), slot(i, last), nv * sizeof(double));
+  memset(slot(i, last), 0, nv * sizeof(double));
   atom->bond_type[i][last] = 0;
   num_bond[i]--;
 }
@@ -285,36 +288,36 @@ double FixBeamPlasticState::compute_vector(int n)
 
 void FixBeamPlasticState::grow_arrays(int nmax)
 {
-  memory->grow(state, nmax, nslot * NV, "beam/plastic:state");
+  memory->grow(state, nmax, nslot * nv, "beam/plastic:state");
 }
 
 void FixBeamPlasticState::copy_arrays(int i, int j, int)
 {
-  memcpy(state[j], state[i], sizeof(double) * nslot * NV);
+  memcpy(state[j], state[i], sizeof(double) * nslot * nv);
 }
 
 void FixBeamPlasticState::set_arrays(int i)
 {
-  memset(state[i], 0, sizeof(double) * nslot * NV);
+  memset(state[i], 0, sizeof(double) * nslot * nv);
 }
 
 int FixBeamPlasticState::pack_exchange(int i, double *buf)
 {
-  for (int k = 0; k < nslot * NV; k++) buf[k] = state[i][k];
-  return nslot * NV;
+  for (int k = 0; k < nslot * nv; k++) buf[k] = state[i][k];
+  return nslot * nv;
 }
 
 int FixBeamPlasticState::unpack_exchange(int nlocal, double *buf)
 {
-  for (int k = 0; k < nslot * NV; k++) state[nlocal][k] = buf[k];
-  return nslot * NV;
+  for (int k = 0; k < nslot * nv; k++) state[nlocal][k] = buf[k];
+  return nslot * nv;
 }
 
 int FixBeamPlasticState::pack_restart(int i, double *buf)
 {
-  buf[0] = nslot * NV + 1;
-  for (int k = 0; k < nslot * NV; k++) buf[k + 1] = state[i][k];
-  return nslot * NV + 1;
+  buf[0] = nslot * nv + 1;
+  for (int k = 0; k < nslot * nv; k++) buf[k + 1] = state[i][k];
+  return nslot * nv + 1;
 }
 
 void FixBeamPlasticState::unpack_restart(int nlocal, int nth)
@@ -324,19 +327,19 @@ void FixBeamPlasticState::unpack_restart(int nlocal, int nth)
   for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
   const int n = static_cast<int>(extra[nlocal][m]) - 1;
   m++;
-  if (n != nslot * NV)
+  if (n != nslot * nv)
     error->one(FLERR, "Bond style beam/plastic: the restart file's bond slots per atom differ");
   for (int k = 0; k < n; k++) state[nlocal][k] = extra[nlocal][m++];
 }
 
 int FixBeamPlasticState::size_restart(int)
 {
-  return nslot * NV + 1;
+  return nslot * nv + 1;
 }
 
 int FixBeamPlasticState::maxsize_restart()
 {
-  return nslot * NV + 1;
+  return nslot * nv + 1;
 }
 
 void FixBeamPlasticState::write_restart(FILE *fp)
@@ -364,5 +367,5 @@ void FixBeamPlasticState::restart(char *buf)
 
 double FixBeamPlasticState::memory_usage()
 {
-  return (double) atom->nmax * nslot * NV * sizeof(double) + pending.size() * sizeof(double);
+  return (double) atom->nmax * nslot * nv * sizeof(double) + pending.size() * sizeof(double);
 }

@@ -24,7 +24,10 @@ class FixBeamPlasticState : public Fix {
     THP = 13,      // accumulated plastic bending rotation theta_p
     PHP = 14,      // accumulated plastic twist phi_p
     EPS = 15,      // plastic strain eps_p at the last evaluation
-    NV = 16
+    NV0 = 16,      // values of the hinge reading; the fibre reading adds 2 per fibre:
+    FIB = 16,      //   plastic strain of each fibre, then each one's equivalent plastic strain
+    NFIB = 97,     // fibres of the circular section (bond_beam_plastic.cpp)
+    NVMAX = NV0 + 2 * NFIB
   };
   static constexpr int NLOG = 8;    // columns of the broken-bond log
 
@@ -53,7 +56,8 @@ class FixBeamPlasticState : public Fix {
   void restart(char *) override;
   double memory_usage() override;
 
-  double *slot(int i, int m) { return state[i] + m * NV; }
+  double *slot(int i, int m) { return state[i] + m * nv; }
+  int nv;    // values per bond slot: NV0 (hinge) or NVMAX (fibre)
   int find_slot(int i, tagint partner) const;
   // a connector failed: drop it from both spheres' bond lists (where owned), log it once,
   // and let the pair style see the two spheres again

@@ -292,3 +292,43 @@ def test_plugin_energy_budget_closes_and_changes_nothing(tmp_path):
     assert b["plastic_work_over_ke0"] > 0.01
     plain = _energy_scene(tmp_path, 0)
     assert open(out + ".final").read() == open(plain + ".final").read()
+
+
+# ------------------------------------------------------------------------------------------
+def test_plugin_fibre_reading_yields_at_the_elastic_moment(tmp_path):
+    # bond_style ... yield fibre (option bond_yield = fibre): quasi-static bending to 40 times
+    # the hinge's yield rotation. Elastic with k_b (the fibres' second moment is exact) until
+    # the outermost fibre yields, at the circle's elastic moment Y I/(d/2) = (3 pi/16) M_p =
+    # 0.589 M_p, late by at most 1/cos(pi/16) - 1 = 2% (16 fibres a ring; measured 0.600);
+    # then the moment tends to M_p (measured 0.9995 at 40x, within the layout's 2%). A pull
+    # yields every fibre at once: N_y exactly, as the hinge reading
+    m = _model()
+    b = m.beam
+    M_e = 3 * math.pi / 16 * b.M_p
+    out = str(tmp_path / "bend.txt")
+    plugin.run_deck("in.plugin_cantilever", {
+        "d_p": m.d_p, "density": m.rho_p, "mode": "bend", "amp": 40 * b.M_p / b.k_bend,
+        "nload": 400, "path": "up", "out": out, "yield": "fibre",
+        **plugin.bond_values(make_model(grain="rod3-bonded", eps_f=10.0))}, str(tmp_path))
+    d = pd.read_csv(out, sep=r"\s+", comment="#")
+    lin = (np.abs(d.Mb - b.k_bend * d.s) > 1e-9 * b.M_p).to_numpy()
+    k = int(np.argmax(lin))
+    assert M_e * (1 - 0.0025) <= d.Mb.iloc[k] and d.Mb.iloc[k - 1] <= M_e / math.cos(math.pi / 16)
+    assert abs(d.Mb.iloc[-1] / b.M_p - 1) < 0.02
+    out = str(tmp_path / "pull.txt")
+    plugin.run_deck("in.plugin_cantilever", {
+        "d_p": m.d_p, "density": m.rho_p, "mode": "pull", "amp": 5 * b.N_y / b.k_axial,
+        "nload": 100, "path": "up", "out": out, "yield": "fibre",
+        **plugin.bond_values(make_model(grain="rod3-bonded", eps_f=10.0))}, str(tmp_path))
+    d = pd.read_csv(out, sep=r"\s+", comment="#")
+    assert d.N.iloc[-1] == pytest.approx(b.N_y, rel=1e-12)
+
+
+def test_fibre_reading_is_the_plugins_only():
+    from harness.params import ParameterError
+    with pytest.raises(ParameterError, match="bond_yield = fibre needs bond_failure = plastic"):
+        make_model(grain="rod3-bonded", options={"bond_yield": "fibre", "bond_failure": "brittle"})
+    from harness.run import impact
+    m = make_model(grain="rod3-bonded", options={"bond_yield": "fibre"})
+    with pytest.raises(ParameterError, match="runs in code lammps"):
+        impact.validate_case("yade", "rod3-bonded", m.alpha, m)

@@ -51,6 +51,10 @@ def validate_case(code: str, grain: str, alpha: float, m, slug: bool = True) -> 
     if m.bonded and code not in ("yade", "lammps", "liggghts"):
         raise ParameterError(f"parameter grain: {grain} (connectors) runs with code yade, "
                              f"lammps or liggghts (its bond package), not {code}")
+    if m.bonded and m.options.get("bond_yield") == "fibre" and code != "lammps":
+        raise ParameterError(f"option bond_yield = fibre runs in code lammps (the beam/plastic "
+                             f"plugin), not {code}: YADE's and LIGGGHTS' connectors yield per "
+                             f"mode (bond_yield = hinge)")
     if code == "lammps" and not m.bonded:
         raise ParameterError(f"code lammps runs the bonded grains (rod3-bonded, cube8-bonded ...),"
                              f" not {grain}: the rigid grains' second code is liggghts")
