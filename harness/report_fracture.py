@@ -301,6 +301,7 @@ def write() -> str:
         max_dpsi=float((exp["psi (cumulative axial)"] - exp["psi (Fig. 9)"]).abs().max())
         if len(exp) else float("nan"),
         bounds=_md(energy_bounds()), budget=_budget_md(measured_budget(tables)),
+        budget_note=budget_note(measured_budget(tables)),
         n_agree=int((checks.verdict == "agrees").sum()) if len(checks) else 0,
         n_checks=int((checks.verdict != "not resolved").sum()) if len(checks) else 0)
     out = out_path("fracture_report.md")
@@ -310,6 +311,19 @@ def write() -> str:
 
 def _budget_md(b: pd.DataFrame) -> str:
     return _md(b) if len(b) else "(no plugin run with a budget in the committed tables yet)"
+
+
+def budget_note(b: pd.DataFrame) -> str:
+    """what the measured budget says about the bound, from its numbers"""
+    if not len(b):
+        return ""
+    w, fr, dp = b["plastic_work %"], b["friction %"], b["dashpots %"]
+    return (f"Measured over these {len(b)} runs: the connectors' plastic work is "
+            f"{w.min():.1f}-{w.max():.1f}% of the initial kinetic energy, friction "
+            f"{fr.min():.0f}-{fr.max():.0f}% and the dashpots {dp.min():.0f}-{dp.max():.0f}%; the "
+            f"largest residual is {b['energy_residual %'].abs().max():.2f}%. The bound above "
+            f"gives the connectors all of it: they receive at most {w.max():.1f}%, so the psi "
+            f"that energy allows is that fraction of the bound.")
 
 
 def measured_budget(tables: dict) -> pd.DataFrame:
