@@ -1,8 +1,7 @@
 """The parameter model: the paper's table as the single source of truth.
 
-Everything a deck or script needs is computed here from the handful of numbers in
-Goel, Wadley & Deshpande, section 2.4 (and 2.1-2.3 for geometry and the slug).
-Nothing derived is typed in by hand anywhere else in the repository.
+Everything a deck or script needs is computed here from the handful of numbers in Goel,
+Wadley & Deshpande, section 2.4 (2.1-2.3: geometry, slug); nothing derived is typed elsewhere.
 
 Where the paper is ambiguous, the reading is a named *option* (see ``OPTIONS``);
 every output records the options that produced it. The table itself (defaults, units, ranges,
@@ -291,6 +290,24 @@ def _coerce(name: str, raw: Any) -> Any:
                              f"{spec.range_text()} {spec.unit}") from None
 
 
+def _bond_options(opts: dict, lammps_bond_given: bool) -> None:
+    """the connectors' options that depend on each other: lammps_bond's default and allowed
+    values follow bond_failure; bond_yield = fibre is the plugin's plastic connector only"""
+    fail = opts["bond_failure"]
+    if not lammps_bond_given:
+        opts["lammps_bond"] = LAMMPS_BOND_DEFAULT[fail]
+    elif opts["lammps_bond"] not in LAMMPS_BOND_ALLOWED[fail]:
+        raise ParameterError(
+            f"option lammps_bond = {opts['lammps_bond']!r} cannot run bond_failure = {fail}"
+            f" ({WHY_NOT_LAMMPS_BOND[fail]}); allowed with bond_failure = {fail}: "
+            f"{', '.join(LAMMPS_BOND_ALLOWED[fail])}")
+    if opts["bond_yield"] == "fibre" and (fail != "plastic" or opts["lammps_bond"] != "plugin"):
+        raise ParameterError(
+            f"option bond_yield = fibre needs bond_failure = plastic in the LAMMPS plugin "
+            f"(lammps_bond = plugin): it is a yield reading; here bond_failure = {fail}, "
+            f"lammps_bond = {opts['lammps_bond']}")
+
+
 def make_model(grain: str = "sphere", options: Mapping[str, str] | None = None,
                allow_unsafe_dt: bool = False, allow_unstable: bool = False,
                **values: Any) -> Model:
@@ -333,19 +350,7 @@ def make_model(grain: str = "sphere", options: Mapping[str, str] | None = None,
                                  f"{', '.join(options_known[k])}")
         opts[k] = v
     if bonded:
-        fail = opts["bond_failure"]
-        if "lammps_bond" not in (options or {}):
-            opts["lammps_bond"] = LAMMPS_BOND_DEFAULT[fail]
-        elif opts["lammps_bond"] not in LAMMPS_BOND_ALLOWED[fail]:
-            raise ParameterError(
-                f"option lammps_bond = {opts['lammps_bond']!r} cannot run bond_failure = {fail}"
-                f" ({WHY_NOT_LAMMPS_BOND[fail]}); allowed with bond_failure = {fail}: "
-                f"{', '.join(LAMMPS_BOND_ALLOWED[fail])}")
-        if opts["bond_yield"] == "fibre" and (fail != "plastic" or opts["lammps_bond"] != "plugin"):
-            raise ParameterError(
-                f"option bond_yield = fibre needs bond_failure = plastic in the LAMMPS plugin "
-                f"(lammps_bond = plugin): it is a yield reading; here bond_failure = {fail}, "
-                f"lammps_bond = {opts['lammps_bond']}")
+        _bond_options(opts, "lammps_bond" in (options or {}))
     m = Model(values=vals, options=opts, grain=grain, allow_unsafe_dt=allow_unsafe_dt,
               allow_unstable=allow_unstable)
     if vbar0 is not None:
