@@ -276,7 +276,7 @@ def build_parser() -> argparse.ArgumentParser:
     hr = sub.add_parser("hand-runs", help="each deck's hand-run defaults (the harness' values "
                         "for one smoke case) and the reference of its hand run")
     hr.add_argument("decks", nargs="*", metavar="DECK",
-                    help="these only (default: all): " + ", ".join(sorted(hand_runs.DECKS)))
+                    help="these only (default: all): " + ", ".join(hand_runs.ALL))
     hr.set_defaults(func=lambda args: hand_runs.main(args.decks))
     cr = sub.add_parser("check-results", help="regenerate every committed figure, table and "
                         "report from committed data into a temporary folder and compare")

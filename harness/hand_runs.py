@@ -11,6 +11,9 @@ beside them, and a reference made by the hand run itself (LAMMPS' examples/ conv
     .venv/bin/lmp -in lammps_decks/in.bonded_impact
     .venv/bin/lmp -in lammps_decks/in.bonded_impact_plugin   (our plugin, built by install.sh)
     .venv/liggghts_ff/lmp_auto -in liggghts_decks/in.bonded_impact   (LIGGGHTS' bond package)
+    .venv/bin/lmp -in lammps_decks/in.sphere_pair      (the verification decks: sphere_pair,
+    liggghts -in liggghts_decks/in.sphere_wall          sphere_wall, grain_wall in both codes,
+    yade -n -x yade_scripts/contact_cases.py            YADE's contact_cases: one case each)
 
 The harness passes every variable a default exists for (codes.check_deck_defaults; a YADE
 table has every column), and the defaults are not part of a result's key (codes.scene_text)."""
@@ -55,11 +58,40 @@ DECKS = {
                                              ("forces", "watch", "final", "bonds_out")),
 }
 
+# the contact law's verification decks (harness/verification.py) -> (code, the verification
+# case it runs by hand: a damped head-on pair, an oblique frictional impact on the plane, a
+# rod landing flat, all at the paper's t_e/10)
+_V = {"in.sphere_pair": "normal_pair_e0.7_dt10", "in.sphere_wall": "oblique_mu0.5_a30_dt10",
+      "in.grain_wall": "grain_rod3_flat_dt10"}
+VERIFY = {**{f"{d}/{k}": (c, v) for d, c in (("lammps_decks", "lammps"),
+                                             ("liggghts_decks", "liggghts")) for k, v in _V.items()},
+          "yade_scripts/contact_cases.py": ("yade", "oblique_mu0.5_a30_dt10")}
+ALL = sorted(DECKS) + sorted(VERIFY)
+
+
+def _verify_case(deck: str):
+    from .verification import default_cases
+    return next(c for c in default_cases() if c.name == VERIFY[deck][1])
+
+
+def _outputs(deck: str) -> tuple:
+    if deck in VERIFY:
+        return ("outdir",) if VERIFY[deck][0] == "yade" else ("traj",)
+    return DECKS[deck][2]
+
+
+def _case_name(deck: str) -> str:
+    if deck in VERIFY:
+        return f"verification {VERIFY[deck][1]}"
+    case = DECKS[deck][1]
+    return f"{case.scale} {case.name}"
+
 
 def _dirs(deck: str):
     """(code, the deck's folder, its defaults folder)"""
     decks = os.path.join(codes.REPO, os.path.dirname(deck))
-    return DECKS[deck][0], decks, os.path.join(decks, "defaults")
+    code = VERIFY[deck][0] if deck in VERIFY else DECKS[deck][0]
+    return code, decks, os.path.join(decks, "defaults")
 
 
 def _stem(deck: str) -> str:
@@ -69,11 +101,16 @@ def _stem(deck: str) -> str:
 
 def captured_args(deck: str, work: str) -> dict:
     """the -var values the harness passes for the deck's case (its files copied to work)"""
-    code, case, _ = DECKS[deck]
     try:
         with codes.capture(work):
-            impact.run_case(case.code, case.grain, case.alpha, case.scale, case.model,
-                            os.path.join(work, "out"), snap_tbar=case.snapshots)
+            if deck in VERIFY:
+                from .params import make_model
+                from .verification import run_suite
+                run_suite(VERIFY[deck][0], make_model(), [_verify_case(deck)], workdir=work)
+            else:
+                case = DECKS[deck][1]
+                impact.run_case(case.code, case.grain, case.alpha, case.scale, case.model,
+                                os.path.join(work, "out"), snap_tbar=case.snapshots)
     except codes.Captured as got:
         a = got.args
         if got.code == "yade":          # the table: a header line and one line of values
@@ -88,7 +125,7 @@ def _localised(deck: str, values: dict, work: str, out: str) -> dict:
     """the harness' values for a hand run: outputs in the working folder, no snapshots, the
     input files the harness wrote copied beside the defaults"""
     code, _, _ = _dirs(deck)
-    _, _, outputs = DECKS[deck]
+    outputs = _outputs(deck)
     stem, got = _stem(deck), {}
     for k, v in values.items():
         if k == "deck_dir":
@@ -125,11 +162,10 @@ def write_defaults(deck: str) -> str:
     """defaults/<deck>.in (a YADE script's defaults/<script>.table) and its input files, from
     the harness' own values for the deck's case"""
     code, _, out = _dirs(deck)
-    _, case, _ = DECKS[deck]
     os.makedirs(out, exist_ok=True)
     with tempfile.TemporaryDirectory() as work:
         values = _localised(deck, captured_args(deck, work), work, out)
-    what = f"the harness' values for {case.scale} {case.name} (python -m harness hand-runs)"
+    what = f"the harness' values for {_case_name(deck)} (python -m harness hand-runs)"
     if code == "yade":   # YADE's parameter table: no comment lines, the header first
         path = os.path.join(out, f"{_stem(deck)}.table")
         text = " ".join(values) + "\n" + " ".join(values.values()) + "\n"
@@ -192,6 +228,22 @@ def momenta(deck: str, cwd: str) -> dict:
     return impulse.momenta(_forces(deck, cwd), ref["dt"], ref["I0"])
 
 
+def _traj(deck: str, cwd: str) -> pd.DataFrame:
+    name = VERIFY[deck][1] + ".traj"
+    if VERIFY[deck][0] == "yade":
+        return pd.read_csv(os.path.join(cwd, name))
+    return pd.read_csv(os.path.join(cwd, f"{_stem(deck)}.{name}"), sep=r"\s+")
+
+
+def result(deck: str, cwd: str) -> dict:
+    """what a hand run gives: the transmitted momenta (impact decks) or the verification's
+    measured quantities (restitution, contact time, rebound) from its trajectory"""
+    if deck not in VERIFY:
+        return momenta(deck, cwd)
+    from .verification import measure
+    return measure(_verify_case(deck), _traj(deck, cwd), reference(deck)["dt"])
+
+
 def ref_path(deck: str) -> str:
     return os.path.join(_dirs(deck)[2], f"{_stem(deck)}.ref.json")
 
@@ -201,15 +253,33 @@ def reference(deck: str) -> dict:
         return json.load(f)
 
 
+def _verify_reference(deck: str, work: str) -> dict:
+    from .params import make_model
+    from .verification import run_suite
+    case, code = _verify_case(deck), VERIFY[deck][0]
+    m = case.model(make_model())
+    doc = run_suite(code, make_model(), [case])
+    ref = {"deck": deck, "case": f"verification/{case.name}", "dt": m.dt,
+           "code_version": doc["code_version"],
+           "harness": {t["quantity"]: t["measured"] for t in doc["tests"]}}
+    write_json(ref_path(deck), {**ref, "hand_run": {}})   # its dt, for result()
+    ref["hand_run"] = {q: v for q, v in result(deck, work).items() if q in ref["harness"]}
+    return ref
+
+
 def write_reference(deck: str) -> dict:
-    """run the deck by hand; keep its log (log.<deck>.ref) and its momenta, with the harness'
-    own run of the same case beside them"""
-    _, _, out = _dirs(deck)
-    _, case, _ = DECKS[deck]
+    """run the deck by hand; keep its log (log.<deck>.ref) and its momenta (a verification
+    deck: its measured quantities), with the harness' own run of the same case beside them"""
+    code, _, out = _dirs(deck)
     with tempfile.TemporaryDirectory() as work:
         res = hand_run(deck, work, log=os.path.join(out, f"log.{_stem(deck)}.ref"))
         if res.returncode != 0:
-            raise codes.CodeError(DECKS[deck][0], f"hand run of {deck} failed", res.stdout)
+            raise codes.CodeError(code, f"hand run of {deck} failed", res.stdout)
+        if deck in VERIFY:
+            ref = _verify_reference(deck, work)
+            write_json(ref_path(deck), ref)
+            return ref
+        case = DECKS[deck][1]
         harness = impact.run_case(case.code, case.grain, case.alpha, case.scale, case.model,
                                   os.path.join(work, "harness"))
         ref = {"deck": deck, "case": f"{case.scale}/{case.name}", "I0": harness["I0"],
@@ -225,14 +295,15 @@ def main(argv=None) -> int:
     import argparse
     ap = argparse.ArgumentParser(description="the hand-run defaults and references of the decks")
     ap.add_argument("decks", nargs="*", metavar="DECK",
-                    help="these only (default: all): " + ", ".join(sorted(DECKS)))
+                    help="these only (default: all): " + ", ".join(ALL))
     decks = ap.parse_args(argv or []).decks
-    unknown = [d for d in decks if d not in DECKS]
+    unknown = [d for d in decks if d not in ALL]
     if unknown:
-        ap.error(f"no hand run for {', '.join(unknown)}; allowed: {', '.join(sorted(DECKS))}")
-    for deck in decks or DECKS:
+        ap.error(f"no hand run for {', '.join(unknown)}; allowed: {', '.join(ALL)}")
+    for deck in decks or ALL:
         print(f"hand-runs: {write_defaults(deck)}")
         ref = write_reference(deck)
-        print(f"hand-runs: {deck}: I_T/I0 {ref['hand_run']['IT_over_I0']:.6f} by hand, "
-              f"{ref['harness']['IT_over_I0']:.6f} by the harness -> {ref_path(deck)}")
+        q = "IT_over_I0" if deck in DECKS else next(iter(ref["harness"]))
+        print(f"hand-runs: {deck}: {q} {ref['hand_run'][q]:.6f} by hand, "
+              f"{ref['harness'][q]:.6f} by the harness -> {ref_path(deck)}")
     return 0

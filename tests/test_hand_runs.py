@@ -1,5 +1,6 @@
 """Decks run by hand (harness/hand_runs.py): their defaults are the harness' own values for
-their smoke case, and the hand run reproduces its committed reference and the harness' run."""
+their smoke case (a verification deck: one verification case), and the hand run reproduces its
+committed reference and the harness' run."""
 import os
 
 import pytest
@@ -9,7 +10,7 @@ from harness import hand_runs
 pytestmark = pytest.mark.codes
 
 
-@pytest.mark.parametrize("deck", sorted(hand_runs.DECKS))
+@pytest.mark.parametrize("deck", hand_runs.ALL)
 def test_defaults_are_the_harness_values(deck, tmp_path):
     """params is the one source of truth: a changed parameter model makes the committed
     defaults stale (rewrite them with `python -m harness hand-runs`)"""
@@ -22,14 +23,17 @@ def test_defaults_are_the_harness_values(deck, tmp_path):
             assert v == got[k], k
 
 
-@pytest.mark.parametrize("deck", sorted(hand_runs.DECKS))
+@pytest.mark.parametrize("deck", hand_runs.ALL)
 def test_hand_run_reproduces_its_reference(deck, tmp_path):
     """one rank on this binary is deterministic (measured: bit-identical momenta), so the hand
-    run must give its reference and the harness' run of the same case to round-off (1e-12)"""
+    run must give its reference and the harness' run of the same case to round-off (1e-12):
+    the transmitted momenta of an impact deck, the measured restitution, contact time or
+    rebound of a verification deck"""
     res = hand_runs.hand_run(deck, str(tmp_path))
     assert res.returncode == 0, res.stdout[-2000:]
-    got = hand_runs.momenta(deck, str(tmp_path))
+    got = hand_runs.result(deck, str(tmp_path))
     ref = hand_runs.reference(deck)
-    for q in ("IT_over_I0", "IT_z_over_I0", "IT_y_over_I0", "JT_y_over_I0"):
+    assert ref["harness"] and set(ref["harness"]) <= set(got)
+    for q in ref["harness"]:
         assert got[q] == pytest.approx(ref["hand_run"][q], rel=1e-12, abs=1e-14), q
         assert got[q] == pytest.approx(ref["harness"][q], rel=1e-12, abs=1e-14), q
