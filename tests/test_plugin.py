@@ -268,8 +268,14 @@ def test_plugin_broken_connector_gives_the_contact_back(tmp_path):
 
 # ------------------------------------------------------------------------------------------
 def _energy_scene(tmp_path, budget: int):
+    # the smoke rods' contact law and connector, eps_f = eps_y (it breaks), 1.2 ms in 3 runs
+    from harness import codes, mapping
+    m = make_model(grain="rod3-bonded", eps_f=1e-3, options={"bond_failure": "plastic"})
     out = str(tmp_path / f"energy{budget}.txt")
-    plugin.run_deck("in.plugin_energy", {"budget": budget, "out": out}, str(tmp_path))
+    plugin.run_deck("in.plugin_energy", {
+        "deck_dir": codes.LAMMPS_DECKS, "d_p": m.d_p, "density": m.rho_p, "dt": m.dt,
+        "nsteps": 3 * math.ceil(1.2e-3 / m.dt / 3), "budget": budget, "out": out,
+        **plugin.bond_values(m), **mapping.lammps_vars(m)}, str(tmp_path))
     return out
 
 
@@ -277,8 +283,8 @@ def test_plugin_energy_budget_closes_and_changes_nothing(tmp_path):
     # lammps_decks/in.plugin_energy: spinning spheres colliding and sliding on the plate, a
     # plastic connector that yields and breaks. Every sink measured on its own (dashpot,
     # friction, plastic work, the broken connector's energy): the start's energy is found to
-    # 2e-3 of it, velocity Verlet's energy error at t_e/40 (measured 5e-4; 1e-4 with no
-    # dashpot), each sink at least 1% (so none can hide the residual); and the fix only reads:
+    # 2e-3 of it, velocity Verlet's energy error at t_e/40 (measured 8.5e-4; 1e-4
+    # with no dashpot), each sink at least 1% (so none can hide the residual); the fix only reads:
     # the same scene without it ends bit for bit in the same state
     from harness.run import energy
     out = _energy_scene(tmp_path, 1)
