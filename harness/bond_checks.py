@@ -118,7 +118,8 @@ def pair_stiffness(code: str, m, mode: str, amp=None, nsteps=None) -> dict:
             lv = mapping.lammps_bond_vars(m)
             log = codes.run("lammps", ["-in", os.path.join(codes.LAMMPS_DECKS, "in.bond_pair"),
                                        "-echo", "none", "-log", "none"] + codes.var_args({
-                                           "d_p": m.d_p, "density": m.rho_p, "dt": dt,
+                                           "deck_dir": codes.LAMMPS_DECKS, "d_p": m.d_p,
+                                           "density": m.rho_p, "dt": dt,
                                            "nsteps": nsteps, "mode": mode, "amp": amp,
                                            "out": out, "break": lv["break"],
                                            **{k: v for k, v in lv.items()

@@ -24,6 +24,8 @@ import os
 import shutil
 import subprocess
 import tempfile
+from dataclasses import dataclass
+from typing import Callable
 
 import pandas as pd
 
@@ -58,55 +60,101 @@ DECKS = {
                                              ("forces", "watch", "final", "bonds_out")),
 }
 
-# the contact law's verification decks (harness/verification.py) -> (code, the verification
-# case it runs by hand: a damped head-on pair, an oblique frictional impact on the plane, a
-# rod landing flat, all at the paper's t_e/10)
+def _stem(deck: str) -> str:
+    name = os.path.basename(deck)
+    return name.replace("in.", "", 1) if name.startswith("in.") else name[:-len(".py")]
+
+
+# decks that are not impacts: each runs one of the harness' own checks by hand. run() is the
+# harness' call (under codes.capture it gives the deck's values), read(path) the numbers from
+# the output a hand run leaves in its folder (named out, after the localised outputs)
+@dataclass(frozen=True)
+class Check:
+    code: str
+    case: str                       # what it runs (the defaults' header)
+    run: Callable[[], dict]         # the harness' run: its numbers
+    outputs: tuple                  # -var names (YADE: table columns) of its outputs
+    out: str                        # the file a hand run writes (in its working folder)
+    read: Callable[[str], dict]     # the numbers, from that file
+
+
+def _verify(code: str, deck: str, name: str) -> Check:
+    """a contact-law verification deck (harness/verification.py) on one of its cases"""
+    def case():
+        from .verification import default_cases
+        return next(c for c in default_cases() if c.name == name)
+
+    def run():
+        from .params import make_model
+        from .verification import run_suite
+        return {t["quantity"]: t["measured"]
+                for t in run_suite(code, make_model(), [case()])["tests"]}
+
+    def read(path):
+        from .params import make_model
+        from .verification import measure
+        c = case()
+        return measure(c, pd.read_csv(path, sep=None if code == "yade" else r"\s+",
+                                      engine="python"), c.model(make_model()).dt)
+    stem = _stem(deck)
+    return Check(code, f"verification case {name}", run,
+                 ("outdir",) if code == "yade" else ("traj",),
+                 f"{name}.traj" if code == "yade" else f"{stem}.{name}.traj", read)
+
+
+def _bond_pair(code: str, deck: str, mode: str = "bending") -> Check:
+    """a free connector pair vibrating in one mode (harness/bond_checks.py), the smoke rods'
+    connector; code: the executable's (liggghts-ff: LIGGGHTS' bond package)"""
+    def model():
+        from .params import make_model
+        return make_model(grain="rod3-bonded", options={"bond_failure": "elastic"})
+
+    def run():
+        from .bond_checks import pair_stiffness
+        return {k: v for k, v in pair_stiffness(code.replace("-ff", ""), model(), mode).items()
+                if k in ("k_measured", "rel_error")}
+
+    def read(path):
+        from .bond_checks import pair_timing, read_back
+        w0, dt, _ = pair_timing(model(), mode)
+        got = read_back(model(), mode, path, dt, w0)
+        return {k: got[k] for k in ("k_measured", "rel_error")}
+    return Check(code, f"the rods' connector vibrating in {mode}", run,
+                 ("outdir",) if code == "yade" else ("out",),
+                 "pair.csv" if code == "yade" else f"{_stem(deck)}.pair.csv", read)
+
+
 _V = {"in.sphere_pair": "normal_pair_e0.7_dt10", "in.sphere_wall": "oblique_mu0.5_a30_dt10",
       "in.grain_wall": "grain_rod3_flat_dt10"}
-VERIFY = {**{f"{d}/{k}": (c, v) for d, c in (("lammps_decks", "lammps"),
-                                             ("liggghts_decks", "liggghts")) for k, v in _V.items()},
-          "yade_scripts/contact_cases.py": ("yade", "oblique_mu0.5_a30_dt10")}
-ALL = sorted(DECKS) + sorted(VERIFY)
-
-
-def _verify_case(deck: str):
-    from .verification import default_cases
-    return next(c for c in default_cases() if c.name == VERIFY[deck][1])
-
-
-def _outputs(deck: str) -> tuple:
-    if deck in VERIFY:
-        return ("outdir",) if VERIFY[deck][0] == "yade" else ("traj",)
-    return DECKS[deck][2]
-
-
-def _case_name(deck: str) -> str:
-    if deck in VERIFY:
-        return f"verification {VERIFY[deck][1]}"
-    case = DECKS[deck][1]
-    return f"{case.scale} {case.name}"
+CHECKS = {
+    # the contact law's verification: a damped head-on pair, an oblique frictional impact on
+    # the plane, a rod landing flat, at the paper's t_e/10
+    **{f"{d}/{k}": _verify(c, f"{d}/{k}", v) for d, c in (("lammps_decks", "lammps"),
+                                                          ("liggghts_decks", "liggghts"))
+       for k, v in _V.items()},
+    "yade_scripts/contact_cases.py": _verify("yade", "yade_scripts/contact_cases.py",
+                                             "oblique_mu0.5_a30_dt10"),
+    # the connector's springs: a free pair in bending in each code
+    "lammps_decks/in.bond_pair": _bond_pair("lammps", "lammps_decks/in.bond_pair"),
+    "liggghts_decks/in.bond_pair": _bond_pair("liggghts-ff", "liggghts_decks/in.bond_pair"),
+    "yade_scripts/bond_pair.py": _bond_pair("yade", "yade_scripts/bond_pair.py"),
+}
+ALL = sorted(DECKS) + sorted(CHECKS)
 
 
 def _dirs(deck: str):
     """(code, the deck's folder, its defaults folder)"""
     decks = os.path.join(codes.REPO, os.path.dirname(deck))
-    code = VERIFY[deck][0] if deck in VERIFY else DECKS[deck][0]
+    code = CHECKS[deck].code if deck in CHECKS else DECKS[deck][0]
     return code, decks, os.path.join(decks, "defaults")
-
-
-def _stem(deck: str) -> str:
-    name = os.path.basename(deck)
-    return name.replace("in.", "", 1) if name.startswith("in.") else name[:-len(".py")]
 
 
 def captured_args(deck: str, work: str) -> dict:
     """the -var values the harness passes for the deck's case (its files copied to work)"""
     try:
         with codes.capture(work):
-            if deck in VERIFY:
-                from .params import make_model
-                from .verification import run_suite
-                run_suite(VERIFY[deck][0], make_model(), [_verify_case(deck)], workdir=work)
+            if deck in CHECKS:
+                CHECKS[deck].run()
             else:
                 case = DECKS[deck][1]
                 impact.run_case(case.code, case.grain, case.alpha, case.scale, case.model,
@@ -125,7 +173,7 @@ def _localised(deck: str, values: dict, work: str, out: str) -> dict:
     """the harness' values for a hand run: outputs in the working folder, no snapshots, the
     input files the harness wrote copied beside the defaults"""
     code, _, _ = _dirs(deck)
-    outputs = _outputs(deck)
+    outputs = CHECKS[deck].outputs if deck in CHECKS else DECKS[deck][2]
     stem, got = _stem(deck), {}
     for k, v in values.items():
         if k == "deck_dir":
@@ -165,7 +213,8 @@ def write_defaults(deck: str) -> str:
     os.makedirs(out, exist_ok=True)
     with tempfile.TemporaryDirectory() as work:
         values = _localised(deck, captured_args(deck, work), work, out)
-    what = f"the harness' values for {_case_name(deck)} (python -m harness hand-runs)"
+    what = (f"the harness' values for {CHECKS[deck].case if deck in CHECKS else DECKS[deck][1].scale + ' ' + DECKS[deck][1].name}"
+            " (python -m harness hand-runs)")
     if code == "yade":   # YADE's parameter table: no comment lines, the header first
         path = os.path.join(out, f"{_stem(deck)}.table")
         text = " ".join(values) + "\n" + " ".join(values.values()) + "\n"
@@ -228,20 +277,12 @@ def momenta(deck: str, cwd: str) -> dict:
     return impulse.momenta(_forces(deck, cwd), ref["dt"], ref["I0"])
 
 
-def _traj(deck: str, cwd: str) -> pd.DataFrame:
-    name = VERIFY[deck][1] + ".traj"
-    if VERIFY[deck][0] == "yade":
-        return pd.read_csv(os.path.join(cwd, name))
-    return pd.read_csv(os.path.join(cwd, f"{_stem(deck)}.{name}"), sep=r"\s+")
-
-
 def result(deck: str, cwd: str) -> dict:
-    """what a hand run gives: the transmitted momenta (impact decks) or the verification's
-    measured quantities (restitution, contact time, rebound) from its trajectory"""
-    if deck not in VERIFY:
+    """what a hand run gives: the transmitted momenta (impact decks) or its check's numbers
+    (restitution, contact time, rebound; a connector's spring) from its output"""
+    if deck not in CHECKS:
         return momenta(deck, cwd)
-    from .verification import measure
-    return measure(_verify_case(deck), _traj(deck, cwd), reference(deck)["dt"])
+    return CHECKS[deck].read(os.path.join(cwd, CHECKS[deck].out))
 
 
 def ref_path(deck: str) -> str:
@@ -253,20 +294,6 @@ def reference(deck: str) -> dict:
         return json.load(f)
 
 
-def _verify_reference(deck: str, work: str) -> dict:
-    from .params import make_model
-    from .verification import run_suite
-    case, code = _verify_case(deck), VERIFY[deck][0]
-    m = case.model(make_model())
-    doc = run_suite(code, make_model(), [case])
-    ref = {"deck": deck, "case": f"verification/{case.name}", "dt": m.dt,
-           "code_version": doc["code_version"],
-           "harness": {t["quantity"]: t["measured"] for t in doc["tests"]}}
-    write_json(ref_path(deck), {**ref, "hand_run": {}})   # its dt, for result()
-    ref["hand_run"] = {q: v for q, v in result(deck, work).items() if q in ref["harness"]}
-    return ref
-
-
 def write_reference(deck: str) -> dict:
     """run the deck by hand; keep its log (log.<deck>.ref) and its momenta (a verification
     deck: its measured quantities), with the harness' own run of the same case beside them"""
@@ -275,8 +302,9 @@ def write_reference(deck: str) -> dict:
         res = hand_run(deck, work, log=os.path.join(out, f"log.{_stem(deck)}.ref"))
         if res.returncode != 0:
             raise codes.CodeError(code, f"hand run of {deck} failed", res.stdout)
-        if deck in VERIFY:
-            ref = _verify_reference(deck, work)
+        if deck in CHECKS:
+            ref = {"deck": deck, "case": CHECKS[deck].case, "hand_run": result(deck, work),
+                   "harness": CHECKS[deck].run()}
             write_json(ref_path(deck), ref)
             return ref
         case = DECKS[deck][1]
