@@ -140,7 +140,7 @@ def two_lammps_summary(two: pd.DataFrame) -> str:
     return text + (f"Verdict: {'no' if offset else 'an'} offset between the implementations "
                    f"({'within' if offset else 'beyond'} 2 standard errors); their case-to-case "
                    f"differences are {ratio:.1f} times what the chaos alone gives"
-                   + (" (the figures' bpm rows were made on another machine, another "
+                   + (" (each row is one realisation; a row made on another machine is another "
                       "realisation of the same case: docs/code-facts.md)." if ratio > 1
                       else "."))
 
@@ -322,8 +322,10 @@ def budget_note(b: pd.DataFrame) -> str:
             f"{w.min():.1f}-{w.max():.1f}% of the initial kinetic energy, friction "
             f"{fr.min():.0f}-{fr.max():.0f}% and the dashpots {dp.min():.0f}-{dp.max():.0f}%; the "
             f"largest residual is {b['energy_residual %'].abs().max():.2f}%. The bound above "
-            f"gives the connectors all of it: they receive at most {w.max():.1f}%, so the psi "
-            f"that energy allows is that fraction of the bound.")
+            f"gives the connectors all of it; in these runs they receive at most {w.max():.1f}%, "
+            f"and at that share the psi the slug's energy pays for is that fraction of the "
+            f"bound. Rows with equal numbers at larger eps_f are one run (no connector failed "
+            f"at the smaller eps_f).")
 
 
 def measured_budget(tables: dict) -> pd.DataFrame:
