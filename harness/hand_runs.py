@@ -124,6 +124,33 @@ def _bond_pair(code: str, deck: str, mode: str = "bending") -> Check:
                  "pair.csv" if code == "yade" else f"{_stem(deck)}.pair.csv", read)
 
 
+def _packing_check(code: str, deck: str) -> Check:
+    """what a code sees of the smoke rods' packing (harness/readers.py): mass, momentum,
+    centroid and inertia of the slug"""
+    def path():
+        from . import slug
+        return slug.get(slug.spec_for("rod3", "smoke", 1), progress=lambda s: None)
+
+    def flat(d):
+        return {"mass": d["mass"], **{f"momentum_{a}": v for a, v in zip("xyz", d["momentum"])},
+                **{f"centroid_{a}": v for a, v in zip("xyz", d["centroid"])},
+                **{f"inertia_{a}{b}": d["inertia"][i][j] for i, a in enumerate("xyz")
+                   for j, b in enumerate("xyz") if j >= i}}
+
+    def run():
+        from .readers import seen_by
+        return flat(seen_by(code, path(), 100.0))
+
+    def read(out):
+        if code == "yade":
+            return flat(json.load(open(out)))
+        from .packing import Packing
+        from .readers import from_checks
+        return flat(from_checks(code, open(out).read(), Packing.read(path())))
+    return Check(code, "the smoke rods' packing (seed 1) read in", run,
+                 ("out",), "seen.json" if code == "yade" else f"{_stem(deck)}.seen.txt", read)
+
+
 _V = {"in.sphere_pair": "normal_pair_e0.7_dt10", "in.sphere_wall": "oblique_mu0.5_a30_dt10",
       "in.grain_wall": "grain_rod3_flat_dt10"}
 CHECKS = {
@@ -138,6 +165,10 @@ CHECKS = {
     "lammps_decks/in.bond_pair": _bond_pair("lammps", "lammps_decks/in.bond_pair"),
     "liggghts_decks/in.bond_pair": _bond_pair("liggghts-ff", "liggghts_decks/in.bond_pair"),
     "yade_scripts/bond_pair.py": _bond_pair("yade", "yade_scripts/bond_pair.py"),
+    # what each code sees of a slug: the smoke rods' packing
+    **{f"{d}/in.packing_check": _packing_check(c, f"{d}/in.packing_check")
+       for d, c in (("lammps_decks", "lammps"), ("liggghts_decks", "liggghts"))},
+    "yade_scripts/packing_check.py": _packing_check("yade", "yade_scripts/packing_check.py"),
 }
 ALL = sorted(DECKS) + sorted(CHECKS)
 
@@ -178,8 +209,9 @@ def _localised(deck: str, values: dict, work: str, out: str) -> dict:
     for k, v in values.items():
         if k == "deck_dir":
             continue
-        if k in outputs:
-            v = "." if code == "yade" else f"{stem}.{os.path.basename(v)}"
+        if k in outputs:    # YADE: its output folder is the working one, a file keeps its name
+            v = ("." if k == "outdir" else os.path.basename(v)) if code == "yade" else \
+                f"{stem}.{os.path.basename(v)}"
         elif k in ("snap_every", "snapSteps"):
             v = "0" if code != "yade" else "none"       # no snapshots by hand
         elif k == "snap_dir":

@@ -42,9 +42,11 @@ def seen_by(code: str, path: str, v0: float = 100.0) -> dict:
         if code == "yade":   # YADE's Python reads the sub-particle CSV (no pandas there)
             out, pk = os.path.join(work, "seen.json"), os.path.join(work, "packing.csv")
             p.write(pk)
+            table = os.path.join(work, "check.table")
+            with open(table, "w") as f:
+                f.write(f"packing density vz out\n{pk} {float(p.density)!r} {-v0!r} {out}\n")
             codes.run("yade", ["-n", "-x", os.path.join(codes.YADE_SCRIPTS, "packing_check.py"),
-                               pk, repr(-v0), out], cwd=work,
-                      log_path=os.path.join(work, "log"))
+                               table], cwd=work, log_path=os.path.join(work, "log"))
             return json.load(open(out))
         deck_dir = codes.LIGGGHTS_DECKS if code == "liggghts" else codes.LAMMPS_DECKS
         data = os.path.join(work, "packing.data")   # what `harness pack` writes beside it
@@ -55,15 +57,21 @@ def seen_by(code: str, path: str, v0: float = 100.0) -> dict:
         args = ["-in", os.path.join(deck_dir, "in.packing_check"), "-log", "none", "-echo",
                 "none"]
         extra = {"ghost_cut": repr(8 * float(p.radius.max()))} if code == "lammps" else {}
+        out = os.path.join(work, "seen.txt")
         args += codes.var_args({"deck_dir": deck_dir, "data": os.path.abspath(data),
-                                "integrator": integrator, "v0": v0, **extra})
+                                "integrator": integrator, "v0": v0, "out": out, **extra})
         res = codes.run(code, args, cwd=work, log_path=os.path.join(work, "log"))
-    c = _parse_checks(res.log)
-    m = re.search(r"(\d+) rigid bodies", res.log)
-    n_bodies = int(m.group(1)) if m else p.n_sub
+        m = re.search(r"(\d+) rigid bodies", res.log)
+        return {**from_checks(code, open(out).read(), p), "n_bodies": int(m.group(1)) if m
+                else p.n_sub}
+
+
+def from_checks(code: str, text: str, p: Packing) -> dict:
+    """what a deck printed (its CHECK lines), as seen_by returns it"""
+    c = _parse_checks(text)
     xx, yy, zz, xy, yz, xz = c["inertia_points"]
     J = np.array([[xx, xy, xz], [xy, yy, yz], [xz, yz, zz]])
     # the codes' group inertia counts atoms as points: add each sphere's own 2/5 m r^2
     J += np.eye(3) * float((0.4 * p.masses * p.radius**2).sum())
-    return {"code": code, "n_bodies": n_bodies, "mass": c["mass"][0], "momentum": c["momentum"],
+    return {"code": code, "mass": c["mass"][0], "momentum": c["momentum"],
             "centroid": c["centroid"], "inertia": J.tolist()}

@@ -3,7 +3,9 @@
 centroid and inertia of the whole slug (tests/test_slug.py::test_every_code_sees_the_same_slug:
 every code starts from the same state).
 
-    yade -n -x yade_scripts/packing_check.py PACKING.csv VZ OUT.json
+    yade -n -x yade_scripts/packing_check.py TABLE      (columns: packing density vz out)
+    yade -n -x yade_scripts/packing_check.py            (a hand run: defaults/packing_check.table,
+                                                          the smoke rods' packing)
 
 Every grain becomes a clump of its sub-spheres (O.bodies.appendClumped: exact mass and inertia
 of non-overlapping members), or a plain sphere for one-sphere grains, moving at (0, 0, VZ).
@@ -13,10 +15,11 @@ import sys
 
 import os  # noqa: E402
 sys.path.insert(0, os.path.dirname(os.path.abspath(sys.argv[0])))  # yade -x: argv[0] is this script
-from common import load_grains  # noqa: E402
+from common import load_grains, table_cases  # noqa: E402
 
-packing, vz, out = sys.argv[1], float(sys.argv[2]), sys.argv[3]
-mat = O.materials.append(ViscElMat(density=float(json.load(open(packing + ".json"))["density"])))
+p = next(table_cases(sys.argv, ("description", "packing", "out")))
+packing, vz, out = p["packing"], p["vz"], p["out"]
+mat = O.materials.append(ViscElMat(density=p["density"]))
 ids = load_grains(packing, mat, Vector3(0, 0, vz))
 M = sum(O.bodies[b].state.mass for b in ids)
 P = sum((O.bodies[b].state.mass * O.bodies[b].state.vel for b in ids), Vector3.Zero)
