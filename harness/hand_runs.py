@@ -102,6 +102,26 @@ def _verify(code: str, deck: str, name: str) -> Check:
                  f"{name}.traj" if code == "yade" else f"{stem}.{name}.traj", read)
 
 
+def _plugin_pair(deck: str, mode: str = "bending") -> Check:
+    """the beam/plastic plugin's free pair vibrating in one mode (harness/plugin.py)"""
+    def model():
+        from .params import make_model
+        return make_model(grain="rod3-bonded", options={"bond_failure": "elastic"})
+
+    def run():
+        from .plugin import pair_stiffness
+        return {k: v for k, v in pair_stiffness(model(), mode).items()
+                if k in ("k_measured", "rel_error")}
+
+    def read(path):
+        from .bond_checks import pair_timing, read_back
+        w0, dt, _ = pair_timing(model(), mode, 400, 4)
+        got = read_back(model(), mode, path, dt, w0)
+        return {k: got[k] for k in ("k_measured", "rel_error")}
+    return Check("lammps", f"the plugin's connector vibrating in {mode}", run, ("out",),
+                 f"{_stem(deck)}.pair.csv", read)
+
+
 def _bond_pair(code: str, deck: str, mode: str = "bending") -> Check:
     """a free connector pair vibrating in one mode (harness/bond_checks.py), the smoke rods'
     connector; code: the executable's (liggghts-ff: LIGGGHTS' bond package)"""
@@ -165,6 +185,7 @@ CHECKS = {
     "lammps_decks/in.bond_pair": _bond_pair("lammps", "lammps_decks/in.bond_pair"),
     "liggghts_decks/in.bond_pair": _bond_pair("liggghts-ff", "liggghts_decks/in.bond_pair"),
     "yade_scripts/bond_pair.py": _bond_pair("yade", "yade_scripts/bond_pair.py"),
+    "lammps_decks/in.plugin_pair": _plugin_pair("lammps_decks/in.plugin_pair"),
     # what each code sees of a slug: the smoke rods' packing
     **{f"{d}/in.packing_check": _packing_check(c, f"{d}/in.packing_check")
        for d, c in (("lammps_decks", "lammps"), ("liggghts_decks", "liggghts"))},

@@ -77,7 +77,8 @@ def bond_values(m, breakable: bool = True) -> dict:
 def run_deck(deck: str, values: dict, work: str, timeout: float = 600, ranks: int = 1):
     """run one of lammps_decks/ with the plugin; returns codes.RunResult"""
     args = ["-in", os.path.join(codes.LAMMPS_DECKS, deck), "-echo", "none", "-log", "none"]
-    return codes.run("lammps", args + codes.var_args({"plugin": ensure_built(), **values}),
+    values = {"plugin": ensure_built(), "deck_dir": codes.LAMMPS_DECKS, **values}
+    return codes.run("lammps", args + codes.var_args(values),
                      cwd=work, log_path=os.path.join(work, "log"), timeout=timeout, np=ranks)
 
 

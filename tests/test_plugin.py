@@ -85,7 +85,7 @@ def _cantilever(m, mode, amp, nload, path, tmp_path):
     out = str(tmp_path / f"{mode}_{path}.txt")
     plugin.run_deck("in.plugin_cantilever", {
         "d_p": m.d_p, "density": m.rho_p, "mode": mode, "amp": amp, "nload": nload,
-        "path": path, "out": out, **plugin.bond_values(m)}, str(tmp_path))
+        "path": path, "out": out, "yield": "hinge", **plugin.bond_values(m)}, str(tmp_path))
     return pd.read_csv(out, sep=r"\s+", comment="#")
 
 
