@@ -52,16 +52,20 @@ LIMIT_CODES = ("yade", "lammps", "liggghts")
 PLASTIC_CODES = ("yade", "lammps")
 
 
-def v0_of(grain: str, vbar0: float) -> float:
-    return float(f"{make_model(grain=grain + '-bonded', vbar0=vbar0).v0:.6g}")
+def v0_of(grain: str, vbar0: float, options: dict | None = None) -> float:
+    """v0 of vbar0 for a bonded grain (options: the vbar0_unit reading among them)"""
+    return float(f"{make_model(grain=grain + '-bonded', vbar0=vbar0, options=options).v0:.6g}")
 
 
-def bonded_case(code, shape, scale, v0, failure, lammps_bond=None, **values) -> sweep.Case:
+def bonded_case(code, shape, scale, v0, failure, lammps_bond=None, options=(),
+                **values) -> sweep.Case:
     """lammps_bond: the LAMMPS connector other than its default for the failure model (the
-    plugin's elastic mode beside bpm/rotational)"""
+    plugin's elastic mode beside bpm/rotational); options: more readings, as (name, value)
+    pairs after those (a default reading left out: the figures' own cases)"""
     ov = tuple(sorted({"v0": v0, **values}.items()))
     opts = (("bond_failure", failure),) + ((("lammps_bond", lammps_bond),) if lammps_bond else ())
-    return sweep.Case(code, shape + "-bonded", ALPHA, MU_T, scale, 1, (), ov, opts)
+    return sweep.Case(code, shape + "-bonded", ALPHA, MU_T, scale, 1, (), ov,
+                      opts + tuple(options))
 
 
 def connector(c: sweep.Case) -> str:
@@ -254,15 +258,12 @@ def table(cases: List[sweep.Case], summaries: List[dict]) -> pd.DataFrame:
 def budget_columns(b: dict | None) -> dict:
     """the energy budget's main terms over the initial kinetic energy (run/energy.py; NaN where
     a code has none)"""
-    keys = {"energy_residual": "residual", "plastic_work": "plastic_work",
-            "friction": ("friction_grain_grain", "friction_grain_target"),
-            "dashpots": ("dashpot_grain_grain", "dashpot_grain_target"),
-            "kinetic_end": "kinetic_end"}
-    out = {}
-    for col, k in keys.items():
-        ks = (k,) if isinstance(k, str) else k
-        out[f"{col}_over_ke0"] = (sum(b[f"{x}_over_ke0"] for x in ks) if b else np.nan)
-    return out
+    terms = {"energy_residual": ("residual",), "plastic_work": ("plastic_work",),
+             "friction": ("friction_grain_grain", "friction_grain_target"),
+             "dashpots": ("dashpot_grain_grain", "dashpot_grain_target"),
+             "kinetic_end": ("kinetic_end",)}
+    return {f"{col}_over_ke0": sum(b[f"{k}_over_ke0"] for k in ks) if b else np.nan
+            for col, ks in terms.items()}
 
 
 def _cases_and_summaries(fig: str, a):

@@ -102,44 +102,30 @@ def _verify(code: str, deck: str, name: str) -> Check:
                  f"{name}.traj" if code == "yade" else f"{stem}.{name}.traj", read)
 
 
-def _plugin_pair(deck: str, mode: str = "bending") -> Check:
-    """the beam/plastic plugin's free pair vibrating in one mode (harness/plugin.py)"""
+def _pair(code: str, deck: str, plugin: bool = False, mode: str = "bending") -> Check:
+    """a free connector pair vibrating in one mode, the smoke rods' connector: a bond style's
+    (harness/bond_checks.py; code liggghts-ff: LIGGGHTS' bond package) or the beam/plastic
+    plugin's (harness/plugin.py)"""
     def model():
         from .params import make_model
         return make_model(grain="rod3-bonded", options={"bond_failure": "elastic"})
 
-    def run():
-        from .plugin import pair_stiffness
-        return {k: v for k, v in pair_stiffness(model(), mode).items()
-                if k in ("k_measured", "rel_error")}
-
-    def read(path):
-        from .bond_checks import pair_timing, read_back
-        w0, dt, _ = pair_timing(model(), mode, 400, 4)
-        got = read_back(model(), mode, path, dt, w0)
+    def spring(got):
         return {k: got[k] for k in ("k_measured", "rel_error")}
-    return Check("lammps", f"the plugin's connector vibrating in {mode}", run, ("out",),
-                 f"{_stem(deck)}.pair.csv", read)
-
-
-def _bond_pair(code: str, deck: str, mode: str = "bending") -> Check:
-    """a free connector pair vibrating in one mode (harness/bond_checks.py), the smoke rods'
-    connector; code: the executable's (liggghts-ff: LIGGGHTS' bond package)"""
-    def model():
-        from .params import make_model
-        return make_model(grain="rod3-bonded", options={"bond_failure": "elastic"})
 
     def run():
+        if plugin:
+            from .plugin import pair_stiffness
+            return spring(pair_stiffness(model(), mode))
         from .bond_checks import pair_stiffness
-        return {k: v for k, v in pair_stiffness(code.replace("-ff", ""), model(), mode).items()
-                if k in ("k_measured", "rel_error")}
+        return spring(pair_stiffness(code.replace("-ff", ""), model(), mode))
 
     def read(path):
         from .bond_checks import pair_timing, read_back
-        w0, dt, _ = pair_timing(model(), mode)
-        got = read_back(model(), mode, path, dt, w0)
-        return {k: got[k] for k in ("k_measured", "rel_error")}
-    return Check(code, f"the rods' connector vibrating in {mode}", run,
+        w0, dt, _ = pair_timing(model(), mode, *((400, 4) if plugin else ()))
+        return spring(read_back(model(), mode, path, dt, w0))
+    what = "the plugin's connector" if plugin else "the rods' connector"
+    return Check(code, f"{what} vibrating in {mode}", run,
                  ("outdir",) if code == "yade" else ("out",),
                  "pair.csv" if code == "yade" else f"{_stem(deck)}.pair.csv", read)
 
@@ -182,10 +168,10 @@ CHECKS = {
     "yade_scripts/contact_cases.py": _verify("yade", "yade_scripts/contact_cases.py",
                                              "oblique_mu0.5_a30_dt10"),
     # the connector's springs: a free pair in bending in each code
-    "lammps_decks/in.bond_pair": _bond_pair("lammps", "lammps_decks/in.bond_pair"),
-    "liggghts_decks/in.bond_pair": _bond_pair("liggghts-ff", "liggghts_decks/in.bond_pair"),
-    "yade_scripts/bond_pair.py": _bond_pair("yade", "yade_scripts/bond_pair.py"),
-    "lammps_decks/in.plugin_pair": _plugin_pair("lammps_decks/in.plugin_pair"),
+    "lammps_decks/in.bond_pair": _pair("lammps", "lammps_decks/in.bond_pair"),
+    "liggghts_decks/in.bond_pair": _pair("liggghts-ff", "liggghts_decks/in.bond_pair"),
+    "yade_scripts/bond_pair.py": _pair("yade", "yade_scripts/bond_pair.py"),
+    "lammps_decks/in.plugin_pair": _pair("lammps", "lammps_decks/in.plugin_pair", plugin=True),
     # what each code sees of a slug: the smoke rods' packing
     **{f"{d}/in.packing_check": _packing_check(c, f"{d}/in.packing_check")
        for d, c in (("lammps_decks", "lammps"), ("liggghts_decks", "liggghts"))},
@@ -266,8 +252,8 @@ def write_defaults(deck: str) -> str:
     os.makedirs(out, exist_ok=True)
     with tempfile.TemporaryDirectory() as work:
         values = _localised(deck, captured_args(deck, work), work, out)
-    what = (f"the harness' values for {CHECKS[deck].case if deck in CHECKS else DECKS[deck][1].scale + ' ' + DECKS[deck][1].name}"
-            " (python -m harness hand-runs)")
+    case = CHECKS[deck].case if deck in CHECKS else "{0.scale} {0.name}".format(DECKS[deck][1])
+    what = f"the harness' values for {case} (python -m harness hand-runs)"
     if code == "yade":   # YADE's parameter table: no comment lines, the header first
         path = os.path.join(out, f"{_stem(deck)}.table")
         text = " ".join(values) + "\n" + " ".join(values.values()) + "\n"

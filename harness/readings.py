@@ -30,13 +30,13 @@ VBAR0 = 0.226
 
 
 def _case(shape, scale, unit, yield_, eps_f) -> sweep.Case:
-    opts = (("bond_failure", "plastic"),)
-    opts += ((("vbar0_unit", unit),) if unit != "yield" else ())
-    opts += ((("bond_yield", yield_),) if yield_ != "hinge" else ())
-    v0 = float(f"{fracture.make_model(grain=shape + '-bonded', vbar0=VBAR0, options=dict(opts)).v0:.6g}")
-    ov = tuple(sorted({"v0": v0, "eps_f": eps_f}.items()))
-    return sweep.Case("lammps", shape + "-bonded", fracture.ALPHA, fracture.MU_T, scale, 1, (),
-                      ov, opts)
+    """a figure's plastic case under one reading (the default readings left out of its options,
+    so that yield-hinge is the figure's own case)"""
+    opts = ((("vbar0_unit", unit),) if unit != "yield" else ()) + \
+        ((("bond_yield", yield_),) if yield_ != "hinge" else ())
+    v0 = fracture.v0_of(shape, VBAR0, {"bond_failure": "plastic", **dict(opts)})
+    return fracture.bonded_case("lammps", shape, scale, v0, "plastic", options=opts,
+                                eps_f=eps_f)
 
 
 def cases(scale: str) -> List[sweep.Case]:
