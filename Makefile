@@ -137,4 +137,4 @@ bench: install
 	$(HARNESS) bench $(BENCH_ARGS)
 
 clean:
-	rm -rf .pytest_cache harness/__pycache__ tests/__pycache__
+	rm -rf .pytest_cache; find harness tests -name __pycache__ -prune -exec rm -rf {} +

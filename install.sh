@@ -40,7 +40,7 @@ if [ ! -f "$stamp" ]; then
     touch "$stamp"
 fi
 
-# the beam/plastic LAMMPS plugin: stamp = hash of its sources (harness/plugin.source_hash)
+# the beam/plastic LAMMPS plugin: stamp = hash of its sources (harness/run/plugin.source_hash)
 plugin_src=$(LC_ALL=C ls lammps_plugin/*.h lammps_plugin/*.cpp lammps_plugin/*.sh | LC_ALL=C sort)
 plugin_stamp=".venv/lammps_plugin/.built-$(cat $plugin_src | sha1sum | cut -c1-12)"
 if [ ! -f "$plugin_stamp" ] || [ ! -f .venv/lammps_plugin/beam_plastic.so ]; then

@@ -10,9 +10,11 @@ import os
 import json
 import sys
 
-from . import codes, hand_runs, params
+from .run import codes
+from .studies import hand_runs
+from .model import params
 from .io import RESULTS, out_path
-from .slug import SCALE_NAMES
+from .slug.build import SCALE_NAMES
 
 
 def _model_args(p: argparse.ArgumentParser) -> None:
@@ -27,7 +29,7 @@ def _model_args(p: argparse.ArgumentParser) -> None:
                    "(stability studies only)")
     p.add_argument("--allow-unstable", action="store_true",
                    help="run a bonded case measured unstable (YADE: elastic connectors, or "
-                   "plastic ones above vbar0 = 0.226; harness/params.measured_unstable), which "
+                   "plastic ones above vbar0 = 0.226; harness/model/params.measured_unstable), which "
                    "is otherwise refused (stability studies only)")
 
 
@@ -55,7 +57,7 @@ def _dt_ladder(args, verification) -> tuple:
 
 
 def cmd_verify(args) -> int:
-    from . import verification
+    from .studies import verification
     model = _model(args)
     cases = verification.default_cases(_dt_ladder(args, verification))
     doc = verification.run_suite(args.code, model, cases,
@@ -75,7 +77,7 @@ def cmd_verify(args) -> int:
 
 
 def cmd_verify_report(args) -> int:
-    from . import report_verification
+    from .report import verification as report_verification
     model = _model(args)
     if args.from_json:    # the committed documents: nothing run (make check-results)
         docs = [json.load(open(os.path.join(RESULTS, "verification", f"{c}.json")))
@@ -92,7 +94,7 @@ def cmd_verify_report(args) -> int:
 
 
 def cmd_pack(args) -> int:
-    from . import slug
+    from .slug import build as slug
     values, _ = params.parse_sets(args.set)
     unknown = set(values) - {"slug_D", "slug_L"}
     if unknown:
@@ -116,8 +118,8 @@ def cmd_packings(args) -> int:
     killed run resumes where it stopped."""
     import os
     import time
-    from . import slug
-    from .packing import Packing, stem
+    from .slug import build as slug
+    from .slug.packing import Packing, stem
     specs = [slug.spec_for(g, args.scale, args.seed) for g in args.grains]
     for i, spec in enumerate(specs):
         cached = slug.find(spec) is not None
@@ -136,7 +138,7 @@ def cmd_packings(args) -> int:
 
 def cmd_run(args) -> int:
     import os
-    from . import slug
+    from .slug import build as slug
     from .run import impact
     if any(kv.split("=", 1)[0].strip() == "alpha" for kv in (args.set or [])):
         # --alpha sets the scene's target; a --set alpha would be overwritten by its default
@@ -164,7 +166,7 @@ def cmd_run(args) -> int:
 
 
 def cmd_sweep(args) -> int:
-    from . import sweep
+    from .studies import sweep
     cases = []
     for fig in args.figures:
         cases += sweep.FIGURE_CASES[fig](args.scale, tuple(args.seeds))
@@ -203,6 +205,11 @@ def _np_arg(p) -> None:
                    help=f"MPI ranks for LIGGGHTS and LAMMPS, threads for YADE (default: "
                         f"${codes.NP_ENV}, which `NP=N make ...` sets, else 1); not part of a "
                         "result's key: 1 and 2 ranks agree within the chaos")
+
+
+def _check_results() -> int:
+    from .report import check_results
+    return check_results.main()
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -280,7 +287,7 @@ def build_parser() -> argparse.ArgumentParser:
     hr.set_defaults(func=lambda args: hand_runs.main(args.decks))
     cr = sub.add_parser("check-results", help="regenerate every committed figure, table and "
                         "report from committed data into a temporary folder and compare")
-    cr.set_defaults(func=lambda args: __import__("harness.check_results").check_results.main())
+    cr.set_defaults(func=lambda args: _check_results())
     for name, (module, what) in STUDIES.items():   # their own options: python -m harness NAME -h
         sub.add_parser(name, help=f"{what} ({module}; its options: {name} -h)", add_help=False)
     return ap
@@ -289,19 +296,19 @@ def build_parser() -> argparse.ArgumentParser:
 # the studies, figures and reports: each module keeps its own command line, reached here as
 # `python -m harness NAME ARGS...` (the Makefile's targets call these)
 STUDIES = {
-    "figures": ("harness.figures_impact", "Figs. 5-8 from the cached runs of a scale"),
-    "report": ("harness.report_impact", "the cross-code report of Figs. 6 and 8"),
-    "fracture": ("harness.fracture", "Figs. 9, 11, 12, A1: the bonded cases and their figures"),
-    "fracture-report": ("harness.report_fracture", "the fracture report"),
-    "readings": ("harness.readings", "Figs. 9, 11's vbar0 = 0.226 curves under each reading "
+    "figures": ("harness.report.figures_impact", "Figs. 5-8 from the cached runs of a scale"),
+    "report": ("harness.report.impact", "the cross-code report of Figs. 6 and 8"),
+    "fracture": ("harness.studies.fracture", "Figs. 9, 11, 12, A1: the bonded cases and their figures"),
+    "fracture-report": ("harness.report.fracture", "the fracture report"),
+    "readings": ("harness.studies.readings", "Figs. 9, 11's vbar0 = 0.226 curves under each reading "
                  "(vbar0 unit, connector yield)"),
-    "stability": ("harness.stability", "the stability map of the codes"),
-    "error-vs-runtime": ("harness.error_runtime", "error against run time"),
-    "bench": ("harness.bench", "cost per case in each code"),
-    "experiment": ("harness.experiments", "experiments on a reading of the paper"),
-    "bond-checks": ("harness.bond_checks", "the connector's springs read back in each code"),
-    "packing-figures": ("harness.figures_packing", "sections and orientations of the slugs"),
-    "tolerances": ("harness.tolerances", "the declared tolerances (--measure: measure again)"),
+    "stability": ("harness.studies.stability", "the stability map of the codes"),
+    "error-vs-runtime": ("harness.studies.error_runtime", "error against run time"),
+    "bench": ("harness.studies.bench", "cost per case in each code"),
+    "experiment": ("harness.studies.experiments", "experiments on a reading of the paper"),
+    "bond-checks": ("harness.studies.bond_checks", "the connector's springs read back in each code"),
+    "packing-figures": ("harness.report.figures_packing", "sections and orientations of the slugs"),
+    "tolerances": ("harness.studies.tolerances", "the declared tolerances (--measure: measure again)"),
 }
 
 

@@ -1,4 +1,4 @@
-"""The benchmark's bookkeeping (harness/bench.py), without timing anything: what it plans to
+"""The benchmark's bookkeeping (harness/studies/bench.py), without timing anything: what it plans to
 run, the stacked slug of the grain-count series, and the medians/ratios/fits on made-up runs
 whose answers are known exactly."""
 import json
@@ -7,7 +7,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from harness import bench
+from harness.studies import bench
 
 
 def test_plan_covers_codes_grains_scales_ranks_and_stacks():
@@ -41,8 +41,8 @@ def test_plan_tune_check_and_profile_follow_the_scenes_asked_for():
 def test_stacked_slug_is_the_same_grains_further_up():
     case = bench._case("liggghts", "sphere", "smoke")
     p = bench._stacked(case, 3)
-    from harness import slug
-    from harness.packing import Packing
+    from harness.slug import build as slug
+    from harness.slug.packing import Packing
     one = Packing.read(slug.get(case.spec, progress=lambda s: None))
     assert p.n_grains == 3 * one.n_grains and p.n_sub == 3 * one.n_sub
     shift = case.spec.slug_L + 2 * one.radius.max()
@@ -115,7 +115,7 @@ def test_tuning_verdicts():
 
 def test_bad_tuning_refused():
     from harness.run import runners as impact
-    from harness.params import ParameterError
+    from harness.model.params import ParameterError
     with pytest.raises(ParameterError, match="skin_over_dp"):
         impact.tuning_values({"skin_over_dp": 5.0})
     with pytest.raises(ParameterError, match="allowed"):

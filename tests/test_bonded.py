@@ -6,11 +6,11 @@ import math
 import numpy as np
 import pytest
 
-from harness import bond_checks
+from harness.studies import bond_checks
 from harness.run import impact
-from harness.grains import quat_between
-from harness.packing import single_grain
-from harness.params import ParameterError, make_model
+from harness.model.grains import quat_between
+from harness.slug.packing import single_grain
+from harness.model.params import ParameterError, make_model
 
 pytestmark = pytest.mark.codes
 
@@ -199,7 +199,7 @@ def test_lammps_runs_the_plastic_connectors_with_the_plugin():
     # plastic: the plugin (bpm/rotational has no plasticity); brittle, elastic: bpm unless
     # chosen; the choice is in the LAMMPS summary's options, and out of the key's record
     # where it is the default (YADE's and the committed cases' keys unchanged)
-    from harness import mapping
+    from harness.model import mapping
     m = make_model(grain="rod3-bonded", alpha=45.0)
     impact.validate_case("lammps", "rod3-bonded", 45.0, m)
     v = mapping.lammps_bond_vars(m)
@@ -222,7 +222,7 @@ def test_lammps_runs_the_plastic_connectors_with_the_plugin():
 def test_yade_refusal_is_for_slugs_and_the_measured_range():
     # one grain was measured stable (the tests above); plastic slugs at vbar0 <= 0.226 and
     # t_e/40 (every plastic case of Figs. 9, 11), brittle slugs at any speed, are run
-    from harness.params import measured_unstable
+    from harness.model.params import measured_unstable
     fast = make_model(grain="rod3-bonded", alpha=45.0)
     assert measured_unstable("yade", fast) and not measured_unstable("yade", fast, slug=False)
     assert not measured_unstable("lammps", fast)
@@ -252,7 +252,7 @@ def test_too_large_step_for_the_connectors_is_caught(code, tmp_path):
 
 @pytest.mark.parametrize("fig", ["fig9", "fig11", "figA1"])
 def test_fracture_cases_validate_and_have_their_own_folders(fig):
-    from harness import fracture
+    from harness.studies import fracture
     cases = fracture.FIGURE_CASES[fig]("smoke")
     refused = [c for c in cases if fracture.refused(c)]
     for c in cases:   # nothing else is refused later
@@ -292,22 +292,11 @@ def test_cli_refuses_bad_bonded_runs_before_anything_runs(argv, match, tmp_path,
 def _rod_vibration(amp, dt_over_te, tmp_path, steps=40000):
     """the free rod3-bonded rod of yade_scripts/bond_rod_vibration.py, its values from the
     parameter model (elastic connectors)"""
-    import os
-    from harness import codes, mapping
-    from harness.params import make_model
+    from harness.studies.bond_checks import rod_vibration
+    from harness.model.params import make_model
     m = make_model(grain="rod3-bonded", options={"bond_failure": "elastic"},
                    dt_over_te=dt_over_te)
-    v = mapping.yade_bond_values(m)
-    row = {"description": "rod", "d_p": m.d_p, "density": m.rho_p, "dt": m.dt,
-           "steps": steps, "amp": amp, **{k: v[k] for k in ("kaB", "ksB", "krB", "ktB")}}
-    table = tmp_path / "rod.table"
-    table.write_text(" ".join(row) + "\n" + " ".join(
-        x if isinstance(x, str) else repr(float(x)) for x in row.values()) + "\n")
-    script = os.path.join(codes.YADE_SCRIPTS, "bond_rod_vibration.py")
-    res = codes.run("yade", ["-n", "-x", script, str(table)],
-                    cwd=str(tmp_path), log_path=str(tmp_path / "log"), timeout=600)
-    out = res.log
-    return float(out.split("KE_MAX_OVER_KE0")[-1].split()[0])
+    return rod_vibration(m, amp, steps, str(tmp_path))
 
 
 def test_yade_connectors_conserve_energy_at_small_rotations(tmp_path):

@@ -1,13 +1,13 @@
-"""The connector model (harness/bonds.py, params bonded grains): beam stiffnesses against beam
+"""The connector model (harness/model/bonds.py, params bonded grains): beam stiffnesses against beam
 theory, grain eigenmodes against closed forms, the cube's breakable edges and flakes."""
 import math
 
 import numpy as np
 import pytest
 
-from harness import bonds
-from harness.grains import body_offsets
-from harness.params import ParameterError, make_model
+from harness.model import bonds
+from harness.model.grains import body_offsets
+from harness.model.params import ParameterError, make_model
 
 
 def _beam(shear="b31"):
@@ -102,7 +102,7 @@ def test_energy_bound_of_the_papers_rods():
     E_b = 4 K_n Kb_bar/(pi d_p) = 2.11e10 Pa, vbar0 = 0.226 is 20.0 m/s, a rod carries
     6.1e-5 J; a bending hinge M_p = Y_b d^3/6 through 2 eps_f L/d = 4 rad at eps_f = 200%
     takes 1.01e-3 J, the cheapest mode: psi cannot exceed 6.0%"""
-    from harness.bonds import energy_bound
+    from harness.model.bonds import energy_bound
     m = make_model(grain="rod3-bonded", vbar0=0.226, eps_f=2.0)
     b = m.beam
     assert b.E == pytest.approx(4 * m.Kn * 10 / (math.pi * m.d_p), rel=1e-12)
@@ -124,7 +124,7 @@ def test_vbar0_unit_reading():
     records as before the option) and the Appendix's sqrt(K_n/(d_p rho_p)), where 0.13 is the
     100 m/s of section 3 and vbar0 = 0.226 is 177 m/s for rods; YADE's plastic limit, measured
     in section 4.1's unit, still refuses the faster reading"""
-    from harness.params import measured_unstable
+    from harness.model.params import measured_unstable
     y = make_model(grain="rod3-bonded", vbar0=0.226)
     c = make_model(grain="rod3-bonded", vbar0=0.226, options={"vbar0_unit": "contact"})
     assert c.v0 == pytest.approx(0.226 * math.sqrt(c.Kn / (c.d_p * c.rho_p)), rel=1e-12)

@@ -8,7 +8,8 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from harness import codes, verification
+from harness.run import codes
+from harness.studies import verification
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
@@ -94,7 +95,8 @@ def test_parallel_options_refused_before_anything_runs(tmp_path, args, needle):
 
 
 def test_shards_partition_the_cases():
-    from harness import cli, sweep
+    from harness import cli
+    from harness.studies import sweep
     cases = list(dict.fromkeys(sweep.fig8_cases("smoke", (1, 2, 3))))
     parts = [cases[k::3] for k in range(3)]
     assert cli.shard("1/3") == (1, 3)
@@ -104,7 +106,7 @@ def test_shards_partition_the_cases():
 
 @pytest.mark.parametrize("args,needles", [
     # the plain default bonded run (v0 = 100 m/s, plastic connectors): YADE was measured
-    # unstable there (harness/params.measured_unstable); refused with the reason and the
+    # unstable there (harness/model/params.measured_unstable); refused with the reason and the
     # alternative, nothing written, no code launched
     ([], ["measured stable up to vbar0 = 0.226", "unstable at 100 m/s", "--code lammps"]),
     (["--set", "vbar0=0.3"], ["vbar0 = 0.3", "--code lammps"]),

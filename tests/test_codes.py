@@ -1,11 +1,11 @@
-"""Launching the codes (harness/codes.py): each run's own CPU time and peak memory come from
+"""Launching the codes (harness/run/codes.py): each run's own CPU time and peak memory come from
 os.wait4, and a run past its time limit is killed and reported."""
 import subprocess
 import sys
 
 import pytest
 
-from harness import codes
+from harness.run import codes
 
 
 def test_child_usage_is_its_own():

@@ -1,10 +1,10 @@
-"""Closed forms of harness.contact_law against independent numerical integration and limits."""
+"""Closed forms of harness.model.contact_law against independent numerical integration and limits."""
 import math
 
 import numpy as np
 import pytest
 
-from harness import contact_law as cl
+from harness.model import contact_law as cl
 
 
 def _integrate(zeta, clipped, n=200000):

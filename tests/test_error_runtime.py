@@ -1,10 +1,10 @@
-"""The work-precision bookkeeping of harness/error_runtime.py on made-up runs whose errors are
+"""The work-precision bookkeeping of harness/studies/error_runtime.py on made-up runs whose errors are
 known exactly: the reference is the finest step, an unstable step carries no error, and a coarse
 step that lands near the reference by chance is not counted as accurate."""
 import numpy as np
 import pandas as pd
 
-from harness import error_runtime as er
+from harness.studies import error_runtime as er
 
 
 def _runs(scene, code, values, statuses=None, spread=(0.0, 0.0)):

@@ -9,9 +9,10 @@ import os
 
 import pytest
 
-from harness import slug, sweep
-from harness.packing import Packing, sidecar_path, single_grain, stem
-from harness.params import make_model
+from harness.slug import build as slug
+from harness.studies import sweep
+from harness.slug.packing import Packing, sidecar_path, single_grain, stem
+from harness.model.params import make_model
 
 from test_sweep import runs  # noqa: F401  (the fixture: a fake run_case, results in tmp_path)
 

@@ -1,11 +1,11 @@
-"""Decks run by hand (harness/hand_runs.py): their defaults are the harness' own values for
+"""Decks run by hand (harness/studies/hand_runs.py): their defaults are the harness' own values for
 their smoke case (a verification deck: one verification case), and the hand run reproduces its
 committed reference and the harness' run."""
 import os
 
 import pytest
 
-from harness import hand_runs
+from harness.studies import hand_runs
 
 pytestmark = pytest.mark.codes
 
@@ -37,3 +37,16 @@ def test_hand_run_reproduces_its_reference(deck, tmp_path):
     for q in ref["harness"]:
         assert got[q] == pytest.approx(ref["hand_run"][q], rel=1e-12, abs=1e-14), q
         assert got[q] == pytest.approx(ref["harness"][q], rel=1e-12, abs=1e-14), q
+
+
+def test_every_deck_and_scene_has_a_hand_run():
+    """every standalone input (an `in.*` deck, a YADE script that reads a parameter table) is
+    in the registry; the wrappers (cumulative_axial, timed, tuned) run a scene given to them"""
+    import glob
+    from harness.run import codes
+    decks = {os.path.relpath(p, codes.REPO) for d in (codes.LAMMPS_DECKS, codes.LIGGGHTS_DECKS)
+             for p in glob.glob(os.path.join(d, "in.*"))}
+    scenes = {os.path.relpath(p, codes.REPO) for p in glob.glob(
+        os.path.join(codes.YADE_SCRIPTS, "*.py")) if "table_cases(" in open(p).read()
+        and not p.endswith("common.py")}
+    assert decks | scenes <= set(hand_runs.ALL), sorted((decks | scenes) - set(hand_runs.ALL))

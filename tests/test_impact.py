@@ -9,9 +9,9 @@ import sys
 
 import pytest
 
-from harness import tolerances
+from harness.studies import tolerances
 from harness.run import impact, watch
-from harness.params import make_model
+from harness.model.params import make_model
 
 pytestmark = pytest.mark.codes
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -34,7 +34,7 @@ def test_frictionless_split(code, alpha, tmp_path_factory):
     (eq. 3.4); grains touching the target's edges are the only exception (tolerance 1%). The
     magnitude is I0 sin(alpha) with no rebound, and more with some: at least that, at most
     (1 + e_target) I0 sin(alpha). Within those bounds: the code's own measured value for this
-    packing, to its seed spread (harness/tolerances.py, impact.split<alpha>.<code>)."""
+    packing, to its seed spread (harness/studies/tolerances.py, impact.split<alpha>.<code>)."""
     s = run(code, "sphere", alpha, 0.0, tmp_path_factory)
     assert s["status"] == "ok", s
     a = math.radians(alpha)
@@ -49,7 +49,7 @@ def test_normal_impact(code, tmp_path_factory):
     """alpha = 90: I_T/I0 between 1 (no rebound) and 1 + e_target; with mu_T = 0 no momentum
     goes along the target (J_T^y/I0 below 1%, edge contacts only) and I_T^y ~ 0. Within the
     bounds: the code's own measured value for this packing, to its seed spread
-    (harness/tolerances.py, impact.normal.<code>)."""
+    (harness/studies/tolerances.py, impact.normal.<code>)."""
     s = run(code, "sphere", 90.0, 0.0, tmp_path_factory)
     assert s["status"] == "ok", s
     assert 1.0 <= s["IT_over_I0"] <= 1 + make_model().restitution("target")
@@ -65,7 +65,7 @@ def test_codes_agree_on_the_same_packing(grain, tmp_path_factory):
     with its seed spread. Measured on 437 grains, packings 1-3: L - Y within 0.001-0.013 I0 for
     I_T (cubes: LIGGGHTS above YADE on all three), 0.018 I0 for a component; declared
     tolerance 2 sigma_d (0.014 I0 for I_T, 0.020 and 0.024 for I_T^z and I_T^y:
-    harness/tolerances.py, cross_code.*)."""
+    harness/studies/tolerances.py, cross_code.*)."""
     y = run("yade", grain, 45.0, 1.0, tmp_path_factory)
     g = run("liggghts", grain, 45.0, 1.0, tmp_path_factory)
     assert y["status"] == g["status"] == "ok"

@@ -3,8 +3,8 @@ import math
 
 import pytest
 
-from harness import mapping
-from harness.params import ParameterError, make_model
+from harness.model import mapping
+from harness.model.params import ParameterError, make_model
 
 
 def yade_combine(a, b):
@@ -79,7 +79,7 @@ def test_liggghts_bond_state_follows_each_grain_to_its_deletion(tmp_path):
     # two rods (atoms 1-3, 4-6); rod 1 leaves after chunk 1 with bond 1-2 already broken and
     # flagged, rod 2 stays: bond 4-5 breaks in chunk 2 and leaves the list, 5-6 lives
     import numpy as np
-    from harness.packing import Packing
+    from harness.slug.packing import Packing
     from harness.run.runners import liggghts_bond_state
     p = Packing(grain=np.repeat([0, 1], 3), pos=np.zeros((6, 3)), radius=np.ones(6),
                 vel=np.zeros((6, 3)), density=1.0, shape="rod3",

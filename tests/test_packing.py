@@ -4,8 +4,8 @@ import math
 import numpy as np
 import pytest
 
-from harness.grains import body_offsets, inertia_tensor, quat_between, quat_to_matrix
-from harness.packing import Packing, concat, single_grain
+from harness.model.grains import body_offsets, inertia_tensor, quat_between, quat_to_matrix
+from harness.slug.packing import Packing, concat, single_grain
 
 
 def test_rod_and_cube_inertia_by_hand():

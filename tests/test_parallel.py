@@ -5,7 +5,7 @@ number of cores this machine has.
 Tolerances: a slug is chaotic, so 2 ranks (another summation order, round-off) give another
 realisation of the same impact, not the same numbers; their difference is held to sqrt(2)
 times the smoke scale's seed-to-seed spread of that code and scene (sample std over packings
-1-3 at t_e/10: harness/tolerances.py, ranks.*; the spreads are in results/error_vs_runtime),
+1-3 at t_e/10: harness/studies/tolerances.py, ranks.*; the spreads are in results/error_vs_runtime),
 0.0036-0.0077 I0 for I_T/I0, 0.0042-0.030 I0 for (I_T^z - I_T^y)/I0. A single bonded grain
 is not chaotic: 1 and 2 ranks agree to round-off (1e-6 I0 allowed)."""
 import os
@@ -13,9 +13,10 @@ import os
 import numpy as np
 import pytest
 
-from harness import codes, sweep, tolerances
+from harness.run import codes
+from harness.studies import sweep, tolerances
 from harness.run import impact, watch
-from harness.params import ParameterError
+from harness.model.params import ParameterError
 
 from test_bonded import one_grain
 

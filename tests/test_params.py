@@ -4,8 +4,8 @@ import math
 
 import pytest
 
-from harness import contact_law as cl
-from harness.params import DT_SAFETY, ParameterError, make_model, parse_sets
+from harness.model import contact_law as cl
+from harness.model.params import DT_SAFETY, ParameterError, make_model, parse_sets
 
 # hand calculations
 M_P = math.pi / 6 * 600e-6**3 * 2700          # 3.0536e-7 kg

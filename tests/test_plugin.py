@@ -10,9 +10,9 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from harness import plugin
-from harness.grains import quat_between
-from harness.params import make_model
+from harness.run import plugin, plugin_checks
+from harness.model.grains import quat_between
+from harness.model.params import make_model
 
 pytestmark = pytest.mark.codes
 
@@ -40,11 +40,7 @@ def test_plugin_springs_are_the_beams(mode):
 # ------------------------------------------------------------------------------------------
 def _rod(amp, steps, tmp_path):
     m = _model("elastic")
-    v = plugin.bond_values(m)
-    out = str(tmp_path / "energy.txt")
-    plugin.run_deck("in.plugin_rod", {
-        "d_p": m.d_p, "density": m.rho_p, "dt": m.dt, "nsteps": steps, "amp": amp, "every": 1,
-        "out": out, **{k: v[k] for k in ("b_ka", "b_ks", "b_kb", "b_kt")}}, str(tmp_path))
+    out = plugin_checks.rod(m, amp, steps, str(tmp_path))
     return m, pd.read_csv(out, sep=r"\s+", comment="#")
 
 
@@ -82,10 +78,7 @@ REACTION = {"pull": "fx1", "bend": "tz1", "twist": "tx1"}
 
 
 def _cantilever(m, mode, amp, nload, path, tmp_path):
-    out = str(tmp_path / f"{mode}_{path}.txt")
-    plugin.run_deck("in.plugin_cantilever", {
-        "d_p": m.d_p, "density": m.rho_p, "mode": mode, "amp": amp, "nload": nload,
-        "path": path, "out": out, "yield": "hinge", **plugin.bond_values(m)}, str(tmp_path))
+    out = plugin_checks.cantilever(m, mode, amp, nload, path, str(tmp_path))
     return pd.read_csv(out, sep=r"\s+", comment="#")
 
 
@@ -200,7 +193,7 @@ def test_plugin_grain_intact_slow_broken_fast(grain, tmp_path):
 
 def test_plugin_refuses_what_it_cannot_run(tmp_path):
     # brittle is bpm/rotational's rule, not this connector's
-    from harness.params import ParameterError
+    from harness.model.params import ParameterError
     with pytest.raises(ParameterError, match="brittle"):
         plugin.bond_values(_model("brittle"))
 
@@ -210,13 +203,9 @@ def test_plugin_state_survives_a_restart(tmp_path):
     # more from the restart file in another process (the connectors' reference frames and
     # plastic parts travel in the restart file): the same final state, bit for bit
     m = _model(eps_f=1.0)
-    common = {"d_p": m.d_p, "density": m.rho_p, "dt": m.dt, "nsteps": 3000,
-              "restart": str(tmp_path / "rod.restart"), **plugin.bond_values(m)}
     out = {}
     for stage in ("straight", "first", "second"):
-        final = str(tmp_path / f"{stage}.dump")
-        res = plugin.run_deck("in.plugin_restart", {**common, "stage": stage, "final": final},
-                              str(tmp_path))
+        final, res = plugin_checks.restart(m, stage, str(tmp_path))
         if stage != "first":
             with open(final) as f:
                 out[stage] = (f.read().splitlines()[9:], res.log.split("STATE")[-1].split())
@@ -254,14 +243,7 @@ def test_plugin_broken_connector_gives_the_contact_back(tmp_path):
     # about its speed (measured -0.980 m/s: the connector acted for the steps before it
     # broke), and the spheres end apart (measured 1.008 d_p)
     m = _model(eps_f=1e-3)
-    I_p = m.m_p * m.d_p ** 2 / 10
-    w_b = math.sqrt(2 * m.beam.k_bend / I_p)
-    out = str(tmp_path / "contact.txt")
-    t_c = math.pi / math.sqrt(m.Kn / (m.m_p / 2))    # undamped contact time
-    plugin.run_deck("in.plugin_contact", {
-        "d_p": m.d_p, "density": m.rho_p, "dt": m.dt, "nsteps": int(3 * t_c / m.dt),
-        "v": 1.0, "spin": 0.25 * w_b, "kn": m.Kn, "out": out, **plugin.bond_values(m)},
-        str(tmp_path))
+    out = plugin_checks.contact(m, str(tmp_path))
     n_broken, v1, sep = map(float, open(out).read().split())
     assert n_broken == 1 and v1 < -0.95 and sep > m.d_p * 0.99
 
@@ -269,14 +251,8 @@ def test_plugin_broken_connector_gives_the_contact_back(tmp_path):
 # ------------------------------------------------------------------------------------------
 def _energy_scene(tmp_path, budget: int):
     # the smoke rods' contact law and connector, eps_f = eps_y (it breaks), 1.2 ms in 3 runs
-    from harness import codes, mapping
     m = make_model(grain="rod3-bonded", eps_f=1e-3, options={"bond_failure": "plastic"})
-    out = str(tmp_path / f"energy{budget}.txt")
-    plugin.run_deck("in.plugin_energy", {
-        "deck_dir": codes.LAMMPS_DECKS, "d_p": m.d_p, "density": m.rho_p, "dt": m.dt,
-        "nsteps": 3 * math.ceil(1.2e-3 / m.dt / 3), "budget": budget, "out": out,
-        **plugin.bond_values(m), **mapping.lammps_vars(m)}, str(tmp_path))
-    return out
+    return plugin_checks.energy(m, budget, str(tmp_path))
 
 
 def test_plugin_energy_budget_closes_and_changes_nothing(tmp_path):
@@ -311,27 +287,22 @@ def test_plugin_fibre_reading_yields_at_the_elastic_moment(tmp_path):
     m = _model()
     b = m.beam
     M_e = 3 * math.pi / 16 * b.M_p
-    out = str(tmp_path / "bend.txt")
-    plugin.run_deck("in.plugin_cantilever", {
-        "d_p": m.d_p, "density": m.rho_p, "mode": "bend", "amp": 40 * b.M_p / b.k_bend,
-        "nload": 400, "path": "up", "out": out, "yield": "fibre",
-        **plugin.bond_values(make_model(grain="rod3-bonded", eps_f=10.0))}, str(tmp_path))
+    unbroken = make_model(grain="rod3-bonded", eps_f=10.0)
+    out = plugin_checks.cantilever(m, "bend", 40 * b.M_p / b.k_bend, 400, "up", str(tmp_path),
+                                   yield_="fibre", bond_model=unbroken)
     d = pd.read_csv(out, sep=r"\s+", comment="#")
     lin = (np.abs(d.Mb - b.k_bend * d.s) > 1e-9 * b.M_p).to_numpy()
     k = int(np.argmax(lin))
     assert M_e * (1 - 0.0025) <= d.Mb.iloc[k] and d.Mb.iloc[k - 1] <= M_e / math.cos(math.pi / 16)
     assert abs(d.Mb.iloc[-1] / b.M_p - 1) < 0.02
-    out = str(tmp_path / "pull.txt")
-    plugin.run_deck("in.plugin_cantilever", {
-        "d_p": m.d_p, "density": m.rho_p, "mode": "pull", "amp": 5 * b.N_y / b.k_axial,
-        "nload": 100, "path": "up", "out": out, "yield": "fibre",
-        **plugin.bond_values(make_model(grain="rod3-bonded", eps_f=10.0))}, str(tmp_path))
+    out = plugin_checks.cantilever(m, "pull", 5 * b.N_y / b.k_axial, 100, "up", str(tmp_path),
+                                   yield_="fibre", bond_model=unbroken)
     d = pd.read_csv(out, sep=r"\s+", comment="#")
     assert d.N.iloc[-1] == pytest.approx(b.N_y, rel=1e-12)
 
 
 def test_fibre_reading_is_the_plugins_only():
-    from harness.params import ParameterError
+    from harness.model.params import ParameterError
     with pytest.raises(ParameterError, match="bond_yield = fibre needs bond_failure = plastic"):
         make_model(grain="rod3-bonded", options={"bond_yield": "fibre", "bond_failure": "brittle"})
     from harness.run import impact

@@ -1,11 +1,11 @@
-"""The fracture report's checks of the paper's statements (harness/report_fracture.py) on
+"""The fracture report's checks of the paper's statements (harness/report/fracture.py) on
 made-up Fig. 9 tables whose verdicts are known: a run that follows the paper agrees, one that
 does not differs, and a missing case gives no verdict rather than a wrong one."""
 import numpy as np
 import pandas as pd
 
-from harness import report_fracture as rf
-from harness.fracture import EPS_F, VBAR0, v0_of
+from harness.report import fracture as rf
+from harness.studies.fracture import EPS_F, VBAR0, v0_of
 
 
 def _fig9(deficit, psi_at_200):
@@ -61,7 +61,7 @@ def test_a_missing_case_gives_no_verdict():
 def test_plastic_cases_after_one_with_no_failure_are_the_same_run(tmp_path, monkeypatch):
     """fracture.run_cases: once a plastic run breaks no connector, every larger eps_f of the
     same velocity is that run (taken, marked, not run); runs with failures are all run."""
-    from harness import fracture, sweep
+    from harness.studies import fracture, sweep
     monkeypatch.setattr(sweep, "RUNS", str(tmp_path))
     ran = []
 

@@ -8,9 +8,10 @@ import sys
 import numpy as np
 import pytest
 
-from harness import readers, slug, tolerances
-from harness.packing import Packing, sidecar_path
-from harness.params import GRAIN_SHAPES
+from harness.slug import readers, build as slug
+from harness.studies import tolerances
+from harness.slug.packing import Packing, sidecar_path
+from harness.model.params import GRAIN_SHAPES
 
 pytestmark = pytest.mark.codes
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -40,7 +41,7 @@ def test_volume_fraction_dimensions_overlaps(packing):
 
 def test_grains_are_rigid_copies_of_the_shape(packing):
     p = Packing.read(packing)
-    from harness.grains import body_offsets, quat_to_matrix
+    from harness.model.grains import body_offsets, quat_to_matrix
     off = body_offsets(p.shape, 2 * p.radius[0])
     for g in range(0, p.n_grains, 37):
         subs = p.pos[p.grain == g]
@@ -50,7 +51,7 @@ def test_grains_are_rigid_copies_of_the_shape(packing):
 
 def test_rods_not_left_aligned():
     """step (i) aligned would give S = 1; the built slug must be far from it, and at the S of
-    the random-start packings measured (harness/tolerances.py, packing.S.rod3: the committed
+    the random-start packings measured (harness/studies/tolerances.py, packing.S.rod3: the committed
     smoke packing's S, to the spread of the committed rod3 packings' S)."""
     p = Packing.read(slug.get(slug.spec_for("rod3", "smoke", 1), progress=lambda s: None))
     S = p.meta["order_parameter_S"]

@@ -9,9 +9,11 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from harness import codes, report_impact, sweep
+from harness.run import codes
+from harness.report import impact as report_impact
+from harness.studies import sweep
 from harness.run import impact, impulse, watch
-from harness.figures_impact import aggregate
+from harness.report.figures_impact import aggregate
 
 
 @pytest.fixture

@@ -1,4 +1,4 @@
-"""The declared tolerances (harness/tolerances.py; issue 17, item 5): every row has a value, a
+"""The declared tolerances (harness/studies/tolerances.py; issue 17, item 5): every row has a value, a
 quantity, a scale and a source that exists; the numbers agree with the committed files they
 name; and each check fails when its quantity is moved by twice its measured spread (no code
 runs here)."""
@@ -10,9 +10,9 @@ import re
 import pandas as pd
 import pytest
 
-from harness import tolerances
+from harness.studies import tolerances
 from harness.run import watch
-from harness.tolerances import TABLE
+from harness.studies.tolerances import TABLE
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 FILE = re.compile(r"\b((?:results|harness|tests|docs)/[\w./-]*\w\.(?:csv|json|py|md))")

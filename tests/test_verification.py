@@ -1,10 +1,11 @@
 """The two-body verification suite on the real codes: every case against its analytic value
-with the tolerances declared in harness.verification.TOLERANCES, and the codes against each
+with the tolerances declared in harness.studies.verification.TOLERANCES, and the codes against each
 other. These run YADE, LIGGGHTS and LAMMPS (about 80 s in all)."""
 import pytest
 
-from harness import mapping, verification
-from harness.params import make_model
+from harness.model import mapping
+from harness.studies import verification
+from harness.model.params import make_model
 
 pytestmark = pytest.mark.codes
 CODES = ("yade", "liggghts", "lammps")

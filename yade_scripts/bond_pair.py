@@ -1,7 +1,7 @@
 # -*- coding: utf-8 -*-
 """Two spheres joined by one connector (yade_scripts/bonds.py), free in space: the stiffness
 check of the connector. Started in one of its modes, the pair vibrates at that mode's
-frequency, from which the harness reads the spring back (harness/bond_checks.py).
+frequency, from which the harness reads the spring back (harness/studies/bond_checks.py).
 
     yade -n -x yade_scripts/bond_pair.py pair.table
 

@@ -3,16 +3,20 @@
 in bending: the energy check of YADE's connector law (docs/bond-mapping.md).
 
     yade -n -x yade_scripts/bond_rod_vibration.py case.table
+    yade -n -x yade_scripts/bond_rod_vibration.py   (by hand: defaults/bond_rod_vibration.table,
+                                                     the smoke rods' connector at 0.05 rad)
 
-The table (tests/test_bonded.py writes it from harness/params.py and harness/mapping.py):
+The table (harness/studies/bond_checks.rod_vibration writes it from the parameter model):
+  description outdir the output: <outdir>/<description>.txt
   d_p density        the sub-particles
   kaB ksB krB ktB    the connector's axial, shear, bending and twisting springs
   dt steps amp       the step, the number of steps, and the end spheres' initial spin over
                      the bending frequency (about the bending angle in rad)
 Nothing dissipates, so the kinetic energy can never exceed its initial value (all the energy);
-prints one line: "KE_MAX_OVER_KE0 <value>". Measured in YADE 2023.02a: 0.72 at 2e-3 rad (the
-plastic connector's largest elastic rotation), but 0.02-0.05 rad gains energy without bound,
-the faster the larger the step.
+prints and writes one line: "KE_MAX_OVER_KE0 <value>". Measured in YADE 2023.02a
+(tests/test_bonded.py): at most 1 at 2e-3 rad (the plastic connector's largest elastic
+rotation) at t_e/80, x1.03 at t_e/40; 0.02-0.05 rad gains energy without bound, the faster
+the larger the step.
 """
 import math
 import os
@@ -29,7 +33,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(sys.argv[0])))
 from common import table_cases  # noqa: E402
 from bonds import connector  # noqa: E402
 
-p = next(table_cases(sys.argv, ("description",)))
+p = next(table_cases(sys.argv, ("description", "outdir")))
 d, steps, amp = p["d_p"], int(p["steps"]), p["amp"]
 # no contact between the bonded spheres: the ViscEl law is there for the geometry functor only
 mat = O.materials.append(ViscElMat(kn=1.0, ks=1.0, cn=0.0, cs=0.0, frictionAngle=0.0,
@@ -56,3 +60,5 @@ for _ in range(steps // 100):
     ke = utils.kineticEnergy() / ke0
     top = ke if not ke <= top else top   # NaN counts as the largest
 print("KE_MAX_OVER_KE0 %r" % top)
+with open(os.path.join(p["outdir"], p["description"] + ".txt"), "w") as f:
+    f.write("KE_MAX_OVER_KE0 %r\n" % top)

@@ -11,7 +11,7 @@ or one line per process with ``yade-batch cases.table yade_scripts/contact_cases
 (yade-batch sets PARAM_TABLE). Table columns (SI units):
 
   description  case name; the trajectory (CSV) goes to <outdir>/<description>.traj
-  packing      code-neutral packing CSV (harness/packing.py): sub-particles with grain ids
+  packing      code-neutral packing CSV (harness/slug/packing.py): sub-particles with grain ids
   wall         1: a fixed target in the plane z = 0 is the second body; 0: two grains.
                The target is one large facet, as the slug targets are facets too: a facet puts
                the contact point in the middle of the overlap (a utils.wall puts it on the plane,

@@ -4,7 +4,7 @@ the contact law is made, then run the scene named on the command line.
 
     yade -n -x yade_scripts/WRAPPER.py [its own argument] yade_scripts/SCENE.py case.table
 
-Not imported by any scene, so a scene's key (harness/sweep.SCENE_FILES) does not hold it.
+Not imported by any scene, so a scene's key (harness/studies/sweep.SCENE_FILES) does not hold it.
 """
 import os
 import sys

@@ -13,7 +13,7 @@ import time
 import numpy as np
 import pandas as pd
 
-from .. import codes
+from . import codes
 from ..io import atomic_write, write_gz, write_json
 from . import energy, impulse
 from .runners import IMP_TOL, RUNNERS, TUNING, V_TOL, Run, Setup, tuning_values
@@ -21,7 +21,7 @@ from .scene import SNAP_DTBAR, contact_time, frame, prepare, read_snapshots, tar
 from .watch import tail_of, verdict, watch_run
 
 # bump when the scenes (this module's physics, not its output format) change: cached runs in
-# results/runs are then run again (harness/sweep.py)
+# results/runs are then run again (harness/studies/sweep.py)
 SCENE_VERSION = 2   # 2: the end test is an impulse threshold, not an exactly unloaded target
 CHUNK_TE = 50.0         # the end test (runners.V_TOL, IMP_TOL) over chunks of CHUNK_TE contact times (500 steps at the paper's t_e/10): a
                         # physical time, so that the end test, and the tail window below, are
@@ -38,8 +38,8 @@ def validate_case(code: str, grain: str, alpha: float, m, slug: bool = True) -> 
     """every check a case passes before any code runs (ParameterError names what is wrong);
     slug: the case runs a slug (False: one given grain), for the cases measured unstable in
     slugs (params.measured_unstable)"""
-    from .. import mapping
-    from ..params import LAMMPS_BOND_DEFAULT, ParameterError, measured_unstable
+    from ..model import mapping
+    from ..model.params import LAMMPS_BOND_DEFAULT, ParameterError, measured_unstable
     if m.grain != grain:
         # the model's sub-particle size, mass and time step are the grain's (section 2.1)
         raise ParameterError(f"parameter grain: the model is for {m.grain!r}, the case for "
@@ -86,7 +86,7 @@ def fracture_summary(p, bond_state: pd.DataFrame) -> dict:
     """psi, the fraction of fragmented grains (section 4.2: a rod with at least one connector
     failed, a cube with all four beams failed; both are 'the grain is in more than one piece'),
     from the connectors' state at the end of the run (rows in packing.bonds order)."""
-    from .. import bonds
+    from ..model import bonds
     if len(bond_state) != len(p.bonds) or not (
             (bond_state[["i", "j"]].to_numpy() == p.bonds[:, :2]).all()):
         raise ValueError("the code's bond state does not list the packing's connectors in order")
@@ -111,7 +111,7 @@ def run_case(code: str, grain: str, alpha: float, scale: str, model, out_dir: st
     normalised time in snap_tbar, out_dir/snap_<tbar>.csv); return the summary. A code that
     crashes gives a summary with status 'failed', the reason and the tail of its log.
     np: MPI ranks (LIGGGHTS, LAMMPS) or threads (YADE); default $DEM_NP or 1.
-    yade_wrapper: experiments only (harness/experiments.py): a script in yade_scripts/ that
+    yade_wrapper: experiments only (harness/studies/experiments.py): a script in yade_scripts/ that
     changes the scene for this run and then runs it (recorded in the summary)."""
     np_ = codes.ranks(np)     # refused before anything runs
     tune = tuning_values(tuning)
@@ -226,7 +226,7 @@ def _run_case(code, grain, alpha, scale, model, out_dir, max_time_over_L, snap_t
         if m.options["bond_failure"] == "plastic":
             # the largest psi the slug's kinetic energy can pay for (bonds.energy_bound): a
             # run above it made energy, and is no result
-            from ..bonds import energy_bound
+            from ..model.bonds import energy_bound
             summary["energy_bound"] = energy_bound(m)
             if summary["psi"] > summary["energy_bound"]["psi_max"] * (1 + 1e-9) \
                     and summary["status"] == "ok":

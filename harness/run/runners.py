@@ -11,7 +11,8 @@ from typing import Optional
 import numpy as np
 import pandas as pd
 
-from .. import codes, mapping, plugin
+from . import codes, plugin
+from ..model import mapping
 from . import energy
 from .scene import (MS_STRETCH, frame, half_triangles, multisphere_scene, target_rows,
                     target_size)
@@ -31,7 +32,7 @@ TUNING = {"skin_over_dp": (0.3, 0.02, 2.0), "binsize_over_dp": (2.6, 0.5, 10.0),
 def tuning_values(tuning=None) -> dict:
     """the execution settings with the defaults filled in; unknown names and values outside
     their range are refused before anything runs"""
-    from ..params import ParameterError
+    from ..model.params import ParameterError
     out = {k: v[0] for k, v in TUNING.items()}
     for k, v in (tuning or {}).items():
         if k not in TUNING:

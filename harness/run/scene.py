@@ -17,7 +17,7 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
-from ..grains import body_offsets
+from ..model.grains import body_offsets
 
 # target sizes of the paper: width x length along the slope
 TARGET = {"normal": (50e-3, 50e-3), "inclined": (50e-3, 100e-3)}
@@ -71,10 +71,11 @@ GAP_OVER_DP = 0.5       # slug starts this far (in d_p) from the target
 def prepare(grain: str, alpha: float, scale: str, model, work: str, packing=None):
     """the packing of the case, moving at v0, placed above the target; files for the code.
 
-    packing: a given packing (e.g. one grain, harness/packing.single_grain) instead of the
-    slug of the scale; bonded grains get their connectors (harness/bonds.connect)."""
-    from .. import bonds, slug
-    from ..packing import Packing
+    packing: a given packing (e.g. one grain, harness/slug/packing.single_grain) instead of the
+    slug of the scale; bonded grains get their connectors (harness/model/bonds.connect)."""
+    from ..model import bonds
+    from ..slug import build as slug
+    from ..slug.packing import Packing
     if packing is None:
         spec = slug.spec_for(model.shape, scale, model.seed)
         src = slug.get(spec, progress=lambda s: None)
@@ -130,9 +131,9 @@ def _prime_at_least(n: int) -> int:
 
 def multisphere_scene(grain: str, alpha: float, spec, model, work: str, box) -> dict:
     """-var values of in.slug_impact_multisphere: the grain template (exact mass and inertia of
-    harness/grains.py) and the insertion cylinder, of the slug's diameter and MS_STRETCH times
+    harness/model/grains.py) and the insertion cylinder, of the slug's diameter and MS_STRETCH times
     its length, whose lowest rim point is GAP_OVER_DP d_p from the target."""
-    from ..grains import inertia_tensor
+    from ..model.grains import inertia_tensor
     m = model
     off = body_offsets(grain, m.d_p)
     J = inertia_tensor(off, m.d_p, m.rho_p)

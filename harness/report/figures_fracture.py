@@ -1,0 +1,122 @@
+"""Figs. 9, 11, 12 and A1 as the paper draws them, from a fracture table (harness/studies/fracture.py
+makes the tables): eps_f in % on a log axis, psi in %, one colour per vbar0, the brittle and
+elastic limits at the ends, the rigid lines labelled with their v0, the paper's values marked."""
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+
+from ..studies.fracture import A1_KB_BAR, EPS_F, RIGID_REF_V0, VBAR0, v0_of
+from ..model.params import BONDED_DT_OVER_TE
+
+
+def who(df: pd.DataFrame) -> pd.Series:
+    """the series of each row: its code, "lammps plugin" for the plugin's elastic connectors
+    (bpm/rotational is LAMMPS' elastic and brittle default; the plugin its only plastic one)"""
+    plug = (df.code == "lammps") & (df.connector == "plugin") & (df.failure != "plastic")
+    return df.code.where(~plug, "lammps plugin")
+
+
+def plot_eps_f(df: pd.DataFrame, shape: str, quantity: str, path: str, title: str) -> None:
+    """I_T/I0 and psi (or (I_T^z - I_T^y)/I0) against eps_f as the paper draws them: eps_f in %
+    on a log axis, psi in %, one colour per vbar0, the brittle and elastic limits at the ends,
+    the rigid line of each vbar0 labelled with its v0 and the paper's rigid reference at
+    100 m/s, the paper's stated values marked"""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from ..model import paper
+    ok = df[(df.status == "ok") & (df.grain.str.startswith(shape))]
+    ok = ok.assign(who=who(ok))
+    panels = [quantity] + (["psi"] if quantity == "IT_over_I0" else [])
+    fig, axes = plt.subplots(1, len(panels), figsize=(5.6 * len(panels), 5.4), squeeze=False)
+    colours = dict(zip(VBAR0, ("tab:blue", "tab:orange", "tab:red")))
+    pct = 100.0                                  # eps_f and psi in %
+    lo, hi = pct * min(EPS_F) / 3, pct * max(EPS_F) * 3
+    for ax, q in zip(axes[0], panels):
+        f = pct if q == "psi" else 1.0
+        for vb, v0 in ((vb, v0_of(shape, vb)) for vb in VBAR0):
+            col = colours[vb]
+            at = ok[np.isclose(ok.v0, v0)]
+            for code, mk, ls in (("yade", "o", "-"), ("lammps", "D", "--")):
+                pl = at[(at.failure == "plastic") & (at.code == code)].sort_values("eps_f")
+                if len(pl):
+                    ax.plot(pct * pl.eps_f, f * pl[q], mk + ls, color=col, ms=5,
+                            label=f"vbar0 = {vb:g} ({v0:.1f} m/s), {code} plastic")
+            for code, mk in (("yade", "s"), ("lammps", "^"), ("lammps plugin", "<"),
+                             ("liggghts", "v")):
+                for fail, x in (("brittle", lo), ("elastic", hi)):
+                    d = at[(at.failure == fail) & (at.who == code)]
+                    if len(d):
+                        ax.plot([x] * len(d), f * d[q], mk, color=col, mfc="none", ms=8,
+                                label=f"{fail} limit, {code}")
+            r = at[at.failure == "rigid"]
+            if q != "psi" and len(r):
+                ax.axhline(r[q].mean(), color=col, ls=":", lw=1,
+                           label=f"rigid grains at {v0:.1f} m/s (YADE, LIGGGHTS)")
+        r = ok[(ok.failure == "rigid") & np.isclose(ok.v0, RIGID_REF_V0)]
+        if q != "psi" and len(r):   # the paper's own rigid line
+            ax.axhline(r[q].mean(), color="k", ls="-.", lw=1,
+                       label=f"rigid grains at {RIGID_REF_V0:g} m/s, the paper's reference "
+                             "(YADE, LIGGGHTS)")
+        for sh, qq, vb, e, v, what in paper.FRACTURE_MARKS:
+            if sh == shape and qq == q:
+                ax.plot(pct * e, f * v, "*", color=colours.get(vb, "k"), mec="k", ms=14,
+                        label=what)
+        ax.set_xscale("log")
+        ax.set_xlim(lo / 1.5, hi * 1.5)
+        ax.set_xlabel("eps_f (%)   (brittle limit left, elastic right)")
+        ax.set_ylabel({"IT_over_I0": "I_T / I_0", "psi": "psi (%)",
+                       "IT_z_minus_y_over_I0": "(I_T^z - I_T^y) / I_0"}[q])
+        ax.grid(alpha=0.3, which="both")
+        notes = paper.FRACTURE_STATEMENTS.get((shape, q), ())
+        if notes:   # the paper's trends, under the panel
+            ax.text(0.0, -0.17, "\n".join(notes), transform=ax.transAxes, fontsize=6.5,
+                    va="top", color="0.25")
+    handles = {}
+    for ax in axes[0]:
+        for h, lab in zip(*ax.get_legend_handles_labels()):
+            handles.setdefault(lab, h)
+    fig.legend(handles.values(), handles.keys(), fontsize=6.5, loc="lower center",
+               ncol=3, frameon=False)          # below the panels, never over the data
+    n = ok.n_grains.dropna()
+    sep = "\n" if len(panels) == 1 else " "     # one panel: the title on two lines
+    fig.suptitle(f"{title} ({ok.scale.iloc[0] if len(ok) else ''} scale,{sep}"
+                 f"{int(n.iloc[0]) if len(n) else 0} grains, 45 deg, mu_T = 1, dt = t_e/"
+                 f"{1 / BONDED_DT_OVER_TE:.0f}; the paper's statements below)", fontsize=9)
+    fig.tight_layout(rect=(0, 0.2, 1, 1))
+    fig.savefig(path, dpi=130)
+    plt.close(fig)
+
+
+def plot_a1(df: pd.DataFrame, path: str) -> None:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    ok = df[df.status == "ok"]
+    ok = ok.assign(who=who(ok))
+    fig, ax = plt.subplots(figsize=(7.6, 4.2))
+    for kb, col in zip(A1_KB_BAR, ("tab:blue", "tab:green", "tab:red")):
+        for code, mk, ls in (("yade", "o", "-"), ("lammps", "^", "--"),
+                             ("lammps plugin", "x", ":")):
+            d = ok[(ok.failure == "elastic") & np.isclose(ok.Kb_bar, kb) & (ok.who == code)]
+            if len(d):          # no empty series
+                d = d.sort_values("dp_over_db")
+                ax.plot(d.dp_over_db, d.IT_z_minus_y_over_I0, mk + ls, color=col, mfc="none",
+                        label=f"Kb_bar = {kb:g}, "
+                        f"{ {'lammps': 'lammps bpm/rotational'}.get(code, code)}")
+    r = ok[ok.failure == "rigid"]
+    if len(r):
+        ax.axhline(r.IT_z_minus_y_over_I0.mean(), color="k", ls=":", label="rigid grains")
+    ax.set_xscale("log")
+    ax.set_xlabel("d_p / d_b")
+    ax.set_ylabel("(I_T^z - I_T^y) / I_0")
+    ax.grid(alpha=0.3, which="both")
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.02, 1.0))   # off the data
+    n = ok.n_grains.dropna()
+    ax.set_title("Fig. A1: elastic connectors, rods Phi = 3, v0/sqrt(Kn/(d_p rho_p)) = 0.13\n"
+                 f"({ok.scale.iloc[0] if len(ok) else ''} scale, "
+                 f"{int(n.iloc[0]) if len(n) else 0} grains, 45 deg, mu_T = 1)", fontsize=9)
+    fig.tight_layout()
+    fig.savefig(path, dpi=130)
+    plt.close(fig)

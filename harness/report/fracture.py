@@ -1,0 +1,377 @@
+"""The fracture report: Figs. 9, 11, 12 and A1 in both codes, every cross-code difference with
+its yardstick and cause, and each of the paper's statements of section 4.2 and the appendix
+checked against our numbers -> results/fracture_report.md (and fracture_report.csv).
+
+    python -m harness fracture-report          (make fracture-report; reads results/fig*/)
+
+It runs nothing: the tables of `make fig9 fig11 figA1` are its input, so it can be regenerated
+while a sweep is in progress (missing cases are listed as missing).
+"""
+from __future__ import annotations
+
+import argparse
+import datetime
+import math
+import os
+import sys
+
+import numpy as np
+import pandas as pd
+
+from .figures_fracture import who
+from ..studies.fracture import A1_V_OVER_KN, EPS_F, VBAR0
+from .fracture_checks import NOISE_K, SHAPES, at_vbar0, paper_checks
+from ..io import REPO, RESULTS, atomic_write, out_path
+from ..model.params import BONDED_DT_OVER_TE, make_model
+
+TEMPLATES = os.path.join(REPO, "templates")
+Q = {"IT_over_I0": "I_T/I0", "IT_z_minus_y_over_I0": "(I_T^z - I_T^y)/I0", "psi": "psi"}
+# the seed spread of the same scene (results/error_vs_runtime, smoke scale): the yardstick of
+# a cross-code difference (two codes are two realisations of a chaotic impact)
+EVR_SCENE = {"rod3": "inclined rods Phi = 3", "cube8": "inclined cubes",
+             "bonded": "inclined bonded rods Phi = 3, brittle"}
+
+WHY = {
+    "brittle": "the same springs (measured to 1e-9 in both, make bond-checks) and the same "
+               "linear-sum failure rule at the same yield levels; left: leap-frog (YADE) "
+               "against velocity Verlet (LAMMPS), the plate as two facets against a block "
+               "region, and the chaos of the slug. The bonded scene's seed spread was "
+               "measured at vbar0 = 0.226, where psi is 99-100%: a fully broken slug scatters "
+               "less than a partly broken one, so at the lower vbar0 it understates the noise, "
+               "and YADE's own step error on that scene (0.002-0.006 I0 between t_e/20 and "
+               "t_e/160, results/error_vs_runtime) is larger than it: the brittle differences "
+               "flagged outside noise (0.002-0.004 I0 in I_T/I0, 1.1 points of psi at 0.170, "
+               "0.012 in (I_T^z - I_T^y)/I0 at 0.113) are within that step error",
+    "elastic": "YADE's CohFrictPhys moments gain energy at finite rotations "
+               "(yade_scripts/bond_rod_vibration.py, tests/test_bonded.py): YADE's elastic "
+               "runs that pass the watch still carry some of that drift; LAMMPS' is the "
+               "elastic limit of the figures",
+    "rigid": "YADE clumps against LIGGGHTS fix rigid on the same packing: the rigid-grain "
+             "report (results/report.md) finds them within noise at the study scale; here a "
+             "single smoke packing, so one realisation of the chaos each",
+}
+
+
+def read(fig: str) -> pd.DataFrame:
+    """a figure's whole table (every connector; empty when not made yet)"""
+    path = os.path.join(RESULTS, fig, f"{fig}.csv")
+    return pd.read_csv(path) if os.path.exists(path) else pd.DataFrame()
+
+
+def without_plugin_elastic(d: pd.DataFrame) -> pd.DataFrame:
+    """a table without the plugin's elastic rows: the code comparisons are of each code's
+    default connector (bpm/rotational for LAMMPS' elastic limit); two_lammps compares those"""
+    return d[who(d) != "lammps plugin"] if len(d) else d
+
+
+def two_lammps(tables: dict) -> pd.DataFrame:
+    """the same elastic springs in LAMMPS' two implementations, case by case: bpm/rotational
+    against the beam/plastic plugin in its elastic mode, in the figures' elastic cases
+    (tables: figure -> whole table) and in the stability map's (v0 = 100 m/s, Kb_bar 10 to
+    1000, each step)"""
+    rows = []
+    keys = ["grain", "vbar0", "Kb_bar", "dp_over_db"]
+    for fig, d in tables.items():
+        if not len(d):
+            continue
+        d = d.assign(who=who(d))
+        el = d[(d.failure == "elastic") & d.who.isin(("lammps", "lammps plugin"))]
+        for k, g in el.groupby(keys, dropna=False):
+            a, b = g[g.who == "lammps"], g[g.who == "lammps plugin"]
+            if len(a) and len(b):
+                rows.append(_pair(fig, dict(zip(keys, k)), a.iloc[0], b.iloc[0]))
+    st = os.path.join(RESULTS, "stability", "runs.csv")
+    if os.path.exists(st):
+        d = pd.read_csv(st)
+        d = d[d.code == "lammps"]
+        for kb in (10, 100, 1000):
+            a = d[d.variant == f"connectors Kb_bar {kb}"]
+            b = d[d.variant == f"plugin elastic Kb_bar {kb}"]
+            for r in a.itertuples():
+                m = b[np.isclose(b.dt_over_dtcrit, r.dt_over_dtcrit, rtol=1e-4)]
+                if len(m) and (r.status == "ok" or m.iloc[0].status == "ok"):
+                    rows.append(_pair("stability", {"grain": "rod3-bonded", "vbar0": float("nan"),
+                                                    "Kb_bar": kb, "dp_over_db": 1.0,
+                                                    "dt/dt_crit": r.dt_over_dtcrit},
+                                      a.loc[r.Index], m.iloc[0]))
+    return pd.DataFrame(rows)
+
+
+def _pair(fig, key, a, b) -> dict:
+    row = {"figure": fig, **key, "bpm": a.status, "plugin": b.status}
+    both = a.status == "ok" and b.status == "ok"
+    for q in ("IT_over_I0", "IT_z_minus_y_over_I0"):
+        row[f"{Q[q]} bpm"] = a[q] if a.status == "ok" else float("nan")
+        row[f"{Q[q]} plugin"] = b[q] if b.status == "ok" else float("nan")
+        row[f"{Q[q]} plugin - bpm"] = b[q] - a[q] if both else float("nan")
+    return row
+
+
+def two_lammps_summary(two: pd.DataFrame) -> str:
+    """the differences of two_lammps: their mean against its standard error (an offset
+    between the implementations), their spread against what two independent realisations
+    of the same case would give (sqrt 2 times one implementation's own spread over the
+    stable steps of one case in the stability map: the chaos of the scene)"""
+    if not len(two):
+        return "(not run yet)"
+    dd = two["I_T/I0 plugin - bpm"].dropna()
+    st = two[two.figure == "stability"]
+    own = [g[f"I_T/I0 {impl}"].dropna() for impl in ("bpm", "plugin")
+           for _, g in st.groupby("Kb_bar")]
+    own = [v - v.mean() for v in own if len(v) > 1]
+    n_own = sum(len(v) - 1 for v in own)
+    sd_own = math.sqrt(sum(float((v ** 2).sum()) for v in own) / n_own) if n_own else math.nan
+    se = float(dd.std(ddof=1)) / math.sqrt(len(dd)) if len(dd) > 1 else math.nan
+    same = bool((two.bpm == two.plugin).all())
+    text = (f"Over the {len(dd)} cases both ran ok, plugin - bpm in I_T/I0 is "
+            f"{dd.mean():+.4f} +- {se:.4f} (standard error) on average, from {dd.min():+.4f} "
+            f"to {dd.max():+.4f}, standard deviation {dd.std(ddof=1):.4f}; one "
+            f"implementation's own spread over the stable steps of one case is {sd_own:.4f} "
+            f"(pooled over Kb_bar and both implementations), so two independent realisations "
+            f"would differ by about {math.sqrt(2) * sd_own:.4f}. On single grains the two "
+            "agree to 1e-6-2e-4 I0 (tests/test_bonded.py, docs/bond-mapping.md section 9). "
+            + ("Both are stable and unstable at the same steps in every case. " if same else
+               "Where their status differs, the table says so. "))
+    if not (math.isfinite(se) and math.isfinite(sd_own)):
+        return text + "Verdict: not resolved until the stability map has both."
+    offset = abs(dd.mean()) <= 2 * se
+    ratio = float(dd.std(ddof=1)) / (math.sqrt(2) * sd_own)
+    return text + (f"Verdict: {'no' if offset else 'an'} offset between the implementations "
+                   f"({'within' if offset else 'beyond'} 2 standard errors); their case-to-case "
+                   f"differences are {ratio:.1f} times what the chaos alone gives"
+                   + (" (each row is one realisation; a row made on another machine is another "
+                      "realisation of the same case: docs/code-facts.md)." if ratio > 1
+                      else "."))
+
+
+def seed_spread() -> dict:
+    """(scene key, code, quantity) -> sample std over packing seeds 1-3, smoke scale"""
+    path = os.path.join(RESULTS, "error_vs_runtime", "errors.csv")
+    out = {}
+    if not os.path.exists(path):
+        return out
+    e = pd.read_csv(path)
+    e = e[e.scale == "smoke"]
+    for key, scene in EVR_SCENE.items():
+        for code, d in e[e.scene == scene].groupby("code"):
+            for q in Q:
+                col = f"{q}_seed_spread"
+                if col in d and d[col].notna().any():
+                    out[(key, code, q)] = float(d[col].dropna().iloc[0])
+    return out
+
+
+def _md(df: pd.DataFrame) -> str:
+    if not len(df):
+        return "(none yet)"
+    cols = list(df.columns)
+    fmt = [[(f"{v:.4f}" if isinstance(v, float) and math.isfinite(v) else
+             "-" if isinstance(v, float) else str(v)) for v in r] for r in df.itertuples(False)]
+    return "\n".join(["| " + " | ".join(cols) + " |", "|" + "---|" * len(cols)]
+                     + ["| " + " | ".join(r) + " |" for r in fmt])
+
+
+def limits_table(df, shape) -> pd.DataFrame:
+    rows = []
+    for vb in VBAR0:
+        at = at_vbar0(df, vb, shape)
+        for failure, codes in (("rigid", ("yade", "liggghts")),
+                               ("brittle", ("yade", "lammps", "liggghts")),
+                               ("elastic", ("yade", "lammps", "liggghts"))):
+            for code in codes:
+                r = at[(at.failure == failure) & (at.code == code)]
+                if not len(r):
+                    rows.append({"vbar0": vb, "grains": failure, "code": code,
+                                 "status": "missing"})
+                    continue
+                r = r.iloc[0]
+                ok = r.status == "ok"
+                rows.append({"vbar0": vb, "grains": failure, "code": code, "status": r.status,
+                             **{Q[q]: (r[q] if ok else float("nan")) for q in Q}})
+    return pd.DataFrame(rows)
+
+
+def plastic_wide(df, shape, code="yade") -> pd.DataFrame:
+    """eps_f x vbar0 -> I_T/I0, (I_T^z - I_T^y)/I0, psi of one code's plastic connectors"""
+    pl = df[(df.failure == "plastic") & (df.code == code)] if len(df) else df
+    rows = []
+    for vb in VBAR0:
+        at = at_vbar0(pl, vb, shape)
+        for e in EPS_F:
+            r = at[np.isclose(at.eps_f, e)]
+            st = r.iloc[0].status if len(r) else "missing"
+            rows.append({"vbar0": vb, "eps_f": f"{100 * e:g}%", "status": st,
+                         **{Q[q]: (r.iloc[0][q] if st == "ok" else float("nan")) for q in Q}})
+    return pd.DataFrame(rows)
+
+
+def cross_code(df, shape, spread) -> pd.DataFrame:
+    rows = []
+    if not len(df):
+        return pd.DataFrame()
+    # LIGGGHTS' brittle rule is bond_gran's (first-fibre stresses), not the others' sum of
+    # ratios, and its shear spring G A/L: its limits differ by the rule, not only by noise
+    pairs = (("brittle", "yade", "lammps"), ("elastic", "yade", "lammps"),
+             ("brittle", "lammps", "liggghts"), ("elastic", "lammps", "liggghts"),
+             ("rigid", "yade", "liggghts"))
+    # the plastic connector: YADE against the LAMMPS plugin at each eps_f
+    pairs += tuple(("plastic", "yade", "lammps", e) for e in EPS_F)
+    for vb in VBAR0:
+        at = at_vbar0(df, vb, shape)
+        for failure, a, b, *eps in pairs:
+            sel = (at.failure == failure) & (at.status == "ok")
+            if eps:
+                sel &= np.isclose(at.eps_f, eps[0])
+            ra, rb = at[sel & (at.code == a)], at[sel & (at.code == b)]
+            if not (len(ra) and len(rb)):
+                continue
+            key = shape if failure == "rigid" else ("bonded" if shape == "rod3" else shape)
+            for q in (Q if failure != "rigid" else list(Q)[:2]):
+                va, vb_ = float(ra.iloc[0][q]), float(rb.iloc[0][q])
+                # the rigid scenes ran in YADE and LIGGGHTS, the bonded one in YADE and LAMMPS;
+                # cubes' connectors take the rigid cubes' spread as a proxy
+                sa = spread.get((key, a, q))
+                sb = spread.get((key, b if key == "bonded" or failure == "rigid" else
+                                 "liggghts", q))
+                if sb is None and key == "bonded" and b == "liggghts":
+                    sb = spread.get((key, "lammps", q))   # LAMMPS' bonded spread as proxy
+                noise = (NOISE_K * math.hypot(sa, sb) if sa is not None and sb is not None
+                         else float("nan"))
+                src = ("bonded rods, t_e/40" if key == "bonded" else
+                       f"rigid {shape}, t_e/10" if key == shape and failure == "rigid" else
+                       f"rigid {shape} (proxy), t_e/10")
+                verdict = ("-" if not math.isfinite(noise) else
+                           "within noise" if abs(vb_ - va) <= noise else "outside noise")
+                rows.append({"vbar0": vb, "grains": failure + (f" {100 * eps[0]:g}%" if eps
+                                                              else ""), "codes": f"{b} - {a}",
+                             "quantity": Q[q], "first": va, "second": vb_,
+                             "difference": vb_ - va, "noise": noise,
+                             "noise from": src, "verdict": verdict})
+    return pd.DataFrame(rows)
+
+
+def write() -> str:
+    import jinja2
+    tables = {f: read(f) for f in ("fig9", "fig11", "figA1")}
+    d9, d11, dA1 = (without_plugin_elastic(tables[f]) for f in ("fig9", "fig11", "figA1"))
+    spread = seed_spread()
+    two = two_lammps(tables)
+    m = make_model(grain="rod3-bonded")
+    checks = paper_checks(d9, d11, dA1, spread, dA1_plugin=tables["figA1"])
+    xc = {s: cross_code(d, s, spread) for s, d in (("rod3", d9), ("cube8", d11))}
+    allx = pd.concat([x.assign(shape=s) for s, x in xc.items() if len(x)], ignore_index=True) \
+        if any(len(x) for x in xc.values()) else pd.DataFrame()
+    atomic_write(out_path("fracture_report.csv"),
+                 pd.concat([allx.assign(table="cross_code"),
+                            checks.assign(table="paper"),
+                            two.assign(table="two_lammps")], ignore_index=True)
+                 .to_csv(index=False, float_format="%.6g"))
+    counts = {}
+    for s, d in (("rod3", d9), ("cube8", d11), ("A1", dA1)):
+        counts[s] = (int((d.status == "ok").sum()), len(d)) if len(d) else (0, 0)
+    versions = sorted({v for d in (d9, d11, dA1) if len(d) for v in d.code_version.dropna()})
+    exp = os.path.join(RESULTS, "experiments", "cumulative_axial", "cumulative_axial.csv")
+    exp = pd.read_csv(exp) if os.path.exists(exp) else pd.DataFrame()
+    if len(exp):
+        exp = exp.assign(eps_f=[f"{100 * e:g}%" for e in exp.eps_f])[
+            ["eps_f", "status", "psi_net_axial", "psi", "IT_over_I0_net_axial", "IT_over_I0"]]
+        exp.columns = ["eps_f", "status", "psi (Fig. 9)", "psi (cumulative axial)",
+                       "I_T/I0 (Fig. 9)", "I_T/I0 (cumulative axial)"]
+    env = jinja2.Environment(loader=jinja2.FileSystemLoader(TEMPLATES))
+    text = env.get_template("fracture_report.md.j2").render(
+        date=datetime.date.today().isoformat(), versions=versions, counts=counts,
+        n_grains=sorted({int(n) for d in (d9, d11) if len(d) for n in d.n_grains.dropna()}),
+        dt=BONDED_DT_OVER_TE, vbar0=VBAR0, eps_f=[f"{100 * e:g}%" for e in EPS_F],
+        v0={s: [make_model(grain=s + "-bonded", vbar0=vb).v0 for vb in VBAR0] for s in SHAPES},
+        E_b={s: make_model(grain=s + "-bonded").beam.E for s in SHAPES},
+        m=m, a1_v=A1_V_OVER_KN, noise_k=NOISE_K, why=WHY,
+        limits={s: _md(limits_table(d, s)) if len(d) else "(not run)"
+                for s, d in (("rod3", d9), ("cube8", d11))},
+        plastic={s: _md(plastic_wide(d, s)) if len(d) else "(not run)"
+                 for s, d in (("rod3", d9), ("cube8", d11))},
+        plastic_lammps={s: _md(plastic_wide(d, s, "lammps"))
+                        if len(d) and ((d.code == "lammps") & (d.failure == "plastic")).any()
+                        else "(not run yet)" for s, d in (("rod3", d9), ("cube8", d11))},
+        cross={s: _md(x) for s, x in xc.items()},
+        a1=_md(dA1[["code", "Kb_bar", "dp_over_db", "status", "IT_over_I0",
+                    "IT_z_minus_y_over_I0"]]) if len(dA1) else "(not run)",
+        two_lammps=_md(two), two_lammps_why=two_lammps_summary(two),
+        checks=_md(checks), cumulative=_md(exp) if len(exp) else "",
+        max_dpsi=float((exp["psi (cumulative axial)"] - exp["psi (Fig. 9)"]).abs().max())
+        if len(exp) else float("nan"),
+        bounds=_md(energy_bounds()), budget=_budget_md(measured_budget(tables)),
+        budget_note=budget_note(measured_budget(tables)),
+        n_agree=int((checks.verdict == "agrees").sum()) if len(checks) else 0,
+        n_checks=int((checks.verdict != "not resolved").sum()) if len(checks) else 0)
+    out = out_path("fracture_report.md")
+    atomic_write(out, text)
+    return out
+
+
+def _budget_md(b: pd.DataFrame) -> str:
+    return _md(b) if len(b) else "(no plugin run with a budget in the committed tables yet)"
+
+
+def budget_note(b: pd.DataFrame) -> str:
+    """what the measured budget says about the bound, from its numbers"""
+    if not len(b):
+        return ""
+    w, fr, dp = b["plastic_work %"], b["friction %"], b["dashpots %"]
+    return (f"Measured over these {len(b)} runs: the connectors' plastic work is "
+            f"{w.min():.1f}-{w.max():.1f}% of the initial kinetic energy, friction "
+            f"{fr.min():.0f}-{fr.max():.0f}% and the dashpots {dp.min():.0f}-{dp.max():.0f}%; the "
+            f"largest residual is {b['energy_residual %'].abs().max():.2f}%. The bound above "
+            f"gives the connectors all of it; in these runs they receive at most {w.max():.1f}%, "
+            f"and at that share the psi the slug's energy pays for is that fraction of the "
+            f"bound. Rows with equal numbers at larger eps_f are one run (no connector failed "
+            f"at the smaller eps_f).")
+
+
+def measured_budget(tables: dict) -> pd.DataFrame:
+    """where the energy went in the LAMMPS plugin's plastic runs of Figs. 9 and 11 (the
+    tables' budget columns, run/energy.py), in % of the initial kinetic energy"""
+    cols = ["plastic_work", "friction", "dashpots", "kinetic_end", "energy_residual"]
+    rows = []
+    for fig in ("fig9", "fig11"):
+        d = tables[fig]
+        if "plastic_work_over_ke0" not in d:
+            continue
+        d = d[(d.connector == "plugin") & (d.failure == "plastic") & (d.status == "ok")
+              & d.plastic_work_over_ke0.notna()]
+        for _, r in d.sort_values(["vbar0", "eps_f"]).iterrows():
+            rows.append({"grain": r.grain, "vbar0": r.vbar0, "eps_f": f"{100 * r.eps_f:g}%",
+                         "psi %": 100 * r.psi,
+                         **{f"{c} %": 100 * r[f"{c}_over_ke0"] for c in cols}})
+    return pd.DataFrame(rows)
+
+
+def energy_bounds() -> pd.DataFrame:
+    """the energy bound (bonds.energy_bound) of every shape, vbar0 and eps_f of the figures,
+    under both readings of vbar0: section 4.1's v0 / sqrt(Y_b/rho_p) and the Appendix's
+    v0 / sqrt(K_n/(d_p rho_p))"""
+    from ..model.bonds import energy_bound
+    rows = []
+    for shape in SHAPES:
+        for vb in VBAR0:
+            m0 = make_model(grain=shape + "-bonded", vbar0=vb)
+            contact = vb * math.sqrt(m0.Kn / (m0.d_p * m0.rho_p))
+            for reading, v0 in (("yield (section 4.1)", m0.v0), ("contact (Appendix)", contact)):
+                row = {"grain": shape, "vbar0": vb, "reading": reading, "v0": v0}
+                for e in EPS_F:
+                    b = energy_bound(make_model(grain=shape + "-bonded", v0=v0, eps_f=e))
+                    row[f"psi_max at {100 * e:g}%"] = 100 * b["psi_max"]
+                row["KE per grain (J)"] = f"{b['ke_grain_J']:.2e}"
+                row[f"work to fragment at {100 * EPS_F[-1]:g}% (J)"] = \
+                    f"{b['work_to_fragment_J']:.2e}"
+                rows.append(row)
+    return pd.DataFrame(rows)
+
+
+def main(argv=None) -> int:
+    argparse.ArgumentParser(description=__doc__.splitlines()[0]).parse_args(argv)
+    print(f"fracture report: {write()}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

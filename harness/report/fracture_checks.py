@@ -1,0 +1,202 @@
+"""The paper's statements of section 4.2 and the appendix, each checked against our fracture
+tables with a criterion that can fail (the "Against the paper" table of
+results/fracture_report.md)."""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pandas as pd
+
+from ..model import paper
+from .figures_fracture import who
+from ..studies.fracture import EPS_F, VBAR0
+
+SHAPES = {"rod3": ("fig9", "rods Phi = 3"), "cube8": ("fig11", "cubes n = 8")}
+NOISE_K = 2.0            # "within noise": |difference| <= 2 sqrt(s_a^2 + s_b^2)
+LO, HI = min(EPS_F), max(EPS_F)
+
+
+def at_vbar0(df, vb, shape):
+    from ..studies.fracture import v0_of
+    return df[np.isclose(df.v0, v0_of(shape, vb))] if len(df) else df
+
+
+def value(df, shape, vb, failure, code="yade", eps_f=None, q="IT_over_I0"):
+    at = at_vbar0(df, vb, shape)
+    if not len(at):
+        return float("nan")
+    r = at[(at.failure == failure) & (at.code == code) & (at.status == "ok")]
+    if eps_f is not None:
+        r = r[np.isclose(r.eps_f, eps_f)]
+    return float(r.iloc[0][q]) if len(r) else float("nan")
+
+
+def rigid(df, shape, vb, q="IT_over_I0"):
+    v = [value(df, shape, vb, "rigid", c, q=q) for c in ("yade", "liggghts")]
+    v = [x for x in v if math.isfinite(x)]
+    return float(np.mean(v)) if v else float("nan")
+
+
+class Checks:
+    """the rows of the table, and the fragmentation trend between a scene's two ends"""
+
+    def __init__(self, spread):
+        self.spread, self.rows = spread or {}, []
+
+    def add(self, statement, ours, agrees, criterion):
+        self.rows.append({"paper": statement, "here (smoke scale)": ours,
+                          "criterion": criterion,
+                          "verdict": "not resolved" if agrees is None else
+                          ("agrees" if agrees else "differs")})
+
+    @staticmethod
+    def ends(d, shape, vb, code, q):
+        """the most fragmented (brittle limit, eps_f -> 0) and the least (YADE plastic at the
+        largest eps_f, LAMMPS elastic) of one code"""
+        least = (value(d, shape, vb, "plastic", eps_f=HI, q=q) if code == "yade"
+                 else value(d, shape, vb, "elastic", "lammps", q=q))
+        return value(d, shape, vb, "brittle", code, q=q), least
+
+    def noise(self, shape, q):
+        sd = self.spread.get((shape, "yade", q))
+        return NOISE_K * math.sqrt(2) * sd if sd else 0.0
+
+    def trend(self, d, shape, q, sign, text, criterion_extra=""):
+        """sign: +1 if q should rise as eps_f grows (less fragmentation), -1 if it falls"""
+        deltas = [(vb, code, self.ends(d, shape, vb, code, q)) for vb in VBAR0
+                  for code in ("yade", "lammps")]
+        deltas = [(vb, c, lst - most) for vb, c, (most, lst) in deltas]
+        nz = self.noise(shape, q)
+        vals = np.array([x for *_, x in deltas])
+        if not np.isfinite(vals).all():
+            verdict = None
+        else:
+            resolved = np.abs(vals) > nz
+            # a verdict needs at least half the pairs beyond the noise
+            verdict = (bool(np.all(np.sign(vals[resolved]) == sign))
+                       if resolved.sum() * 2 >= len(vals) else None)
+        self.add(text, ", ".join(f"{x:+.4f} ({c} {vb})" for vb, c, x in deltas)
+                 + " I0, least minus most fragmented",
+                 verdict, f"the sign where beyond the noise {nz:.4f} I0, in at least half the "
+                          f"pairs (else not resolved){criterion_extra}")
+
+
+def rod_checks(c: Checks, d9) -> None:
+    """Fig. 9: I_T/I0 and psi of the rods against eps_f"""
+    deficits = []
+    for vb in VBAR0:
+        low = [value(d9, "rod3", vb, "plastic", eps_f=e) for e in EPS_F if e <= 0.1]
+        low = np.nanmean(low) if np.isfinite(low).any() else float("nan")
+        deficits.append(100 * (low / rigid(d9, "rod3", vb) - 1))
+    c.add("rods: I_T/I0 about 10% below the rigid value for eps_f < 10%",
+          ", ".join(f"{d:+.1f}% at {vb}" for d, vb in zip(deficits, VBAR0)),
+          bool(np.all([-15 <= d <= -5 for d in deficits])) if np.isfinite(deficits).all()
+          else None, "-15% to -5% at every vbar0")
+    brit = [100 * (value(d9, "rod3", vb, "brittle", code) / rigid(d9, "rod3", vb) - 1)
+            for vb in VBAR0 for code in ("yade", "lammps")]
+    c.add("(the same, at the brittle limit eps_f -> 0)",
+          ", ".join(f"{d:+.1f}%" for d in brit) + " (YADE, LAMMPS per vbar0)",
+          bool(np.all([-15 <= d <= -5 for d in brit])) if np.isfinite(brit).all() else None,
+          "-15% to -5%")
+    rise = [100 * (value(d9, "rod3", vb, "plastic", eps_f=HI)
+                   / value(d9, "rod3", vb, "plastic", eps_f=LO) - 1) for vb in VBAR0]
+    c.add("rods: I_T/I0 rises to the rigid value at large eps_f for the lower two vbar0, by "
+          "only ~1.5% at 0.226",
+          ", ".join(f"{d:+.1f}% at {vb}" for d, vb in zip(rise, VBAR0))
+          + f" (eps_f {100 * LO:g}% -> {100 * HI:g}%)",
+          bool(abs(rise[-1] - 1.5) <= 1.0) if np.isfinite(rise[-1]) else None,
+          "the 0.226 rise within 1 point of 1.5%")
+    p0 = [value(d9, "rod3", vb, "plastic", eps_f=LO, q="psi") for vb in VBAR0]
+    pb = [value(d9, "rod3", vb, "brittle", code, q="psi") for vb in VBAR0
+          for code in ("yade", "lammps")]
+    c.add("rods: psi near 100% at low eps_f",
+          ", ".join(f"{100 * p:.0f}% at {vb}" for p, vb in zip(p0, VBAR0))
+          + f" (eps_f = {100 * LO:g}%); brittle limit "
+          + ", ".join(f"{100 * p:.0f}%" for p in pb) + " (YADE, LAMMPS per vbar0)",
+          bool(np.all(np.array(p0) >= 0.8)) if np.isfinite(p0).all() else None, ">= 80%")
+    p1 = [value(d9, "rod3", vb, "plastic", eps_f=1.0, q="psi") for vb in VBAR0[:2]]
+    c.add("rods: psi near 0 above eps_f = 100% for the lower two vbar0",
+          ", ".join(f"{100 * p:.1f}%" for p in p1),
+          bool(np.all(np.array(p1) <= 0.05)) if np.isfinite(p1).all() else None, "<= 5%")
+    p2 = value(d9, "rod3", VBAR0[-1], "plastic", eps_f=2.0, q="psi")
+    c.add("rods: psi still ~30% at eps_f = 200% for vbar0 = 0.226",
+          f"{100 * p2:.1f}%", bool(0.15 <= p2 <= 0.45) if math.isfinite(p2) else None,
+          "15% to 45%")
+
+
+def cube_checks(c: Checks, d11) -> None:
+    """Fig. 11: the cubes' I_T/I0 and psi against eps_f"""
+    c.trend(d11, "cube8", "IT_over_I0", -1, "cubes: I_T/I0 decreases slightly as eps_f grows")
+    ps = [(code, *c.ends(d11, "cube8", VBAR0[-1], code, "psi")) for code in ("yade", "lammps")]
+    c.add("cubes: psi decreases strongly as eps_f grows",
+          ", ".join(f"{100 * a:.0f}% -> {100 * b:.0f}% ({code})" for code, a, b in ps)
+          + f" at vbar0 = {VBAR0[-1]}, brittle limit -> largest eps_f",
+          bool(all(a - b >= 0.3 for _, a, b in ps))
+          if np.isfinite([x for _, *ab in ps for x in ab]).all() else None,
+          "a fall of at least 30 points at the paper's vbar0")
+
+
+def zy_checks(c: Checks, shape, d) -> None:
+    """Fig. 12: (I_T^z - I_T^y)/I0 against fragmentation, rods or cubes"""
+    ratios = []
+    for vb in VBAR0:
+        for code in ("yade", "lammps"):
+            zy = c.ends(d, shape, vb, code, "IT_z_minus_y_over_I0")
+            it = c.ends(d, shape, vb, code, "IT_over_I0")
+            ratios.append(abs(zy[1] / zy[0] - 1) / max(abs(it[1] / it[0] - 1), 1e-12))
+    c.add(f"{SHAPES[shape][1]}: (I_T^z - I_T^y)/I0 responds to fragmentation more strongly "
+          "than I_T/I0 (Fig. 12)",
+          "relative change from the most to the least fragmented, (I_T^z - I_T^y) over I_T: "
+          + ", ".join(f"{r:.1f}x" for r in ratios) + " (YADE, LAMMPS per vbar0)",
+          bool(np.all(np.array(ratios) > 1)) if np.isfinite(ratios).all() else None,
+          "more than 1x in every pair")
+    want = "falls" if shape == "rod3" else "rises"
+    c.trend(d, shape, "IT_z_minus_y_over_I0", +1 if shape == "rod3" else -1,
+            f"{SHAPES[shape][1]}: (I_T^z - I_T^y)/I0 {want} with fragmentation")
+
+
+def a1_checks(c: Checks, dA1, series="lammps") -> None:
+    """the appendix (Fig. A1): elastic connectors against the rigid grains, in one series of
+    the table (figures_fracture.who: "lammps" is bpm/rotational, "lammps plugin" ours)"""
+    ok = dA1[dA1.status == "ok"]
+    el = ok[(ok.failure == "elastic") & (who(ok) == series)]
+    tag = "" if series == "lammps" else f" [{series}]"
+
+    def a1(kb, r):
+        x = el[np.isclose(el.Kb_bar, kb) & np.isclose(el.dp_over_db, r)]
+        return float(x.IT_z_minus_y_over_I0.iloc[0]) if len(x) else float("nan")
+    rig = ok[ok.failure == "rigid"].IT_z_minus_y_over_I0.mean()
+    v = a1(10.0, 1.0)
+    c.add(paper.RIGID_LIMIT_A1.split(";")[0] + tag,
+          f"{v:.4f} against rigid {rig:.4f} ({100 * (v / rig - 1):+.1f}%)",
+          bool(abs(v / rig - 1) <= 0.05) if math.isfinite(v) else None, "within 5%")
+    c.add("appendix: (I_T^z - I_T^y)/I0 rises with Kb_bar" + tag,
+          f"d_p/d_b = 1: Kb_bar 1 {a1(1, 1):.4f}, 10 {a1(10, 1):.4f}, 100 {a1(100, 1):.4f} "
+          "(nan: that run was unstable)",
+          bool(a1(100, 1) > a1(10, 1)) if math.isfinite(a1(100, 1) + a1(10, 1)) else None,
+          "Kb_bar 100 above 10")
+    c.add("appendix: (I_T^z - I_T^y)/I0 falls with d_p/d_b" + tag,
+          "Kb_bar 10: " + ", ".join(f"{a1(10, r):.4f}" for r in (1, 2, 4))
+          + " at d_p/d_b 1, 2, 4",
+          bool(a1(10, 1) > a1(10, 2) > a1(10, 4))
+          if math.isfinite(a1(10, 1) + a1(10, 2) + a1(10, 4)) else None, "monotonic")
+
+
+def paper_checks(d9, d11, dA1, spread=None, dA1_plugin=None) -> pd.DataFrame:
+    """each statement of section 4.2 / the appendix: ours, with the criterion of 'agrees';
+    a trend smaller than the seed-spread noise everywhere gets no verdict; dA1_plugin: Fig.
+    A1 with the plugin's rows, checked again in that series"""
+    c = Checks(spread)
+    if len(d9):
+        rod_checks(c, d9)
+    if len(d11):
+        cube_checks(c, d11)
+    for shape, d in (("rod3", d9), ("cube8", d11)):
+        if len(d):
+            zy_checks(c, shape, d)
+    if len(dA1):
+        a1_checks(c, dA1)
+    if dA1_plugin is not None and len(dA1_plugin):
+        a1_checks(c, dA1_plugin, "lammps plugin")
+    return pd.DataFrame(c.rows)
