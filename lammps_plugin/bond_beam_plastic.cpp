@@ -11,7 +11,7 @@
    with the chord displacement D = x2 - x1 - r0/2 (R1 a1 + R2 a2), e_k = R_k^T D, s_k = e_k.a_k,
    and the relative rotation phi = log(R1^T R2 C^T) (body-1 frame, total form). Forces and
    torques are its exact gradient, so an elastic connector conserves energy at any rotation;
-   linearised, E is the four springs of harness/bonds.stiffness_matrix.
+   linearised, E is the four springs of harness/model/bonds.stiffness_matrix.
 
    Plasticity, mode by mode as YADE's connector (yade_scripts/bonds.py): tension yields at
    N_y (u_p grows, compression never yields), the bending moment is capped at M_p and the
@@ -40,6 +40,14 @@ using namespace BeamMath;
 
 using FS = FixBeamPlasticState;
 static const char *FIX_ID = "BEAM_PLASTIC_STATE";
+static constexpr double PI = 3.14159265358979323846;
+
+// the connector's circular section
+static inline double section_area(double d)
+{
+  return 0.25 * PI * d * d;
+}
+
 static const char *FIX_STYLE = "BEAM/PLASTIC/STATE";
 
 /* ---------------------------------------------------------------------- */
@@ -230,25 +238,24 @@ struct Layout {
   double y[FS::NFIB], z[FS::NFIB], w[FS::NFIB];    // position (unit radius), area / section
   Layout()
   {
-    const double pi = 3.14159265358979323846;
     double ring[NRING + 1], r[NRING + 1];
     double area = 0.0, inner_I = 0.0;
     for (int k = 1; k <= NRING; k++) {
       r[k] = double(k) / NRING;
-      ring[k] = 2.0 * pi * r[k] / NRING * (k == NRING ? 0.5 : 1.0);
+      ring[k] = 2.0 * PI * r[k] / NRING * (k == NRING ? 0.5 : 1.0);
       if (k < NRING) inner_I += ring[k] * r[k] * r[k] / 2.0;
     }
-    ring[NRING] = (pi / 4.0 - inner_I) / 0.5;    // the outer ring at r = 1 carries I = pi/4
+    ring[NRING] = (PI / 4.0 - inner_I) / 0.5;    // the outer ring at r = 1 carries I = pi/4
     for (int k = 1; k <= NRING; k++) area += ring[k];
     int f = 0;
     y[f] = z[f] = 0.0;
-    w[f++] = (pi - area) / pi;    // the centre: the rest of the area
+    w[f++] = (PI - area) / PI;    // the centre: the rest of the area
     for (int k = 1; k <= NRING; k++)
       for (int j = 0; j < NSECT; j++, f++) {
-        const double th = (j + 0.5) * 2.0 * pi / NSECT;
+        const double th = (j + 0.5) * 2.0 * PI / NSECT;
         y[f] = r[k] * std::cos(th);
         z[f] = r[k] * std::sin(th);
-        w[f] = ring[k] / NSECT / pi;
+        w[f] = ring[k] / NSECT / PI;
       }
   }
 };
@@ -263,7 +270,7 @@ double BondBeamPlastic::fibres(int type, double sbar, const double *a1, const do
                                double *st, double &N, double *M) const
 {
   const Layout &ly = layout();
-  const double L = Lb[type], R = 0.5 * db[type], A = 0.25 * 3.14159265358979323846 * db[type] * db[type];
+  const double L = Lb[type], R = 0.5 * db[type], A = section_area(db[type]);
   const double E = ka[type] * L / A, Y = Ny[type] / A;
   // the section's frame in sphere 1's body frame: e1 _|_ a1, e2 = a1 x e1
   double e1[3], e2[3], ref[3] = {1.0, 0.0, 0.0};
@@ -497,7 +504,7 @@ void BondBeamPlastic::plastic_work(int type, const double *st, double *w) const
   for (int k = 0; k < 3; k++) w[k] = (pl[k] != 0.0) ? lv[k] * pl[k] : 0.0;    // inf * 0
   if (fibre) {    // the fibres' work (axial and bending together) in the bending slot
     const Layout &ly = layout();
-    const double A = 0.25 * 3.14159265358979323846 * db[type] * db[type], Y = Ny[type] / A;
+    const double A = section_area(db[type]), Y = Ny[type] / A;
     w[0] = w[1] = 0.0;
     for (int f = 0; f < FS::NFIB; f++)
       if (st[FS::FIB + FS::NFIB + f] != 0.0) w[1] += Y * ly.w[f] * A * Lb[type] * st[FS::FIB + FS::NFIB + f];

@@ -15,7 +15,9 @@
 #include "fix_contact_energy.h"
 
 #include "atom.h"
+#include "beam_math.h"
 #include "bond.h"
+#include "comm.h"
 #include "domain.h"
 #include "error.h"
 #include "force.h"
@@ -30,18 +32,8 @@
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
-
-static inline double dot3(const double *a, const double *b)
-{
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-
-static inline void cross3(const double *a, const double *b, double *c)
-{
-  c[0] = a[1] * b[2] - a[2] * b[1];
-  c[1] = a[2] * b[0] - a[0] * b[2];
-  c[2] = a[0] * b[1] - a[1] * b[0];
-}
+using BeamMath::cross;
+using BeamMath::dot;
 
 FixContactEnergy::FixContactEnergy(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), wall(nullptr), plate(nullptr), first(true), at_setup(false), mech0(0.0),
@@ -68,6 +60,7 @@ FixContactEnergy::FixContactEnergy(LAMMPS *lmp, int narg, char **arg) :
   extvector = 0;
   global_freq = 1;
   nevery = 1;
+  comm_forward = 9;    // a ghost sphere's v, omega and f: its owner's, now
   for (int k = 0; k < NE; k++) e_now[k] = 0.0;
   for (int k = 0; k < ND; k++) w[k] = 0.0;
 }
@@ -122,6 +115,9 @@ void FixContactEnergy::end_of_step()
 
 void FixContactEnergy::measure(double *e, double *p)
 {
+  // the ghosts' velocities are the step's first half kick's and their forces partial sums:
+  // the owners' current values (the pairs of a ghost sphere need them)
+  comm->forward_comm(this);
   for (int k = 0; k < NE; k++) e[k] = 0.0;
   for (int k = 0; k < ND; k++) p[k] = 0.0;
   pairs(e, p);
@@ -136,38 +132,40 @@ void FixContactEnergy::pairs(double *e, double *p)
   double **x = atom->x, **v = atom->v, **f = atom->f, **om = atom->omega, *rad = atom->radius;
   double *m = atom->rmass;
   const double *special = force->special_lj, hdt = 0.5 * update->dt;
+  const int nlocal = atom->nlocal;
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
     const int *jlist = list->firstneigh[i];
     for (int jj = 0; jj < list->numneigh[i]; jj++) {
       int j = jlist[jj];
-      const double factor = special[j >> SBBITS & 3];
+      double factor = special[j >> SBBITS & 3];
       j &= NEIGHMASK;
       if (factor == 0.0) continue;
+      if (j >= nlocal && !force->newton_pair) factor *= 0.5;    // also on the ghost's rank
       const double d[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
-      const double rsq = dot3(d, d), rsum = rad[i] + rad[j];
+      const double rsq = dot(d, d), rsum = rad[i] + rad[j];
       if (rsq >= rsum * rsum) continue;
       const double r = std::sqrt(rsq), delta = rsum - r;
       const double n[3] = {d[0] / r, d[1] / r, d[2] / r};
       const double vr[3] = {v[i][0] - v[j][0], v[i][1] - v[j][1], v[i][2] - v[j][2]};
       double fs[3];
       tangential(i, j, n, rsum, factor, fs);
-      const double ddelta = -dot3(vr, n);
+      const double ddelta = -dot(vr, n);
       const double di = rad[i] - 0.5 * delta, dj = rad[j] - 0.5 * delta;
       const double wsum[3] = {di * om[i][0] + dj * om[j][0], di * om[i][1] + dj * om[j][1],
                               di * om[i][2] + dj * om[j][2]};
       double wxn[3];
-      cross3(wsum, n, wxn);
+      cross(wsum, n, wxn);
       const double vt[3] = {vr[0] - wxn[0], vr[1] - wxn[1], vr[2] - wxn[2]};
       e[0] += factor * 0.5 * kn * delta * delta;
-      e[1] += factor * dot3(fs, fs) / (2.0 * kt);
+      e[1] += factor * dot(fs, fs) / (2.0 * kt);
       // the dashpot acted with the half-step velocities (v - dt f / 2m: this step's kick undone)
       double vh[3];
       for (int k = 0; k < 3; k++) vh[k] = vr[k] - hdt * (f[i][k] / m[i] - f[j][k] / m[j]);
-      double Fn = kn * delta - cn * dot3(vh, n);
+      double Fn = kn * delta - cn * dot(vh, n);
       if (clip && Fn < 0.0) Fn = 0.0;
       p[0] += factor * (Fn - kn * delta) * ddelta;
-      p[1] -= factor * dot3(fs, vt);
+      p[1] -= factor * dot(fs, vt);
     }
   }
 }
@@ -213,22 +211,29 @@ void FixContactEnergy::plate_contacts(double *e, double *p)
   if (!wf) return;
   plate->prematch();
   for (int i = 0; i < atom->nlocal; i++) {
-    // touching (also when limit_damping has cut its force to zero); one closest point
+    // touching (also when limit_damping has cut its force to zero); one closest point. A
+    // sphere farther than its radius from the region's bounding box cannot touch it
+    if (plate->bboxflag && (x[i][2] - rad[i] > plate->extent_zhi ||
+                            x[i][2] + rad[i] < plate->extent_zlo ||
+                            x[i][0] - rad[i] > plate->extent_xhi ||
+                            x[i][0] + rad[i] < plate->extent_xlo ||
+                            x[i][1] - rad[i] > plate->extent_yhi ||
+                            x[i][1] + rad[i] < plate->extent_ylo)) continue;
     if (plate->surface(x[i][0], x[i][1], x[i][2], rad[i]) != 1) continue;
     const double F[3] = {wf[i][1], wf[i][2], wf[i][3]};
     const Region::Contact &c = plate->contact[0];
     const double n[3] = {c.delx / c.r, c.dely / c.r, c.delz / c.r};
-    const double delta = rad[i] - c.r, Fn = dot3(F, n);
+    const double delta = rad[i] - c.r, Fn = dot(F, n);
     const double fs[3] = {F[0] - Fn * n[0], F[1] - Fn * n[1], F[2] - Fn * n[2]};
-    const double ddelta = -dot3(v[i], n);
+    const double ddelta = -dot(v[i], n);
     const double wi[3] = {rad[i] * om[i][0], rad[i] * om[i][1], rad[i] * om[i][2]};
     double wxn[3];
-    cross3(wi, n, wxn);
+    cross(wi, n, wxn);
     const double vt[3] = {v[i][0] - wxn[0], v[i][1] - wxn[1], v[i][2] - wxn[2]};
     e[0] += 0.5 * kn * delta * delta;
-    e[1] += dot3(fs, fs) / (2.0 * kt);
+    e[1] += dot(fs, fs) / (2.0 * kt);
     p[0] += (Fn - kn * delta) * ddelta;
-    p[1] -= dot3(fs, vt);
+    p[1] -= dot(fs, vt);
   }
 }
 
@@ -236,7 +241,7 @@ double FixContactEnergy::kinetic(int rot)
 {
   double **v = atom->v, **om = atom->omega, *m = atom->rmass, *rad = atom->radius, s = 0.0;
   for (int i = 0; i < atom->nlocal; i++)
-    s += rot ? 0.2 * m[i] * rad[i] * rad[i] * dot3(om[i], om[i]) : 0.5 * m[i] * dot3(v[i], v[i]);
+    s += rot ? 0.2 * m[i] * rad[i] * rad[i] * dot(om[i], om[i]) : 0.5 * m[i] * dot(v[i], v[i]);
   double all = 0.0;
   MPI_Allreduce(&s, &all, 1, MPI_DOUBLE, MPI_SUM, world);
   return all;
@@ -264,12 +269,36 @@ double FixContactEnergy::bond_energy()
         if (wgt == 0.0) continue;
         const double d[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
         double fforce = 0.0;
-        s += wgt * bond->single(type, dot3(d, d), i, j, fforce);
+        s += wgt * bond->single(type, dot(d, d), i, j, fforce);
       }
   }
   double all = 0.0;
   MPI_Allreduce(&s, &all, 1, MPI_DOUBLE, MPI_SUM, world);
   return all;
+}
+
+int FixContactEnergy::pack_forward_comm(int n, int *list, double *buf, int, int *)
+{
+  double **v = atom->v, **om = atom->omega, **f = atom->f;
+  int m = 0;
+  for (int k = 0; k < n; k++) {
+    const int i = list[k];
+    for (int c = 0; c < 3; c++) buf[m++] = v[i][c];
+    for (int c = 0; c < 3; c++) buf[m++] = om[i][c];
+    for (int c = 0; c < 3; c++) buf[m++] = f[i][c];
+  }
+  return m;
+}
+
+void FixContactEnergy::unpack_forward_comm(int n, int first, double *buf)
+{
+  double **v = atom->v, **om = atom->omega, **f = atom->f;
+  int m = 0;
+  for (int i = first; i < first + n; i++) {
+    for (int c = 0; c < 3; c++) v[i][c] = buf[m++];
+    for (int c = 0; c < 3; c++) om[i][c] = buf[m++];
+    for (int c = 0; c < 3; c++) f[i][c] = buf[m++];
+  }
 }
 
 double FixContactEnergy::compute_vector(int n)

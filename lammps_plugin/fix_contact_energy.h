@@ -3,7 +3,8 @@
    it takes each touching pair's forces from pair granular's single() (hooke, linear_history,
    no tangential dashpot) and each sphere's plate force from fix wall/gran/region's contacts
    array, and integrates the power that the normal dashpot and friction take out of the
-   spheres. Global vector (all summed over ranks):
+   spheres; a ghost sphere's velocity, spin and force are its owner's (forward
+   communication) before it reads them. Global vector (all summed over ranks):
      1 KE translation   2 KE rotation (spheres)   3 elastic energy of the live bonds
        (bond single(); these three evaluated when asked, so they are current between runs)
      4 E_n pairs   5 E_t pairs   6 E_n plate   7 E_t plate   (elastic, at the last step)
@@ -26,6 +27,8 @@ class FixContactEnergy : public Fix {
   void setup(int) override;
   void end_of_step() override;
   double compute_vector(int) override;
+  int pack_forward_comm(int, int *, double *, int, int *) override;
+  void unpack_forward_comm(int, int, double *) override;
 
   enum { NE = 4, ND = 4, NV = 13 };
 

@@ -249,10 +249,16 @@ def test_plugin_broken_connector_gives_the_contact_back(tmp_path):
 
 
 # ------------------------------------------------------------------------------------------
-def _energy_scene(tmp_path, budget: int):
+def _energy_scene(tmp_path, budget: int, ranks: int = 1):
     # the smoke rods' contact law and connector, eps_f = eps_y (it breaks), 1.2 ms in 3 runs
     m = make_model(grain="rod3-bonded", eps_f=1e-3, options={"bond_failure": "plastic"})
-    return plugin_checks.energy(m, budget, str(tmp_path))
+    return plugin_checks.energy(m, budget, str(tmp_path), ranks=ranks)
+
+
+def _budget(out):
+    from harness.run import energy
+    rows = open(out).read().splitlines()
+    return energy.from_log("ENERGY " + rows[0] + "\nPLUGIN WORK " + " ".join(rows[1].split()[1:8]))
 
 
 def test_plugin_energy_budget_closes_and_changes_nothing(tmp_path):
@@ -262,10 +268,9 @@ def test_plugin_energy_budget_closes_and_changes_nothing(tmp_path):
     # 2e-3 of it, velocity Verlet's energy error at t_e/40 (measured 8.5e-4; 1e-4
     # with no dashpot), each sink at least 1% (so none can hide the residual); the fix only reads:
     # the same scene without it ends bit for bit in the same state
-    from harness.run import energy
     out = _energy_scene(tmp_path, 1)
     rows = open(out).read().splitlines()
-    b = energy.from_log("ENERGY " + rows[0] + "\nPLUGIN WORK " + " ".join(rows[1].split()[1:8]))
+    b = _budget(out)
     assert abs(b["residual_over_ke0"]) < 2e-3, b
     assert int(float(rows[1].split()[-1])) == 1          # the connector broke
     for k in ("dashpot_grain_grain", "dashpot_grain_target", "friction_grain_grain",
@@ -274,6 +279,24 @@ def test_plugin_energy_budget_closes_and_changes_nothing(tmp_path):
     assert b["plastic_work_over_ke0"] > 0.01
     plain = _energy_scene(tmp_path, 0)
     assert open(out + ".final").read() == open(plain + ".final").read()
+
+
+@pytest.mark.skipif((os.cpu_count() or 1) < 2, reason="needs two cores")
+def test_plugin_energy_budget_on_two_ranks(tmp_path):
+    # the same scene split over two MPI ranks: spheres 1 and 2 collide across the ranks'
+    # boundary (x = 0 and y = 0 both part them), so the fix reads a ghost's velocity and force
+    # (forwarded from its owner). Every term as on one rank, to 1e-9 of the start's energy
+    # (the ranks add forces in another order: measured 4e-16; before the ghosts were
+    # forwarded the dashpot term was 3.8e-4 off), and the budget closes
+    os.makedirs(tmp_path / "np1")
+    os.makedirs(tmp_path / "np2")
+    one = _budget(_energy_scene(tmp_path / "np1", 1))
+    two = _budget(_energy_scene(tmp_path / "np2", 1, ranks=2))
+    terms = [k for k in one if k.endswith("_over_ke0")]
+    assert len(terms) >= 10
+    for k in terms:
+        assert two[k] == pytest.approx(one[k], abs=1e-9), k
+    assert abs(two["residual_over_ke0"]) < 2e-3
 
 
 # ------------------------------------------------------------------------------------------

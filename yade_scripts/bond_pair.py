@@ -20,20 +20,13 @@ from yade import utils
 from yade.wrapper import O
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(sys.argv[0])))
-from common import contact_law, table_cases  # noqa: E402
-from bonds import connector  # noqa: E402
-from yade.wrapper import Ig2_Sphere_Sphere_ScGeom6D, Law2_ScGeom6D_CohFrictPhys_CohesionMoment  # noqa
+from common import table_cases  # noqa: E402
+from bonds import connector, free_bonded_scene  # noqa: E402
 
 
 def run_case(p):
     O.reset()
-    gmat, _ = contact_law({"kn": 1.0, "ks": 1.0, "cn": 0.0, "knW": 1.0, "ksW": 1.0,
-                           "cnW": 0.0, "muP": 0.0, "muT": 0.0, "density": p["density"],
-                           "dt": p["dt"]})
-    loop = O.engines[2]
-    loop.geomDispatcher.functors = [Ig2_Sphere_Sphere_ScGeom6D()]
-    loop.lawDispatcher.functors = [Law2_ScGeom6D_CohFrictPhys_CohesionMoment(
-        useIncrementalForm=True)]
+    gmat = free_bonded_scene(p["density"], p["dt"])
     r = p["d_p"] / 2
     a = O.bodies.append(utils.sphere((0, 0, 0), r, material=gmat))
     b = O.bodies.append(utils.sphere((p["d_p"], 0, 0), r, material=gmat))

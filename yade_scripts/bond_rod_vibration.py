@@ -23,28 +23,16 @@ import os
 import sys
 
 from yade import utils
-from yade.wrapper import (O, ViscElMat, ForceResetter, InsertionSortCollider,
-                          Bo1_Sphere_Aabb, InteractionLoop, Ig2_Sphere_Sphere_ScGeom6D,
-                          Ip2_ViscElMat_ViscElMat_ViscElPhys, Law2_ScGeom_ViscElPhys_Basic,
-                          Law2_ScGeom6D_CohFrictPhys_CohesionMoment, NewtonIntegrator)
+from yade.wrapper import O
 from yade.minieigenHP import Vector3
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(sys.argv[0])))
 from common import table_cases  # noqa: E402
-from bonds import connector  # noqa: E402
+from bonds import connector, free_bonded_scene  # noqa: E402
 
 p = next(table_cases(sys.argv, ("description", "outdir")))
 d, steps, amp = p["d_p"], int(p["steps"]), p["amp"]
-# no contact between the bonded spheres: the ViscEl law is there for the geometry functor only
-mat = O.materials.append(ViscElMat(kn=1.0, ks=1.0, cn=0.0, cs=0.0, frictionAngle=0.0,
-                                   density=p["density"]))
-O.engines = [ForceResetter(), InsertionSortCollider([Bo1_Sphere_Aabb()]),
-             InteractionLoop([Ig2_Sphere_Sphere_ScGeom6D()],
-                             [Ip2_ViscElMat_ViscElMat_ViscElPhys()],
-                             [Law2_ScGeom_ViscElPhys_Basic(),
-                              Law2_ScGeom6D_CohFrictPhys_CohesionMoment(
-                                  useIncrementalForm=True)]),
-             NewtonIntegrator(damping=0.0, gravity=(0, 0, 0))]
+mat = free_bonded_scene(p["density"], p["dt"])
 ids = [O.bodies.append(utils.sphere((k * d, 0, 0), d / 2, material=mat)) for k in range(3)]
 for a, b in ((0, 1), (1, 2)):
     connector(ids[a], ids[b], p)
@@ -52,7 +40,6 @@ w_b = math.sqrt(2 * p["krB"] / O.bodies[ids[0]].state.inertia[0])
 O.bodies[ids[0]].state.angVel = Vector3(0, 0, amp * w_b)
 O.bodies[ids[2]].state.angVel = Vector3(0, 0, -amp * w_b)
 O.bodies[ids[1]].state.angVel = Vector3(0.5 * amp * w_b, 0, 0)
-O.dt = p["dt"]
 ke0 = utils.kineticEnergy()
 top = 1.0
 for _ in range(steps // 100):

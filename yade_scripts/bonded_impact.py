@@ -9,7 +9,7 @@ rigid-grain scene keeps none of this machinery.
 
 Columns: those of slug_impact.py (snapSteps is ignored), and
   bonds        the packing's FILE.bonds.csv (i, j, breakable)
-  bondFailure  plastic | brittle | elastic (harness/params.py BOND_OPTIONS)
+  bondFailure  plastic | brittle | elastic (harness/model/specs.py BOND_OPTIONS)
   kaB ksB krB ktB    axial, shear, bending, twisting springs of one connector
   Ny Mp Tp Vp        its yield force, plastic moment, plastic torque, plastic shear
   epsF Lb db         plastic failure strain, connector length and section diameter
@@ -21,12 +21,10 @@ import os
 import sys
 
 from yade import utils
-from yade.wrapper import Ig2_Sphere_Sphere_ScGeom6D, Ig2_Facet_Sphere_ScGeom, \
-    Law2_ScGeom6D_CohFrictPhys_CohesionMoment
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(sys.argv[0])))  # yade -x: argv[0] is this
 from common import contact_law, load_halves, read_packing, run_impact, table_cases  # noqa: E402
-from bonds import BondWatch, read_bonds  # noqa: E402
+from bonds import BondWatch, bonded_engines, read_bonds  # noqa: E402
 
 bond_watch = None   # the PyRunner calls bond_watch.step()
 
@@ -47,12 +45,7 @@ def run_case(p):
     global bond_watch
     O.reset()
     gmat, wmat = contact_law(p)
-    # the contact law's engines, with rotations in the sphere-sphere geometry (the connectors'
-    # moments need them) and the connectors' law beside the contact law
-    loop = O.engines[2]
-    loop.geomDispatcher.functors = [Ig2_Sphere_Sphere_ScGeom6D(), Ig2_Facet_Sphere_ScGeom()]
-    loop.lawDispatcher.functors = list(loop.lawDispatcher.functors) + [
-        Law2_ScGeom6D_CohFrictPhys_CohesionMoment(useIncrementalForm=True)]
+    bonded_engines()
     halves = load_halves(p["halves"], wmat)
     body_of = load_spheres(p["packing"], gmat, Vector3(0, 0, p["vz"]))
     spheres = [body_of[k] for k in sorted(body_of)]

@@ -22,7 +22,8 @@ the collider makes a ViscEl contact of the pair when the spheres next touch.
 import csv
 import math
 
-from yade.wrapper import O, CohFrictPhys, PyRunner
+from yade.wrapper import (O, CohFrictPhys, PyRunner, Ig2_Sphere_Sphere_ScGeom6D,
+                          Ig2_Facet_Sphere_ScGeom, Law2_ScGeom6D_CohFrictPhys_CohesionMoment)
 from yade import utils
 from yade.minieigenHP import Vector3
 
@@ -33,6 +34,27 @@ def read_bonds(path):
     """(i, j, breakable) rows of a packing's FILE.bonds.csv (sub-particle ids)"""
     with open(path) as f:
         return [(int(r["i"]), int(r["j"]), int(r["breakable"])) for r in csv.DictReader(f)]
+
+
+def bonded_engines(facets=True):
+    """the engines of common.contact_law with what connectors need: rotations in the
+    sphere-sphere geometry (their moments) and their law beside the contact law (facets:
+    the target's facet-sphere geometry too)"""
+    loop = O.engines[2]
+    loop.geomDispatcher.functors = [Ig2_Sphere_Sphere_ScGeom6D()] + (
+        [Ig2_Facet_Sphere_ScGeom()] if facets else [])
+    loop.lawDispatcher.functors = list(loop.lawDispatcher.functors) + [
+        Law2_ScGeom6D_CohFrictPhys_CohesionMoment(useIncrementalForm=True)]
+
+
+def free_bonded_scene(density, dt):
+    """the engines of connectors alone (no target, and contacts so soft that none acts: the
+    spheres of the bond checks touch only through their connectors); returns the material"""
+    from common import contact_law
+    mat, _ = contact_law({"kn": 1.0, "ks": 1.0, "cn": 0.0, "knW": 1.0, "ksW": 1.0, "cnW": 0.0,
+                          "muP": 0.0, "muT": 0.0, "density": density, "dt": dt})
+    bonded_engines(facets=False)
+    return mat
 
 
 def connector(a, b, p, tension=HUGE):

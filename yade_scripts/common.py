@@ -1,8 +1,8 @@
 # -*- coding: utf-8 -*-
 """Shared by the YADE scripts, on YADE's own Python (csv module only: Debian's python3 has no
-pandas): the parameter table, the code-neutral packing (harness/packing.py), the paper's
-contact law (ViscElMat + Law2_ScGeom_ViscElPhys_Basic, values from harness/mapping.py), and the
-impact scenes' target, step loop, end test and outputs."""
+pandas): the parameter table, the code-neutral packing (harness/slug/packing.py), the
+paper's contact law (ViscElMat + Law2_ScGeom_ViscElPhys_Basic, values from
+harness/model/mapping.py), and the impact scenes' target, step loop, end test and outputs."""
 import csv
 import gzip
 import math

@@ -10,9 +10,9 @@ Parameters come as a YADE parameter table, one case per line (yade-batch style):
                                                  case; outputs in the working folder)
 
   description  case name; outputs go to <outdir>/<description>.forces.csv and .final.csv
-  packing      code-neutral packing CSV (harness/packing.py), already placed above the target
+  packing      code-neutral packing CSV (harness/slug/packing.py), already placed above the target
   halves       file with 4 triangles, one per line: half x1 y1 z1 x2 y2 z2 x3 y3 z3
-  kn ks cn knW ksW cnW muP muT density    contact law, as harness/mapping.yade_values gives it
+  kn ks cn knW ksW cnW muP muT density    contact law, as harness/model/mapping.yade_values gives it
   vz           slug velocity along z (negative: towards the target)
   nx ny nz     target normal; the impact is over when over a whole chunk the target took an
                impulse below impTol (sum of the force components' magnitudes times dt) and no

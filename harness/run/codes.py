@@ -289,24 +289,45 @@ def run(code: str, args, *, cwd: str, log_path: str, timeout: float = 3600,
     return RunResult(out, wall, ru.ru_utime + ru.ru_stime, ru.ru_maxrss / 1024.0, exe)
 
 
-# what a scene file's key reads: its commands, not its comments, blank lines or indentation,
-# nor the lines that say how a run is executed (the domain decomposition) or what a hand run
-# uses (`variable X index ...` defaults and the include of a defaults file: the harness passes
-# every such variable itself, codes.check_deck_defaults)
+# what a scene file's key reads: its commands, not its comments (a YADE script's module
+# docstring is one), blank lines or indentation, nor the lines that say how a run is executed
+# (the domain decomposition) or what a hand run uses (`variable X index ...` defaults and the
+# include of a defaults file: the harness passes every such variable itself,
+# codes.check_deck_defaults)
 DECK_COMMENT = re.compile(r"""\s*#(?=(?:[^"]*"[^"]*")*[^"]*$).*$""")
 NOT_PHYSICS = re.compile(r"^(processors\s|variable\s+\w+\s+index\s|include\s+\S*defaults/)")
 PY_COMMENT = re.compile(r"^\s*#")
+# C++: // and /* */ comments, outside string and character literals
+CPP_TOKEN = re.compile(r'//[^\n]*|/\*.*?\*/|"(?:\\.|[^"\\])*"|\'(?:\\.|[^\'\\])*\'', re.S)
+
+
+def _py_docstring_lines(text: str) -> range:
+    """the line indices of a Python file's module docstring"""
+    import ast
+    body = ast.parse(text).body
+    if body and isinstance(body[0], ast.Expr) and isinstance(body[0].value, ast.Constant) \
+            and isinstance(body[0].value.value, str):
+        return range(body[0].lineno - 1, body[0].end_lineno)
+    return range(0)
+
+
+def _cpp_code(text: str) -> str:
+    return CPP_TOKEN.sub(lambda m: m.group(0) if m.group(0)[0] in "\"'" else " ", text)
 
 
 def scene_text(path: str) -> str:
-    """the part of a deck or YADE script that determines a result (see above); other sources
-    (the LAMMPS plugin's C++) whole"""
+    """the part of a deck, YADE script or the LAMMPS plugin's C++ that determines a result
+    (see above)"""
+    text = open(path).read()
     if path.endswith((".cpp", ".h")):
-        return open(path).read()
+        text = _cpp_code(text)
+    skip = _py_docstring_lines(text) if path.endswith(".py") else range(0)
     out = []
-    for line in open(path).read().splitlines():
+    for k, line in enumerate(text.splitlines()):
         if path.endswith(".py"):
-            line = "" if PY_COMMENT.match(line) else line.rstrip()
+            line = "" if k in skip or PY_COMMENT.match(line) else line.rstrip()
+        elif path.endswith((".cpp", ".h")):
+            line = " ".join(line.split())
         else:
             line = " ".join(DECK_COMMENT.sub("", line).split())
             line = "" if NOT_PHYSICS.match(line) else line

@@ -59,13 +59,13 @@ def contact(m, work: str) -> str:
     return out
 
 
-def energy(m, budget: int, work: str) -> str:
+def energy(m, budget: int, work: str, ranks: int = 1) -> str:
     """in.plugin_energy: spinning spheres colliding and sliding on the plate, a connector that
-    yields and breaks, with (budget 1) or without (0) fix contact/energy"""
+    yields and breaks, with (budget 1) or without (0) fix contact/energy; ranks: MPI ranks"""
     from ..model import mapping
     out = os.path.join(work, f"energy{budget}.txt")
     run_deck("in.plugin_energy", {
         "deck_dir": codes.LAMMPS_DECKS, "d_p": m.d_p, "density": m.rho_p, "dt": m.dt,
         "nsteps": 3 * math.ceil(1.2e-3 / m.dt / 3), "budget": budget, "out": out,
-        **bond_values(m), **mapping.lammps_vars(m)}, work)
+        **bond_values(m), **mapping.lammps_vars(m)}, work, ranks=ranks)
     return out
