@@ -77,14 +77,19 @@ def plot_eps_f(df: pd.DataFrame, shape: str, quantity: str, path: str, title: st
     for ax in axes[0]:
         for h, lab in zip(*ax.get_legend_handles_labels()):
             handles.setdefault(lab, h)
+    ncol = 3 if len(panels) > 1 else 2
+    rows = -(-len(handles) // ncol)
+    legend_h = 0.15 + 0.13 * rows                 # inches: below the panels, never over data
+    width = 5.6 * len(panels) if len(panels) > 1 else 7.2
+    fig.set_size_inches(width, 4.6 + legend_h)
     fig.legend(handles.values(), handles.keys(), fontsize=6.5, loc="lower center",
-               ncol=3, frameon=False)          # below the panels, never over the data
+               ncol=ncol, frameon=False)
     n = ok.n_grains.dropna()
     sep = "\n" if len(panels) == 1 else " "     # one panel: the title on two lines
     fig.suptitle(f"{title} ({ok.scale.iloc[0] if len(ok) else ''} scale,{sep}"
                  f"{int(n.iloc[0]) if len(n) else 0} grains, 45 deg, mu_T = 1, dt = t_e/"
                  f"{1 / BONDED_DT_OVER_TE:.0f}; the paper's statements below)", fontsize=9)
-    fig.tight_layout(rect=(0, 0.2, 1, 1))
+    fig.tight_layout(rect=(0, (legend_h + 0.35) / (4.6 + legend_h), 1, 1))
     fig.savefig(path, dpi=130)
     plt.close(fig)
 

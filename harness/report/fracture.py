@@ -302,7 +302,8 @@ def write() -> str:
         bounds=_md(energy_bounds()), budget=_budget_md(measured_budget(tables)),
         budget_note=budget_note(measured_budget(tables)),
         n_agree=int((checks.verdict == "agrees").sum()) if len(checks) else 0,
-        n_checks=int((checks.verdict != "not resolved").sum()) if len(checks) else 0)
+        n_checks=int((checks.verdict != "not resolved").sum()) if len(checks) else 0,
+        n_statements=len(checks))
     out = out_path("fracture_report.md")
     atomic_write(out, text)
     return out

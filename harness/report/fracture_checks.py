@@ -171,16 +171,24 @@ def a1_checks(c: Checks, dA1, series="lammps") -> None:
     c.add(paper.RIGID_LIMIT_A1.split(";")[0] + tag,
           f"{v:.4f} against rigid {rig:.4f} ({100 * (v / rig - 1):+.1f}%)",
           bool(abs(v / rig - 1) <= 0.05) if math.isfinite(v) else None, "within 5%")
+    # one realisation each: a difference within the rods' seed-spread noise gets no verdict
+    nz = c.noise("rod3", "IT_z_minus_y_over_I0")
+
+    def beyond(x):
+        return None if not math.isfinite(x) or abs(x) <= nz else bool(x > 0)
+    rise = a1(100, 1) - a1(10, 1)
     c.add("appendix: (I_T^z - I_T^y)/I0 rises with Kb_bar" + tag,
           f"d_p/d_b = 1: Kb_bar 1 {a1(1, 1):.4f}, 10 {a1(10, 1):.4f}, 100 {a1(100, 1):.4f} "
-          "(nan: that run was unstable)",
-          bool(a1(100, 1) > a1(10, 1)) if math.isfinite(a1(100, 1) + a1(10, 1)) else None,
-          "Kb_bar 100 above 10")
+          "(nan: that run was unstable)", beyond(rise),
+          f"Kb_bar 100 above 10 by more than the noise {nz:.4f} I0 (within it: not resolved)")
+    fall = [a1(10, r) for r in (1, 2, 4)]
+    steps = [beyond(b - a) for a, b in zip(fall, fall[1:])]
+    overall = beyond(fall[0] - fall[-1])
     c.add("appendix: (I_T^z - I_T^y)/I0 falls with d_p/d_b" + tag,
-          "Kb_bar 10: " + ", ".join(f"{a1(10, r):.4f}" for r in (1, 2, 4))
-          + " at d_p/d_b 1, 2, 4",
-          bool(a1(10, 1) > a1(10, 2) > a1(10, 4))
-          if math.isfinite(a1(10, 1) + a1(10, 2) + a1(10, 4)) else None, "monotonic")
+          "Kb_bar 10: " + ", ".join(f"{x:.4f}" for x in fall) + " at d_p/d_b 1, 2, 4",
+          None if overall is None else bool(overall and True not in steps),
+          f"from d_p/d_b 1 to 4 by more than the noise {nz:.4f} I0, no step rising by more "
+          "(within it: not resolved)")
 
 
 def paper_checks(d9, d11, dA1, spread=None, dA1_plugin=None) -> pd.DataFrame:

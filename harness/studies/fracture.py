@@ -81,6 +81,9 @@ def connector(c: sweep.Case) -> str:
 # the paper's rigid reference in Fig. 9a: its rigid grains were run at 100 m/s (section 3; it
 # treats them as independent of v0), ours at each vbar0's v0 as well
 RIGID_REF_V0 = 100.0
+# the scale of the committed Figs. 9, 11, 12, A1 (results/<fig>/): others go to
+# results/<fig>/<scale>/ (the study scale's sweep runs there until it is complete)
+TABLE_SCALE = "smoke"
 
 
 def _rigid(code, shape, scale, v0) -> sweep.Case:
@@ -273,7 +276,7 @@ def _cases_and_summaries(fig: str, a):
     if a.rerun_codes:   # these codes' cases, all of them, to replace their committed rows
         cases = [c for c in cases if c.code in a.rerun_codes]
     elif a.codes:       # only these codes' cases not in the committed table yet (its rows stay)
-        t = read_table(os.path.join(RESULTS, fig, f"{fig}.csv"))
+        t = committed(fig, a.scale)
         kept = set(t[~t.status.isin(("not run", "failed"))].out_dir)   # results, not gaps
         cases = [c for c in cases if c.code in a.codes
                  and os.path.relpath(c.out_dir, REPO) not in kept]
@@ -281,6 +284,22 @@ def _cases_and_summaries(fig: str, a):
         return cases, [refused(c) or sweep.cached(c, failed=True)
                        or {"status": "not run", "reason": ""} for c in cases]
     return cases, run_cases(cases, a.jobs, progress=lambda s: print(s, flush=True))
+
+
+def table_path(fig: str, scale: str = TABLE_SCALE, out: bool = False) -> str:
+    """a fracture figure's table: results/<fig>/<fig>.csv at the committed figures' scale,
+    results/<fig>/<scale>/<fig>.csv at another (a study-scale sweep in progress); out: where a
+    regenerated one is written (io.out_path)"""
+    parts = (fig,) if scale == TABLE_SCALE else (fig, scale)
+    return os.path.join(out_path(*parts) if out else os.path.join(RESULTS, *parts), f"{fig}.csv")
+
+
+def committed(fig: str, scale: str) -> pd.DataFrame:
+    """the committed table of a figure at a scale (none yet: empty)"""
+    path = table_path(fig, scale)
+    if not os.path.exists(path):
+        return pd.DataFrame({"out_dir": [], "status": []})
+    return read_table(path)
 
 
 def main(argv=None) -> int:
@@ -306,14 +325,14 @@ def main(argv=None) -> int:
         ap.error("--codes adds missing cases, --rerun-codes replaces rows: give one")
     from ..report.figures_fracture import plot_a1, plot_eps_f
     for fig in a.figures:
-        out = out_path(fig)
+        out = os.path.dirname(table_path(fig, a.scale, out=True))
         os.makedirs(out, exist_ok=True)
         if a.from_table:
-            df = read_table(os.path.join(RESULTS, fig, f"{fig}.csv"))
+            df = read_table(table_path(fig, a.scale))
         else:
             df = table(*_cases_and_summaries(fig, a))
             if a.codes or a.rerun_codes:   # the committed rows as they are, the new after them
-                kept = read_table(os.path.join(RESULTS, fig, f"{fig}.csv"))
+                kept = committed(fig, a.scale)
                 df = pd.concat([kept[~kept.out_dir.isin(df.out_dir)], df], ignore_index=True)
             atomic_write(os.path.join(out, f"{fig}.csv"), df.to_csv(index=False))
         if fig == "figA1":
