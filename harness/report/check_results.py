@@ -53,6 +53,12 @@ def _fracture():
     report_fracture.main([])
 
 
+@_target("readings study figure (from results/readings/readings.csv)")
+def _readings():
+    from ..studies import readings
+    readings.main(["--from-table"])
+
+
 @_target("packing sections, orientations and README (from results/packings)")
 def _packings():
     from . import figures_packing

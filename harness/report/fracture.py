@@ -255,6 +255,7 @@ def write() -> str:
     tables = {f: read(f) for f in ("fig9", "fig11", "figA1")}
     d9, d11, dA1 = (without_plugin_elastic(tables[f]) for f in ("fig9", "fig11", "figA1"))
     spread = seed_spread()
+    readings_md = readings()
     two = two_lammps(tables)
     m = make_model(grain="rod3-bonded")
     checks = paper_checks(d9, d11, dA1, spread, dA1_plugin=tables["figA1"])
@@ -300,6 +301,7 @@ def write() -> str:
         max_dpsi=float((exp["psi (cumulative axial)"] - exp["psi (Fig. 9)"]).abs().max())
         if len(exp) else float("nan"),
         bounds=_md(energy_bounds()), budget=_budget_md(measured_budget(tables)),
+        readings=readings_md[0], readings_note=readings_md[1],
         budget_note=budget_note(measured_budget(tables)),
         n_agree=int((checks.verdict == "agrees").sum()) if len(checks) else 0,
         n_checks=int((checks.verdict != "not resolved").sum()) if len(checks) else 0,
@@ -366,6 +368,31 @@ def energy_bounds() -> pd.DataFrame:
                     f"{b['work_to_fragment_J']:.2e}"
                 rows.append(row)
     return pd.DataFrame(rows)
+
+
+def readings() -> tuple:
+    """the readings study's table (results/readings/readings.csv) judged statement by
+    statement, and the sentence that sums it up"""
+    from ..model.bonds import energy_bound
+    from .fracture_checks import readings_checks
+    path = os.path.join(RESULTS, "readings", "readings.csv")
+    if not os.path.exists(path):
+        return "(the readings study has not run: `make readings`)", ""
+    r = pd.read_csv(path)
+    t = readings_checks(r, lambda shape, v0, e: energy_bound(
+        make_model(grain=shape + "-bonded", v0=v0, eps_f=e))["psi_max"])
+    if not len(t):
+        return "(no finished case in results/readings/readings.csv yet)", ""
+    done = int((r.status == "ok").sum())
+    parts = []
+    for what, d in t.groupby("statement", sort=False):
+        yes = [f"{u} unit, {y} yield ({g})" for g, u, y, v in
+               zip(d.grain, d["vbar0 unit"], d["yield"], d.verdict) if v == "agrees"]
+        parts.append(f"'{what}': " + ("; ".join(yes) if yes else "no reading"))
+    note = (f"Of the four readings ({done} of {len(r)} cases finished), the statements are "
+            "reproduced by: " + ". ".join(parts) + ". Where the bound at 200% is below the "
+            "paper's ~30%, no energy-conserving model under that reading can reach it.")
+    return _md(t), note
 
 
 def main(argv=None) -> int:

@@ -15,6 +15,10 @@ from ..studies.fracture import EPS_F, VBAR0
 SHAPES = {"rod3": ("fig9", "rods Phi = 3"), "cube8": ("fig11", "cubes n = 8")}
 NOISE_K = 2.0            # "within noise": |difference| <= 2 sqrt(s_a^2 + s_b^2)
 LO, HI = min(EPS_F), max(EPS_F)
+# the criteria of the psi statements (also the readings': readings_checks)
+PSI_LOW_MIN = 0.8                 # "psi near 100% at low eps_f"
+PSI_200 = (0.15, 0.45)            # "psi still ~30% at eps_f = 200%"
+CUBE_FALL_MIN = 0.3               # "psi decreases strongly": points from low to high eps_f
 
 
 def at_vbar0(df, vb, shape):
@@ -114,15 +118,16 @@ def rod_checks(c: Checks, d9) -> None:
           ", ".join(f"{100 * p:.0f}% at {vb}" for p, vb in zip(p0, VBAR0))
           + f" (eps_f = {100 * LO:g}%); brittle limit "
           + ", ".join(f"{100 * p:.0f}%" for p in pb) + " (YADE, LAMMPS per vbar0)",
-          bool(np.all(np.array(p0) >= 0.8)) if np.isfinite(p0).all() else None, ">= 80%")
+          bool(np.all(np.array(p0) >= PSI_LOW_MIN)) if np.isfinite(p0).all() else None,
+          f">= {100 * PSI_LOW_MIN:.0f}%")
     p1 = [value(d9, "rod3", vb, "plastic", eps_f=1.0, q="psi") for vb in VBAR0[:2]]
     c.add("rods: psi near 0 above eps_f = 100% for the lower two vbar0",
           ", ".join(f"{100 * p:.1f}%" for p in p1),
           bool(np.all(np.array(p1) <= 0.05)) if np.isfinite(p1).all() else None, "<= 5%")
     p2 = value(d9, "rod3", VBAR0[-1], "plastic", eps_f=2.0, q="psi")
     c.add("rods: psi still ~30% at eps_f = 200% for vbar0 = 0.226",
-          f"{100 * p2:.1f}%", bool(0.15 <= p2 <= 0.45) if math.isfinite(p2) else None,
-          "15% to 45%")
+          f"{100 * p2:.1f}%", bool(PSI_200[0] <= p2 <= PSI_200[1]) if math.isfinite(p2)
+          else None, f"{100 * PSI_200[0]:.0f}% to {100 * PSI_200[1]:.0f}%")
 
 
 def cube_checks(c: Checks, d11) -> None:
@@ -132,7 +137,7 @@ def cube_checks(c: Checks, d11) -> None:
     c.add("cubes: psi decreases strongly as eps_f grows",
           ", ".join(f"{100 * a:.0f}% -> {100 * b:.0f}% ({code})" for code, a, b in ps)
           + f" at vbar0 = {VBAR0[-1]}, brittle limit -> largest eps_f",
-          bool(all(a - b >= 0.3 for _, a, b in ps))
+          bool(all(a - b >= CUBE_FALL_MIN for _, a, b in ps))
           if np.isfinite([x for _, *ab in ps for x in ab]).all() else None,
           "a fall of at least 30 points at the paper's vbar0")
 
@@ -208,3 +213,37 @@ def paper_checks(d9, d11, dA1, spread=None, dA1_plugin=None) -> pd.DataFrame:
     if dA1_plugin is not None and len(dA1_plugin):
         a1_checks(c, dA1_plugin, "lammps plugin")
     return pd.DataFrame(c.rows)
+
+
+def readings_checks(r: pd.DataFrame, bound) -> pd.DataFrame:
+    """the psi statements at vbar0 = 0.226 under each reading of the readings study
+    (results/readings/readings.csv: LAMMPS plugin), with the energy bound of the reading's
+    v0 beside them; bound(shape, v0, eps_f) -> psi_max"""
+    rows = []
+    ok = r[r.status == "ok"]
+    for (grain, unit, yld), d in ok.groupby(["grain", "vbar0_unit", "bond_yield"], sort=False):
+        shape = grain.replace("-bonded", "")
+        psi = {float(e): float(p) for e, p in zip(d.eps_f, d.psi)}
+        lo, hi = psi.get(LO, float("nan")), psi.get(HI, float("nan"))
+        v0 = float(d.v0.iloc[0])
+        def pct(x):
+            return f"{100 * x:.1f}%" if math.isfinite(x) else "not run yet"
+        if shape == "rod3":   # (statement, agrees, the values it needs, ours)
+            stated = [("psi near 100% at low eps_f", lo >= PSI_LOW_MIN, (lo,),
+                       f"{pct(lo)} at {100 * LO:g}%"),
+                      ("psi ~30% at eps_f = 200%", PSI_200[0] <= hi <= PSI_200[1], (hi,),
+                       pct(hi))]
+        else:
+            stated = [("psi decreases strongly as eps_f grows", lo - hi >= CUBE_FALL_MIN,
+                       (lo, hi), f"{pct(lo)} -> {pct(hi)}")]
+        at_hi = d[np.isclose(d.eps_f, HI)]
+        for what, agrees, needs, ours in stated:
+            rows.append({"grain": shape, "vbar0 unit": unit, "yield": yld, "v0 (m/s)": v0,
+                         "statement": what, "here": ours,
+                         "bound at 200% (%)": 100 * bound(shape, v0, HI),
+                         "plastic work at 200% (%)":
+                         100 * float(at_hi.plastic_work_over_ke0.iloc[0]) if len(at_hi)
+                         else float("nan"),
+                         "verdict": "agrees" if agrees else ("differs" if np.isfinite(needs).all()
+                                                             else "not run yet")})
+    return pd.DataFrame(rows)

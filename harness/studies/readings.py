@@ -22,7 +22,7 @@ import numpy as np
 import pandas as pd
 
 from . import fracture, sweep
-from ..io import atomic_write, out_path
+from ..io import RESULTS, atomic_write, out_path, read_table
 
 READINGS = (("yield", "hinge"), ("yield", "fibre"), ("contact", "hinge"), ("contact", "fibre"))
 SHAPES = ("rod3", "cube8")
@@ -98,7 +98,15 @@ def main(argv=None) -> int:
     ap.add_argument("--jobs", type=int, default=1)
     ap.add_argument("--cached-only", action="store_true",
                     help="the table and figure from the finished cases only")
+    ap.add_argument("--from-table", action="store_true",
+                    help="the figure from the committed table alone: nothing run or read")
     a = ap.parse_args(argv)
+    out = out_path("readings")
+    if a.from_table:
+        df = read_table(os.path.join(RESULTS, "readings", "readings.csv"))
+        os.makedirs(out, exist_ok=True)
+        plot(df, os.path.join(out, "readings.png"))
+        return 0
     cs = cases(a.scale)
     for c in cs:    # every case validates before anything runs
         c.model, c.spec
@@ -107,7 +115,6 @@ def main(argv=None) -> int:
     else:
         ss = fracture.run_cases(cs, a.jobs, progress=lambda s: print(s, flush=True))
     df = table(cs, ss)
-    out = out_path("readings")
     os.makedirs(out, exist_ok=True)
     atomic_write(os.path.join(out, "readings.csv"), df.to_csv(index=False))
     plot(df, os.path.join(out, "readings.png"))
