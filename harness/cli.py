@@ -308,6 +308,7 @@ STUDIES = {
     "experiment": ("harness.studies.experiments", "experiments on a reading of the paper"),
     "bond-checks": ("harness.studies.bond_checks", "the connector's springs read back in each code"),
     "packing-figures": ("harness.report.figures_packing", "sections and orientations of the slugs"),
+    "cases": ("harness.studies.catalogue", "the cases a study runs and which are cached"),
     "tolerances": ("harness.studies.tolerances", "the declared tolerances (--measure: measure again)"),
 }
 
