@@ -145,12 +145,12 @@ def cmd_run(args) -> int:
         raise params.ParameterError("parameter alpha: give the target angle with --alpha "
                                     "(deg, 90 normal), not --set alpha=")
     model = _model(args, grain=args.grain).with_values(alpha=args.alpha)  # validates alpha too
-    impact.validate_case(args.code, args.grain, args.alpha, model)
     slug.spec_for(model.shape, args.scale, model.seed)      # validates before anything runs
     for tb in args.snapshots:
         if not 0.0 <= tb <= 4.0:
             raise params.ParameterError(f"parameter --snapshots: {tb} is outside the allowed "
                                         "range [0, 4] (normalised time t v0 / L)")
+    # the case is validated (impact.validate_case) before anything is built or written
     s = impact.run_case(args.code, args.grain, args.alpha, args.scale, model, args.out,
                         snap_tbar=tuple(args.snapshots))
     where = os.path.join(args.out, "summary.json")

@@ -34,10 +34,11 @@ def chunk_steps(m) -> int:
     return max(1, int(round(CHUNK_TE / m.dt_over_te)))
 
 
-def validate_case(code: str, grain: str, alpha: float, m, slug: bool = True) -> None:
+def validate_case(code: str, grain: str, alpha: float, m, slug: bool = True) -> dict:
     """every check a case passes before any code runs (ParameterError names what is wrong);
     slug: the case runs a slug (False: one given grain), for the cases measured unstable in
-    slugs (params.measured_unstable)"""
+    slugs (params.measured_unstable). Returns the model in the code's terms, computed once:
+    {"contact": the contact law's values, "bond": the connectors' (bonded grains)}"""
     from ..model import mapping
     from ..model.params import LAMMPS_BOND_DEFAULT, ParameterError, measured_unstable
     if m.grain != grain:
@@ -61,25 +62,29 @@ def validate_case(code: str, grain: str, alpha: float, m, slug: bool = True) -> 
     if abs(m.alpha - alpha) > 1e-12:   # the summary's parameters must describe the scene
         raise ParameterError(f"parameter alpha: the model has {m.alpha:g} deg, the case "
                              f"{alpha:g} deg (make_model(alpha=...))")
+    mapped = {"contact": {}, "bond": {}}
     if code == "yade":
-        mapping.yade_values(m)
+        mapped["contact"] = mapping.yade_values(m)
         if m.bonded:
-            mapping.yade_bond_values(m)
+            mapped["bond"] = mapping.yade_bond_values(m)
             if m.options["lammps_bond"] != LAMMPS_BOND_DEFAULT[m.options["bond_failure"]]:
                 raise ParameterError(f"option lammps_bond = {m.options['lammps_bond']} chooses "
                                      "LAMMPS' bond style; code yade has one connector law "
                                      "(allowed for yade: leave lammps_bond out)")
     elif code == "lammps":
-        mapping.lammps_bond_vars(m)
+        mapped = {"contact": mapping.lammps_vars(m), "bond": mapping.lammps_bond_vars(m)}
     elif code == "liggghts" and m.bonded:
-        mapping.liggghts_bond_vars(m)
+        mapped = {"contact": mapping.liggghts_vars(m), "bond": mapping.liggghts_bond_vars(m)}
         if m.options["lammps_bond"] != LAMMPS_BOND_DEFAULT[m.options["bond_failure"]]:
             raise ParameterError(f"option lammps_bond = {m.options['lammps_bond']} chooses "
                                  "LAMMPS' bond style; code liggghts has one connector law "
                                  "(allowed for liggghts: leave lammps_bond out)")
+    else:
+        mapped["contact"] = mapping.liggghts_vars(m)
     why = measured_unstable(code, m, slug)
     if why:
         raise ParameterError(why)
+    return mapped
 
 
 def fracture_summary(p, bond_state: pd.DataFrame) -> dict:
@@ -143,7 +148,7 @@ def run_case(code: str, grain: str, alpha: float, scale: str, model, out_dir: st
 
 
 def setup(code, grain, alpha, scale, m, work, packing, max_time_over_L, snap_tbar, np_, tune,
-          yade_wrapper):
+          yade_wrapper, mapped):
     """(the case's scene, once, for whichever code runs it; the packing's source path)"""
     spec, src, p, stl, box = prepare(grain, alpha, scale, m, work, packing)
     n, _ = frame(alpha)
@@ -162,7 +167,7 @@ def setup(code, grain, alpha, scale, m, work, packing, max_time_over_L, snap_tba
               # the slug's tail reaches the target plane by then (its far end, at v0)
               t_tail=float((p.pos @ n).max() / n[2] / m.v0 + 2 * spec.slug_D / m.v0),
               snap_every=snap_every, snap_steps=snap_steps, np_=np_, tune=tune,
-              yade_wrapper=yade_wrapper)
+              yade_wrapper=yade_wrapper, mapped=mapped)
     return s, src
 
 
@@ -185,10 +190,10 @@ def _run_case(code, grain, alpha, scale, model, out_dir, max_time_over_L, snap_t
     tune = tune or tuning_values()
     t_case = time.perf_counter()
     m = model
-    validate_case(code, grain, alpha, m, slug=packing is None or packing.n_grains > 1)
+    mapped = validate_case(code, grain, alpha, m, slug=packing is None or packing.n_grains > 1)
     with tempfile.TemporaryDirectory(prefix=f"impact-{code}-") as work:
         s, src = setup(code, grain, alpha, scale, m, work, packing, max_time_over_L,
-                       snap_tbar, np_, tune, yade_wrapper)
+                       snap_tbar, np_, tune, yade_wrapper, mapped)
         t0 = time.perf_counter()
         r = RUNNERS[code](s)
         wall = time.perf_counter() - t0

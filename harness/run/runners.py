@@ -65,6 +65,7 @@ class Setup:
     np_: int
     tune: dict
     yade_wrapper: Optional[str] = None
+    mapped: Optional[dict] = None   # the model in the code's terms (impact.validate_case)
 
 
 @dataclass
@@ -142,7 +143,7 @@ def run_liggghts(s: Setup) -> Run:
                 "imp_tol": IMP_TOL * s.I0, "snap_every": s.snap_every, "snap_dir": work,
                 "forces": files["forces.txt"], "watch": files["watch.txt"],
                 "watch_every": every, "final": files["final.dump"], **scene,
-                **mapping.liggghts_vars(m)})
+                **s.mapped["contact"]})
     # multisphere: its own insertion, which MPI would change (docs/code-facts.md): one rank
     res = codes.run("liggghts", args, cwd=work, log_path=os.path.join(work, "log"),
                     timeout=TIMEOUT_S, np=1 if ms else s.np_)
@@ -206,7 +207,7 @@ def run_liggghts_bonded(s: Setup) -> Run:
                 "imp_tol": IMP_TOL * s.I0, "t_tail": s.t_tail, "forces": files["forces.txt"],
                 "watch": files["watch.txt"], "watch_every": every, "final": files["final.dump"],
                 "bonds_out": files["bonds.dump"], "escaped": files["escaped.dump"],
-                **mapping.liggghts_bond_vars(m), **mapping.liggghts_vars(m)})
+                **s.mapped["bond"], **s.mapped["contact"]})
     res = codes.run(codes.LIGGGHTS_FF, args, cwd=work, log_path=os.path.join(work, "log"),
                     timeout=TIMEOUT_S, np=s.np_)
     forces = pd.read_csv(files["forces.txt"], sep=" ", engine="c")
@@ -259,11 +260,11 @@ def run_yade(s: Setup) -> Run:
         for h, tris in half_triangles(s.alpha).items():
             for tri in tris:
                 f.write(h + " " + " ".join(repr(float(c)) for v in tri for c in v) + "\n")
-    v = mapping.yade_values(m)
+    v = dict(s.mapped["contact"])
     script = "slug_impact.py"
     if m.bonded:   # every sub-particle a sphere, connectors between them
         script = "bonded_impact.py"
-        v.update(mapping.yade_bond_values(m), bonds=pk + ".bonds.csv")
+        v.update(s.mapped["bond"], bonds=pk + ".bonds.csv")
     every = watch_steps(m)
     row = {"description": "case", "packing": pk, "halves": halves, **v, "vz": -m.v0,
            "nx": n[0], "ny": n[1], "nz": n[2], "vTol": V_TOL * m.v0, "hw": W / 2,
@@ -315,7 +316,7 @@ def run_lammps(s: Setup) -> Run:
     # bpm/rotational (in.bonded_impact) or the beam/plastic plugin (in.bonded_impact_plugin)
     style = m.options["lammps_bond"]
     deck = mapping.LAMMPS_BOND_DECK[style]
-    bond = mapping.lammps_bond_vars(m)
+    bond = dict(s.mapped["bond"])
     extra = {"lammps_bond": style, "lammps_deck": deck}
     if style == "plugin":
         extra["plugin_source_hash"] = plugin.source_hash()
@@ -331,7 +332,7 @@ def run_lammps(s: Setup) -> Run:
                 "t_tail": s.t_tail, "forces": files["forces.txt"],
                 "watch": files["watch.txt"], "watch_every": every,
                 "final": files["final.dump"], "bonds_out": files["bonds.dump"],
-                **bond, **mapping.lammps_vars(m)})
+                **bond, **s.mapped["contact"]})
     res = codes.run("lammps", args, cwd=work, log_path=os.path.join(work, "log"),
                     timeout=TIMEOUT_S, np=s.np_)
     got = re.search(r"^PLUGIN BROKEN (\S+)", res.log, re.M)
