@@ -21,6 +21,8 @@ import pandas as pd
 from .figures_fracture import who
 from ..studies.fracture import A1_V_OVER_KN, EPS_F, VBAR0
 from .fracture_checks import NOISE_K, SHAPES, at_vbar0, paper_checks
+from .tables import md as _md
+from .fracture_energy import budget_md, budget_note, energy_bounds, measured_budget, readings
 from ..io import REPO, RESULTS, atomic_write, out_path
 from ..model.params import BONDED_DT_OVER_TE, make_model
 
@@ -161,16 +163,6 @@ def seed_spread() -> dict:
     return out
 
 
-def _md(df: pd.DataFrame) -> str:
-    if not len(df):
-        return "(none yet)"
-    cols = list(df.columns)
-    fmt = [[(f"{v:.4f}" if isinstance(v, float) and math.isfinite(v) else
-             "-" if isinstance(v, float) else str(v)) for v in r] for r in df.itertuples(False)]
-    return "\n".join(["| " + " | ".join(cols) + " |", "|" + "---|" * len(cols)]
-                     + ["| " + " | ".join(r) + " |" for r in fmt])
-
-
 def limits_table(df, shape) -> pd.DataFrame:
     rows = []
     for vb in VBAR0:
@@ -300,7 +292,7 @@ def write() -> str:
         checks=_md(checks), cumulative=_md(exp) if len(exp) else "",
         max_dpsi=float((exp["psi (cumulative axial)"] - exp["psi (Fig. 9)"]).abs().max())
         if len(exp) else float("nan"),
-        bounds=_md(energy_bounds()), budget=_budget_md(measured_budget(tables)),
+        bounds=_md(energy_bounds()), budget=budget_md(measured_budget(tables)),
         readings=readings_md[0], readings_note=readings_md[1],
         budget_note=budget_note(measured_budget(tables)),
         n_agree=int((checks.verdict == "agrees").sum()) if len(checks) else 0,
@@ -309,90 +301,6 @@ def write() -> str:
     out = out_path("fracture_report.md")
     atomic_write(out, text)
     return out
-
-
-def _budget_md(b: pd.DataFrame) -> str:
-    return _md(b) if len(b) else "(no plugin run with a budget in the committed tables yet)"
-
-
-def budget_note(b: pd.DataFrame) -> str:
-    """what the measured budget says about the bound, from its numbers"""
-    if not len(b):
-        return ""
-    w, fr, dp = b["plastic_work %"], b["friction %"], b["dashpots %"]
-    return (f"Measured over these {len(b)} runs: the connectors' plastic work is "
-            f"{w.min():.1f}-{w.max():.1f}% of the initial kinetic energy, friction "
-            f"{fr.min():.0f}-{fr.max():.0f}% and the dashpots {dp.min():.0f}-{dp.max():.0f}%; the "
-            f"largest residual is {b['energy_residual %'].abs().max():.2f}%. The bound above "
-            f"gives the connectors all of it; in these runs they receive at most {w.max():.1f}%, "
-            f"and at that share the psi the slug's energy pays for is that fraction of the "
-            f"bound. Rows with equal numbers at larger eps_f are one run (no connector failed "
-            f"at the smaller eps_f).")
-
-
-def measured_budget(tables: dict) -> pd.DataFrame:
-    """where the energy went in the LAMMPS plugin's plastic runs of Figs. 9 and 11 (the
-    tables' budget columns, run/energy.py), in % of the initial kinetic energy"""
-    cols = ["plastic_work", "friction", "dashpots", "kinetic_end", "energy_residual"]
-    rows = []
-    for fig in ("fig9", "fig11"):
-        d = tables[fig]
-        if "plastic_work_over_ke0" not in d:
-            continue
-        d = d[(d.connector == "plugin") & (d.failure == "plastic") & (d.status == "ok")
-              & d.plastic_work_over_ke0.notna()]
-        for _, r in d.sort_values(["vbar0", "eps_f"]).iterrows():
-            rows.append({"grain": r.grain, "vbar0": r.vbar0, "eps_f": f"{100 * r.eps_f:g}%",
-                         "psi %": 100 * r.psi,
-                         **{f"{c} %": 100 * r[f"{c}_over_ke0"] for c in cols}})
-    return pd.DataFrame(rows)
-
-
-def energy_bounds() -> pd.DataFrame:
-    """the energy bound (bonds.energy_bound) of every shape, vbar0 and eps_f of the figures,
-    under both readings of vbar0: section 4.1's v0 / sqrt(Y_b/rho_p) and the Appendix's
-    v0 / sqrt(K_n/(d_p rho_p))"""
-    from ..model.bonds import energy_bound
-    rows = []
-    for shape in SHAPES:
-        for vb in VBAR0:
-            m0 = make_model(grain=shape + "-bonded", vbar0=vb)
-            contact = vb * math.sqrt(m0.Kn / (m0.d_p * m0.rho_p))
-            for reading, v0 in (("yield (section 4.1)", m0.v0), ("contact (Appendix)", contact)):
-                row = {"grain": shape, "vbar0": vb, "reading": reading, "v0": v0}
-                for e in EPS_F:
-                    b = energy_bound(make_model(grain=shape + "-bonded", v0=v0, eps_f=e))
-                    row[f"psi_max at {100 * e:g}%"] = 100 * b["psi_max"]
-                row["KE per grain (J)"] = f"{b['ke_grain_J']:.2e}"
-                row[f"work to fragment at {100 * EPS_F[-1]:g}% (J)"] = \
-                    f"{b['work_to_fragment_J']:.2e}"
-                rows.append(row)
-    return pd.DataFrame(rows)
-
-
-def readings() -> tuple:
-    """the readings study's table (results/readings/readings.csv) judged statement by
-    statement, and the sentence that sums it up"""
-    from ..model.bonds import energy_bound
-    from .fracture_checks import readings_checks
-    path = os.path.join(RESULTS, "readings", "readings.csv")
-    if not os.path.exists(path):
-        return "(the readings study has not run: `make readings`)", ""
-    r = pd.read_csv(path)
-    t = readings_checks(r, lambda shape, v0, e: energy_bound(
-        make_model(grain=shape + "-bonded", v0=v0, eps_f=e))["psi_max"])
-    if not len(t):
-        return "(no finished case in results/readings/readings.csv yet)", ""
-    done = int((r.status == "ok").sum())
-    parts = []
-    for what, d in t.groupby("statement", sort=False):
-        yes = [f"{u} unit, {y} yield ({g})" for g, u, y, v in
-               zip(d.grain, d["vbar0 unit"], d["yield"], d.verdict) if v == "agrees"]
-        parts.append(f"'{what}': " + ("; ".join(yes) if yes else "no reading"))
-    note = (f"Of the four readings ({done} of {len(r)} cases finished), the statements are "
-            "reproduced by: " + ". ".join(parts) + ". Where the bound at 200% is below the "
-            "paper's ~30%, no energy-conserving model under that reading can reach it.")
-    return _md(t), note
 
 
 def main(argv=None) -> int:
