@@ -27,7 +27,8 @@ def plot_eps_f(df: pd.DataFrame, shape: str, quantity: str, path: str, title: st
     import matplotlib.pyplot as plt
     from ..model import paper
     ok = df[(df.status == "ok") & (df.grain.str.startswith(shape))]
-    ok = ok.assign(who=who(ok))
+    ok = ok.assign(who=who(ok), seed=ok["seed"].fillna(1) if "seed" in ok else 1)
+    spread, ok = ok[ok.seed != 1], ok[ok.seed == 1]     # the curves are packing 1's
     panels = [quantity] + (["psi"] if quantity == "IT_over_I0" else [])
     fig, axes = plt.subplots(1, len(panels), figsize=(5.6 * len(panels), 5.4), squeeze=False)
     colours = dict(zip(VBAR0, ("tab:blue", "tab:orange", "tab:red")))
@@ -50,6 +51,10 @@ def plot_eps_f(df: pd.DataFrame, shape: str, quantity: str, path: str, title: st
                     if len(d):
                         ax.plot([x] * len(d), f * d[q], mk, color=col, mfc="none", ms=8,
                                 label=f"{fail} limit, {code}")
+            sp = spread[np.isclose(spread.v0, v0) & (spread.failure == "plastic")]
+            if len(sp):
+                ax.plot(pct * sp.eps_f, f * sp[q], "x", color=col, ms=6,
+                        label="plastic, packings 2 and 3 (seed spread)")
             r = at[at.failure == "rigid"]
             if q != "psi" and len(r):
                 ax.axhline(r[q].mean(), color=col, ls=":", lw=1,

@@ -57,14 +57,15 @@ def v0_of(grain: str, vbar0: float, options: dict | None = None) -> float:
     return float(f"{make_model(grain=grain + '-bonded', vbar0=vbar0, options=options).v0:.6g}")
 
 
-def bonded_case(code, shape, scale, v0, failure, lammps_bond=None, options=(),
+def bonded_case(code, shape, scale, v0, failure, lammps_bond=None, options=(), seed=1,
                 **values) -> sweep.Case:
     """lammps_bond: the LAMMPS connector other than its default for the failure model (the
     plugin's elastic mode beside bpm/rotational); options: more readings, as (name, value)
-    pairs after those (a default reading left out: the figures' own cases)"""
+    pairs after those (a default reading left out: the figures' own cases); seed: the
+    packing"""
     ov = tuple(sorted({"v0": v0, **values}.items()))
     opts = (("bond_failure", failure),) + ((("lammps_bond", lammps_bond),) if lammps_bond else ())
-    return sweep.Case(code, shape + "-bonded", ALPHA, MU_T, scale, 1, (), ov,
+    return sweep.Case(code, shape + "-bonded", ALPHA, MU_T, scale, seed, (), ov,
                       opts + tuple(options))
 
 
@@ -84,6 +85,10 @@ RIGID_REF_V0 = 100.0
 # the scale of the committed Figs. 9, 11, 12, A1 (results/<fig>/): others go to
 # results/<fig>/<scale>/ (the study scale's sweep runs there until it is complete)
 TABLE_SCALE = "smoke"
+# above the smoke scale, the plastic rows at vbar0 = 0.226 on two more packings at three eps_f
+# (the seed spread of the connectors' own results)
+SPREAD_SEEDS = (2, 3)
+SPREAD_EPS_F = (0.001, 0.01, 0.1)
 
 
 def _rigid(code, shape, scale, v0) -> sweep.Case:
@@ -106,6 +111,10 @@ def eps_f_cases(shape: str, scale: str) -> List[sweep.Case]:
         # the same springs in LAMMPS' second implementation (moments in total form, both)
         out.append(bonded_case("lammps", shape, scale, v0, "elastic", lammps_bond="plugin"))
         out += [_rigid(c, shape, scale, v0) for c in ("yade", "liggghts")]
+    if scale != "smoke":   # the seed spread of the plastic connectors at the paper's vbar0
+        v0 = v0_of(shape, VBAR0[-1])
+        out += [bonded_case(c, shape, scale, v0, "plastic", eps_f=e, seed=k)
+                for k in SPREAD_SEEDS for c in PLASTIC_CODES for e in SPREAD_EPS_F]
     return out + [_rigid(c, shape, scale, RIGID_REF_V0) for c in ("yade", "liggghts")]
 
 
@@ -239,7 +248,7 @@ def table(cases: List[sweep.Case], summaries: List[dict]) -> pd.DataFrame:
         bonded = m.bonded
         rows.append({
             "code": c.code, "connector": connector(c), "grain": c.grain, "scale": c.scale,
-            "failure": dict(c.options).get("bond_failure", "rigid"),
+            "seed": c.seed, "failure": dict(c.options).get("bond_failure", "rigid"),
             "v0": m.v0, "vbar0": round(m.vbar0, 4) if bonded else np.nan,
             "eps_f": ov.get("eps_f", np.nan) if dict(c.options).get("bond_failure") == "plastic"
             else np.nan,
