@@ -19,7 +19,8 @@ FIGS = $(HARNESS) figures --scale $(SCALE) --seeds $(SEEDS)
         scale-check fig9 fig11 fig12 figA1 readings fracture-report exp-cumulative-axial bond-checks stability error-vs-runtime bench clean
 
 # fracture figures: FSCALE=smoke (default, committed: a bonded slug at vbar0 = 0.113 lasts
-# 4x longer than a rigid one at 100 m/s, at half the step, with YADE's connector watch in Python)
+# 4x longer than a rigid one at 100 m/s, at half the step, with YADE's connector watch in Python);
+# FSCALE=study writes results/fig9/study/ ... (with packings 2 and 3 for the seed spread)
 FSCALE ?= smoke
 FRACTURE = $(HARNESS) fracture --scale $(FSCALE) --jobs $(JOBS)
 
@@ -86,7 +87,8 @@ scale-check: install
 
 ## grains that fracture (section 4): I_T/I0 and psi against eps_f, rods (fig9) and cubes
 ## (fig11), (I_T^z - I_T^y)/I0 of both (fig12), elastic connectors against d_p/d_b (figA1)
-## -> results/fig9/ ... (YADE plastic; YADE and LAMMPS brittle/elastic limits; rigid marked)
+## -> results/fig9/ ... (YADE and LAMMPS plastic; brittle and elastic limits in the three codes;
+## rigid marked). `python -m harness cases fig9 --scale study`: what it would run
 fig9: install
 	$(FRACTURE) fig9
 
