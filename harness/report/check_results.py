@@ -50,6 +50,11 @@ def _fracture():
     from ..studies import fracture
     from . import fracture as report_fracture
     fracture.main(["fig9", "fig11", "fig12", "figA1", "--from-table"])
+    for scale in ("study", "paper"):    # a larger scale's sweep, committed as far as it went
+        figs = [f for f in ("fig9", "fig11", "fig12", "figA1")
+                if os.path.exists(fracture.table_path(f, scale))]
+        if figs:
+            fracture.main(figs + ["--scale", scale, "--from-table"])
     report_fracture.main([])
 
 
@@ -101,7 +106,8 @@ def _bench():
 INPUTS = re.compile(r"^(runs/|packings/(smoke|study|paper)/|bench/runs/|bench/machine\.txt$|"
                     r"bench/watch_cut.*\.csv$|experiments/\w+/[^/]+/|experiments/vbar0_contact/README\.md$|"
                     r"experiments/cumulative_axial/cumulative_axial\.csv$|"
-                    r"fig(9|11|12|A1)/fig\w+\.csv$|stability/(runs|refused)\.csv$|"
+                    r"fig(9|11|12|A1)/(study/|paper/)?fig\w+\.csv$|readings/readings\.csv$|"
+                    r"stability/(runs|refused)\.csv$|"
                     r"error_vs_runtime/(runs|logging)\.csv$|verification/\w+\.json$)")
 # the line that says when a report was made
 WHEN = re.compile(r"\bon \d{4}-\d{2}-\d{2}\b")
