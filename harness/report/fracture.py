@@ -19,7 +19,7 @@ import numpy as np
 import pandas as pd
 
 from .figures_fracture import who
-from ..studies.fracture import A1_V_OVER_KN, EPS_F, VBAR0
+from ..studies.fracture import A1_V_OVER_KN, EPS_F, VBAR0, table_path
 from .fracture_checks import NOISE_K, SHAPES, at_vbar0, paper_checks
 from .tables import md as _md
 from .fracture_energy import budget_md, budget_note, energy_bounds, measured_budget, readings
@@ -56,7 +56,7 @@ WHY = {
 
 def read(fig: str) -> pd.DataFrame:
     """a figure's whole table (every connector; empty when not made yet)"""
-    path = os.path.join(RESULTS, fig, f"{fig}.csv")
+    path = table_path(fig)
     return pd.read_csv(path) if os.path.exists(path) else pd.DataFrame()
 
 

@@ -215,6 +215,10 @@ def paper_checks(d9, d11, dA1, spread=None, dA1_plugin=None) -> pd.DataFrame:
     return pd.DataFrame(c.rows)
 
 
+def pct(x: float) -> str:
+    return f"{100 * x:.1f}%" if math.isfinite(x) else "not run yet"
+
+
 def readings_checks(r: pd.DataFrame, bound) -> pd.DataFrame:
     """the psi statements at vbar0 = 0.226 under each reading of the readings study
     (results/readings/readings.csv: LAMMPS plugin), with the energy bound of the reading's
@@ -226,8 +230,6 @@ def readings_checks(r: pd.DataFrame, bound) -> pd.DataFrame:
         psi = {float(e): float(p) for e, p in zip(d.eps_f, d.psi)}
         lo, hi = psi.get(LO, float("nan")), psi.get(HI, float("nan"))
         v0 = float(d.v0.iloc[0])
-        def pct(x):
-            return f"{100 * x:.1f}%" if math.isfinite(x) else "not run yet"
         if shape == "rod3":   # (statement, agrees, the values it needs, ours)
             stated = [("psi near 100% at low eps_f", lo >= PSI_LOW_MIN, (lo,),
                        f"{pct(lo)} at {100 * LO:g}%"),

@@ -8,7 +8,6 @@ import os
 
 import pandas as pd
 
-from ..io import RESULTS
 from ..model.params import make_model
 from ..studies.fracture import EPS_F, VBAR0
 from .fracture_checks import SHAPES
@@ -79,7 +78,7 @@ def readings() -> tuple:
     statement, and the sentence that sums it up"""
     from ..model.bonds import energy_bound
     from .fracture_checks import readings_checks
-    path = os.path.join(RESULTS, "readings", "readings.csv")
+    from ..studies.readings import TABLE as path
     if not os.path.exists(path):
         return "(the readings study has not run: `make readings`)", ""
     r = pd.read_csv(path)

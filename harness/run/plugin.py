@@ -54,6 +54,10 @@ def load_line() -> str:
     return f"plugin load {ensure_built()}"
 
 
+# the four springs of a `bond_coeff` line (bond_values), what the vibrating checks need
+SPRINGS = ("b_ka", "b_ks", "b_kb", "b_kt")
+
+
 def bond_values(m, breakable: bool = True) -> dict:
     """-var values of a deck's `bond_coeff T ${b_ka} ${b_ks} ${b_kb} ${b_kt} ${b_ny} ${b_mp}
     ${b_tp} ${b_epsf} ${b_L} ${b_d}` for one connector type of the model: plastic (yield at
@@ -101,7 +105,7 @@ def pair_stiffness(m, mode: str, steps_per_period: int = 400, periods: int = 4) 
         v = bond_values(m)
         run_deck("in.plugin_pair", {"d_p": m.d_p, "density": m.rho_p, "dt": dt,
                                     "nsteps": nsteps, "mode": mode, "amp": amp, "out": out,
-                                    **{k: v[k] for k in ("b_ka", "b_ks", "b_kb", "b_kt")}}, work)
+                                    **{k: v[k] for k in SPRINGS}}, work)
         return read_back(m, mode, out, dt, w0)
 
 

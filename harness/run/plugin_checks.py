@@ -7,9 +7,7 @@ import math
 import os
 
 from . import codes
-from .plugin import bond_values, run_deck
-
-SPRINGS = ("b_ka", "b_ks", "b_kb", "b_kt")
+from .plugin import SPRINGS, bond_values, run_deck
 
 
 def rod(m, amp: float, nsteps: int, work: str, every: int = 1) -> str:

@@ -16,6 +16,12 @@ import pandas as pd
 DUMP_ATOMS = 20   # a dump of more atoms is read as its columns' statistics
 
 
+def _rods(failure="plastic", **values):
+    """the smoke rods' connector model (bond_failure = failure) of the connector checks"""
+    from ..model.params import make_model
+    return make_model(grain="rod3-bonded", options={"bond_failure": failure}, **values)
+
+
 def stem(deck: str) -> str:
     name = os.path.basename(deck)
     return name.replace("in.", "", 1) if name.startswith("in.") else name[:-len(".py")]
@@ -60,8 +66,7 @@ def _pair(code: str, deck: str, plugin: bool = False, mode: str = "bending") -> 
     (harness/studies/bond_checks.py; code liggghts-ff: LIGGGHTS' bond package) or the beam/plastic
     plugin's (harness/run/plugin.py)"""
     def model():
-        from ..model.params import make_model
-        return make_model(grain="rod3-bonded", options={"bond_failure": "elastic"})
+        return _rods("elastic")
 
     def spring(got):
         return {k: got[k] for k in ("k_measured", "rel_error")}
@@ -145,9 +150,8 @@ def _rod_vibration() -> Check:
     """a free rod of the smoke rods' elastic connectors at 0.05 rad, 2000 steps at the bonded
     step (harness/studies/bond_checks.rod_vibration)"""
     def run():
-        from ..model.params import make_model
         from .bond_checks import rod_vibration
-        m = make_model(grain="rod3-bonded", options={"bond_failure": "elastic"})
+        m = _rods("elastic")
         with tempfile.TemporaryDirectory(prefix="rod-vibration-") as work:
             return {"ke_max_over_ke0": rod_vibration(m, 0.05, 2000, work)}
 
@@ -181,9 +185,6 @@ def _plugin(deck: str, case: str, call: Callable, outputs: tuple, out: str) -> C
     return Check("lammps", case, run, outputs, f"{stem(deck)}.{out}", numbers)
 
 
-def _plugin_model(failure="plastic", **values):
-    from ..model.params import make_model
-    return make_model(grain="rod3-bonded", options={"bond_failure": failure}, **values)
 
 
 def _plugin_checks() -> dict:
@@ -191,36 +192,28 @@ def _plugin_checks() -> dict:
     from ..model.grains import quat_between
 
     def grain(work):
-        m = _plugin_model(eps_f=1e-3, v0=100.0, alpha=45.0)
+        m = _rods(eps_f=1e-3, v0=100.0, alpha=45.0)
         plugin.single_grain_impact(m, quat_between([1, 0, 0], [1, 0, 1]), work)
         return os.path.join(work, "final.dump")
 
     def bend(work):
-        m = _plugin_model()
+        m = _rods()
         return pc.cantilever(m, "bend", 3 * m.beam.M_p / m.beam.k_bend, 24, "cycle", work)
-    d = "lammps_decks/"
-    return {
-        d + "in.plugin_rod": _plugin(
-            d + "in.plugin_rod", "a free rod of elastic connectors vibrating in bending",
-            lambda w: pc.rod(_plugin_model("elastic"), 0.05, 2000, w, every=100), ("out",),
-            "energy.txt"),
-        d + "in.plugin_cantilever": _plugin(
-            d + "in.plugin_cantilever", "a connector bent through a cycle to 3 M_p/k_b",
-            bend, ("out",), "bend_cycle.txt"),
-        d + "in.plugin_restart": _plugin(
-            d + "in.plugin_restart", "a yielding free rod, stage straight",
-            lambda w: pc.restart(_plugin_model(eps_f=1.0), "straight", w)[0],
-            ("final", "restart"), "straight.dump"),
-        d + "in.plugin_contact": _plugin(
-            d + "in.plugin_contact", "a connector broken in bending gives the contact back",
-            lambda w: pc.contact(_plugin_model(eps_f=1e-3), w), ("out",), "contact.txt"),
-        d + "in.plugin_energy": _plugin(
-            d + "in.plugin_energy", "the energy budget's scene",
-            lambda w: pc.energy(_plugin_model(eps_f=1e-3), 1, w), ("out",), "energy1.txt"),
-        d + "in.plugin_grain": _plugin(
-            d + "in.plugin_grain", "a plastic rod at 100 m/s on the 45 deg target",
-            grain, ("bonds_out", "final"), "final.dump"),
-    }
+    checks = [  # (deck, what it runs, the harness' run, its output -var names, its output)
+        ("in.plugin_rod", "a free rod of elastic connectors vibrating in bending",
+         lambda w: pc.rod(_rods("elastic"), 0.05, 2000, w, every=100), ("out",), "energy.txt"),
+        ("in.plugin_cantilever", "a connector bent through a cycle to 3 M_p/k_b", bend,
+         ("out",), "bend_cycle.txt"),
+        ("in.plugin_restart", "a yielding free rod, stage straight",
+         lambda w: pc.restart(_rods(eps_f=1.0), "straight", w)[0], ("final", "restart"),
+         "straight.dump"),
+        ("in.plugin_contact", "a connector broken in bending gives the contact back",
+         lambda w: pc.contact(_rods(eps_f=1e-3), w), ("out",), "contact.txt"),
+        ("in.plugin_energy", "the energy budget's scene",
+         lambda w: pc.energy(_rods(eps_f=1e-3), 1, w), ("out",), "energy1.txt"),
+        ("in.plugin_grain", "a plastic rod at 100 m/s on the 45 deg target", grain,
+         ("bonds_out", "final"), "final.dump")]
+    return {f"lammps_decks/{d}": _plugin(f"lammps_decks/{d}", *rest) for d, *rest in checks}
 
 
 _V = {"in.sphere_pair": "normal_pair_e0.7_dt10", "in.sphere_wall": "oblique_mu0.5_a30_dt10",

@@ -24,6 +24,7 @@ import pandas as pd
 from . import fracture, sweep
 from ..io import RESULTS, atomic_write, out_path, read_table
 
+TABLE = os.path.join(RESULTS, "readings", "readings.csv")   # what the report reads
 READINGS = (("yield", "hinge"), ("yield", "fibre"), ("contact", "hinge"), ("contact", "fibre"))
 SHAPES = ("rod3", "cube8")
 VBAR0 = 0.226
@@ -103,7 +104,7 @@ def main(argv=None) -> int:
     a = ap.parse_args(argv)
     out = out_path("readings")
     if a.from_table:
-        df = read_table(os.path.join(RESULTS, "readings", "readings.csv"))
+        df = read_table(TABLE)
         os.makedirs(out, exist_ok=True)
         plot(df, os.path.join(out, "readings.png"))
         return 0
