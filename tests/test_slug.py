@@ -79,6 +79,33 @@ def test_same_seed_same_packing_bit_for_bit():
     assert not np.array_equal(a.pos, c.pos)
 
 
+def test_killed_build_resumes_after_its_last_try(monkeypatch, tmp_path):
+    """rod3's smoke build needs two tries: killed after the first, the build resumes at the
+    second and makes the packing an unbroken build makes, bit for bit."""
+    monkeypatch.setattr(slug, "CACHE", str(tmp_path))
+    spec = slug.spec_for("rod3", "smoke", 1)
+    unbroken = slug.build(spec, progress=lambda s: None)
+    assert len(unbroken.meta["tries"]) == 2
+    real, calls = slug.run_build, []
+
+    def killed_after_one(*a, **k):
+        if calls:
+            raise KeyboardInterrupt
+        calls.append(1)
+        return real(*a, **k)
+    monkeypatch.setattr(slug, "run_build", killed_after_one)
+    with pytest.raises(KeyboardInterrupt):
+        slug.build(spec, progress=lambda s: None)
+    assert json.load(open(slug.journal_path(spec)))["history"][0]["try"] == 1
+    monkeypatch.setattr(slug, "run_build", real)
+    said = []
+    resumed = slug.build(spec, progress=said.append)
+    assert "1 tries finished before, resuming" in said[0]
+    assert np.array_equal(resumed.pos, unbroken.pos)
+    assert [h["vf_compact"] for h in resumed.meta["tries"]] == \
+        [h["vf_compact"] for h in unbroken.meta["tries"]]
+
+
 def test_pack_command(tmp_path):
     out = tmp_path / "p" / "slug.csv"
     r = subprocess.run([sys.executable, "-m", "harness", "pack", "--grain", "sphere", "--scale",

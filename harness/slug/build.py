@@ -38,7 +38,7 @@ import numpy as np
 from ..run import codes
 from ..model import mapping
 from ..model.grains import body_offsets
-from ..io import RESULTS, json_fault, keep_aside
+from ..io import RESULTS, json_fault, keep_aside, write_json
 from .packing import STORED, Packing, sidecar_path, stem
 from ..model.params import GRAIN_SHAPES, Model, ParameterError, make_model
 from .geometry import (BuildError, expanded, extents, max_overlap, order_parameter,
@@ -232,15 +232,36 @@ def try_inputs(spec: SlugSpec, vf_c: float, L_adj: float = 0.0):
     return R_c, L_c + L_adj, random_placed(m, n, R_c, L_i, rng, BUILD["orientation"])
 
 
+def journal_path(spec: SlugSpec) -> str:
+    """the tries a build has finished so far (a paper-scale try takes hours): a killed build
+    resumes after its last finished try. A try is deterministic (seeded placement, one
+    LIGGGHTS process), so the resumed build is the one an unbroken build makes."""
+    return os.path.join(CACHE, spec.key() + ".tries.json")
+
+
+def _resume(spec: SlugSpec):
+    """(vf_c, L_adj, history) after the journal's last try; the first try's inputs if none."""
+    side, _ = json_fault(journal_path(spec))
+    if side is None or side.get("key") != spec.key():
+        return VF_COMPACT[spec.grain], 0.0, []
+    return side["vf_c"], side["L_adj"], side["history"]
+
+
 def build(spec: SlugSpec, progress=print) -> Packing:
     """the four steps, iterated on the compaction diameter until the piston reaches its end."""
     m = spec.model
     n = m.n_grains
-    vf_c = VF_COMPACT[m.grain]
-    t_start = time.perf_counter()
-    history = []
-    L_adj = 0.0
-    for attempt in range(1, MAX_TRIES + 1):
+    vf_c, L_adj, history = _resume(spec)
+    t_start = time.perf_counter() - sum(h["liggghts_wall_s"] for h in history)
+    if history:
+        progress(f"pack {spec.grain}: {len(history)} tries finished before, resuming")
+
+    def journal():
+        os.makedirs(CACHE, exist_ok=True)
+        write_json(journal_path(spec), {"key": spec.key(), "vf_c": vf_c, "L_adj": L_adj,
+                                        "history": history})
+
+    for attempt in range(len(history) + 1, MAX_TRIES + 1):
         R_c, L_c, subs0 = try_inputs(spec, vf_c, L_adj)
         D_c = 2 * R_c
         progress(f"pack {spec.grain}: try {attempt}, {n} grains, compaction to "
@@ -258,6 +279,7 @@ def build(spec: SlugSpec, progress=print) -> Packing:
         if ov > BUILD["max_overlap"]:   # jammed: a wider container, a looser pack
             vf_c -= VF_STEP
             L_adj = 0.0
+            journal()
             continue
         cents, quats = rigid_fit(m, pos, grain)
         s = scale_for_diameter(m, cents, quats, spec.slug_D)
@@ -275,8 +297,11 @@ def build(spec: SlugSpec, progress=print) -> Packing:
             L_adj = 0.0
         else:  # the piston set the length: move its end by the length still missing
             L_adj += (spec.slug_L - L_e) / s
+        journal()
     else:
         raise BuildError(f"no packing in {MAX_TRIES} tries: {history}")
+    if os.path.exists(journal_path(spec)):   # its tries go into the packing's metadata
+        os.remove(journal_path(spec))
     return finish(spec, m, s * cents, quats, s, history, time.perf_counter() - t_start)
 
 
