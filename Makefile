@@ -21,8 +21,11 @@ FIGS = $(HARNESS) figures --scale $(SCALE) --seeds $(SEEDS)
 # fracture figures: FSCALE=smoke (default, committed: a bonded slug at vbar0 = 0.113 lasts
 # 4x longer than a rigid one at 100 m/s, at half the step, with YADE's connector watch in Python);
 # FSCALE=study writes results/fig9/study/ ... (with packings 2 and 3 for the seed spread)
+# READING="vbar0_unit=contact bond_yield=fibre" runs Figs. 9, 11, 12 under another reading of
+# section 4 (results/fig9/<scale>/<reading>/; the readings: harness/model/specs.py)
 FSCALE ?= smoke
-FRACTURE = $(HARNESS) fracture --scale $(FSCALE) --jobs $(JOBS)
+READING ?=
+FRACTURE = $(HARNESS) fracture --scale $(FSCALE) --jobs $(JOBS) $(if $(READING),--reading $(READING))
 
 install:
 	@./install.sh

@@ -93,3 +93,48 @@ def test_plastic_cases_after_one_with_no_failure_are_the_same_run(tmp_path, monk
     assert taken and all(s["IT_over_I0"] == 0.8 + 0.03 for s in taken)
     assert all(s["case_key"] == c.key() for c, s in zip(cases, res))
     assert len(res) == len(cases)
+
+
+def test_figures_under_a_reading():
+    """--reading: the default reading's cases are the figures' own (same keys), the contact
+    unit moves every v0 to the Appendix's (177.13 m/s for rods at 0.226: 0.226 sqrt(K_n/(d_p
+    rho_p))) and YADE's plastic rows are refused there (measured unstable above 0.226 in
+    section 4.1's unit); fibre yield is the plugin's plastic connector alone"""
+    import math
+    import pytest
+    from harness.model.params import ParameterError, make_model
+    from harness.studies import fracture
+    default = fracture.FIGURE_CASES["fig9"]("study")
+    assert [c.key() for c in fracture.FIGURE_CASES["fig9"]("study", fracture.parse_reading(
+        ["vbar0_unit=yield", "bond_yield=hinge"]))] == [c.key() for c in default]
+    rd = fracture.parse_reading(["vbar0_unit=contact"])
+    m = make_model(grain="rod3-bonded")
+    v_c = 0.226 * math.sqrt(m.Kn / (m.d_p * m.rho_p))
+    cs = fracture.eps_f_cases("rod3", "study", rd)
+    plastic = [c for c in cs if dict(c.options).get("bond_failure") == "plastic"]
+    at = {round(c.model.v0, 2) for c in plastic}
+    assert abs(max(at) - v_c) < 1e-4 * v_c and len(at) == 3
+    assert all(fracture.refused(c) for c in plastic if c.code == "yade")
+    assert not any(fracture.refused(c) for c in plastic if c.code == "lammps")
+    rd2 = fracture.parse_reading(["bond_yield=fibre", "vbar0_unit=contact"])
+    assert fracture.reading_tag(rd2) == "contact_fibre"
+    assert fracture.reading_from_tag("contact_fibre") == rd2
+    assert {c.code for c in fracture.eps_f_cases("rod3", "smoke", rd2)
+            if dict(c.options).get("bond_failure") == "plastic"} == {"lammps"}
+    assert fracture.table_path("fig9", "study", reading=rd).endswith("fig9/study/contact/fig9.csv")
+    assert fracture.table_path("fig9", "smoke", reading=rd).endswith("fig9/smoke/contact/fig9.csv")
+    for bad, needle in ((["speed=fast"], "NAME one of vbar0_unit"),
+                        (["vbar0_unit=fast"], "allowed: yield, contact")):
+        with pytest.raises(ParameterError, match=needle):
+            fracture.parse_reading(bad)
+
+
+def test_reading_cli_refuses_before_running(tmp_path, monkeypatch):
+    import pytest
+    from harness.studies import fracture
+    monkeypatch.setenv("DEM_RESULTS_OUT", str(tmp_path))   # nothing lands in results/
+    for argv in (["fig9", "--reading", "vbar0_unit=fast"], ["figA1", "--reading",
+                                                             "vbar0_unit=contact"]):
+        with pytest.raises(SystemExit) as e:
+            fracture.main(argv)
+        assert e.value.code == 2

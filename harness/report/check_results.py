@@ -9,6 +9,7 @@ files under results/ that are neither regenerated here nor declared as data (INP
 """
 from __future__ import annotations
 
+import glob
 import os
 import re
 import sys
@@ -55,6 +56,11 @@ def _fracture():
                 if os.path.exists(fracture.table_path(f, scale))]
         if figs:
             fracture.main(figs + ["--scale", scale, "--from-table"])
+    for fig in ("fig9", "fig11", "fig12"):   # the figures under another reading
+        for path in sorted(glob.glob(os.path.join(fracture.RESULTS, fig, "*", "*", fig + ".csv"))):
+            scale, tag = path.split(os.sep)[-3:-1]
+            fracture.main([fig, "--scale", scale, "--from-table", "--reading"]
+                          + [f"{k}={v}" for k, v in fracture.reading_from_tag(tag)])
     report_fracture.main([])
 
 

@@ -17,6 +17,20 @@ def who(df: pd.DataFrame) -> pd.Series:
     return df.code.where(~plug, "lammps plugin")
 
 
+def reading_of(df: pd.DataFrame) -> dict:
+    """the non-default readings of a figure's plastic rows (a table from before the readings
+    had their columns: the defaults)"""
+    out = {}
+    pl = df[df.failure == "plastic"]
+    for col, default in (("vbar0_unit", "yield"), ("bond_yield", "hinge")):
+        vals = set(pl[col].dropna()) - {""} if col in pl else set()
+        if len(vals) > 1:
+            raise ValueError(f"a figure's table mixes readings: {col} = {sorted(vals)}")
+        if vals and vals != {default}:
+            out[col] = vals.pop()
+    return out
+
+
 def plot_eps_f(df: pd.DataFrame, shape: str, quantity: str, path: str, title: str) -> None:
     """I_T/I0 and psi (or (I_T^z - I_T^y)/I0) against eps_f as the paper draws them: eps_f in %
     on a log axis, psi in %, one colour per vbar0, the brittle and elastic limits at the ends,
@@ -31,12 +45,13 @@ def plot_eps_f(df: pd.DataFrame, shape: str, quantity: str, path: str, title: st
     spread, ok = ok[ok.seed != 1], ok[ok.seed == 1]     # the curves are packing 1's
     panels = [quantity] + (["psi"] if quantity == "IT_over_I0" else [])
     fig, axes = plt.subplots(1, len(panels), figsize=(5.6 * len(panels), 5.4), squeeze=False)
+    rd = reading_of(ok)
     colours = dict(zip(VBAR0, ("tab:blue", "tab:orange", "tab:red")))
     pct = 100.0                                  # eps_f and psi in %
     lo, hi = pct * min(EPS_F) / 3, pct * max(EPS_F) * 3
     for ax, q in zip(axes[0], panels):
         f = pct if q == "psi" else 1.0
-        for vb, v0 in ((vb, v0_of(shape, vb)) for vb in VBAR0):
+        for vb, v0 in ((vb, v0_of(shape, vb, {"bond_failure": "plastic", **rd})) for vb in VBAR0):
             col = colours[vb]
             at = ok[np.isclose(ok.v0, v0)]
             for code, mk, ls in (("yade", "o", "-"), ("lammps", "D", "--")):
@@ -91,6 +106,8 @@ def plot_eps_f(df: pd.DataFrame, shape: str, quantity: str, path: str, title: st
                ncol=ncol, frameon=False)
     n = ok.n_grains.dropna()
     sep = "\n" if len(panels) == 1 else " "     # one panel: the title on two lines
+    if rd:   # a reading other than the figures' default, named in the title
+        title += " under " + ", ".join(f"{k} = {v}" for k, v in rd.items())
     fig.suptitle(f"{title} ({ok.scale.iloc[0] if len(ok) else ''} scale,{sep}"
                  f"{int(n.iloc[0]) if len(n) else 0} grains, 45 deg, mu_T = 1, dt = t_e/"
                  f"{1 / BONDED_DT_OVER_TE:.0f}; the paper's statements below)", fontsize=9)

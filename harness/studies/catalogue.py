@@ -5,6 +5,7 @@ key), stale (a summary whose key no longer matches: it would run again) or not r
 
     python -m harness cases fig9 [--scale study]       one line per case
     python -m harness cases fig6 --scale paper --seeds 1 2 3 --summary
+    python -m harness cases fig9 --scale study --reading vbar0_unit=contact
 """
 from __future__ import annotations
 
@@ -18,19 +19,19 @@ from typing import Callable, Dict, List
 from ..slug.build import SCALE_NAMES
 
 
-def _figures(seeds) -> Dict[str, Callable]:
+def _figures(seeds, reading=()) -> Dict[str, Callable]:
     from . import fracture, sweep
     out = {f: (lambda sc, f=f: sweep.FIGURE_CASES[f](sc, seeds=seeds))
            for f in sweep.FIGURE_CASES}
-    out.update({f: (lambda sc, f=f: fracture.FIGURE_CASES[f](sc))
+    out.update({f: (lambda sc, f=f: fracture.FIGURE_CASES[f](sc, reading))
                 for f in fracture.FIGURE_CASES})
     return out
 
 
-def studies(seeds=(1,)) -> Dict[str, Callable]:
-    """study name -> cases(scale)"""
+def studies(seeds=(1,), reading=()) -> Dict[str, Callable]:
+    """study name -> cases(scale); reading: the fracture figures' (fracture.parse_reading)"""
     from . import error_runtime, readings, stability, sweep
-    return {**_figures(seeds),
+    return {**_figures(seeds, reading),
             "readings": readings.cases,
             "stability": lambda sc: stability.cases(grains=sweep.RIGID)[0],   # its own scale
             "error-vs-runtime": lambda sc: error_runtime.cases((sc,))}
@@ -50,8 +51,8 @@ def state(case) -> str:
     return "cached" if s.get("status") != "failed" else "failed"
 
 
-def rows(study: str, scale: str, seeds=(1,)) -> List[dict]:
-    cs = list(dict.fromkeys(studies(seeds)[study](scale)))
+def rows(study: str, scale: str, seeds=(1,), reading=()) -> List[dict]:
+    cs = list(dict.fromkeys(studies(seeds, reading)[study](scale)))
     return [{"case": c.name, "code": c.code, "scale": c.scale, "state": state(c)} for c in cs]
 
 
@@ -63,9 +64,16 @@ def main(argv=None) -> int:
     ap.add_argument("--scale", default="smoke", choices=SCALE_NAMES)
     ap.add_argument("--seeds", type=int, nargs="+", default=[1],
                     help="packings of Figs. 5-8's mu_T = 1 cases (default: 1)")
+    ap.add_argument("--reading", nargs="+", default=(), metavar="NAME=VALUE",
+                    help="the fracture figures under another reading (as `harness fracture`)")
     ap.add_argument("--summary", action="store_true", help="the counts only")
     a = ap.parse_args(argv)
-    got = rows(a.study, a.scale, tuple(a.seeds))
+    from .fracture import ParameterError, parse_reading
+    try:
+        reading = parse_reading(a.reading)
+    except ParameterError as exc:
+        ap.error(str(exc))
+    got = rows(a.study, a.scale, tuple(a.seeds), reading)
     if not a.summary:
         for r in got:
             print(f"{r['state']:8s} {r['scale']:6s} {r['case']}")

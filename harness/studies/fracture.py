@@ -33,7 +33,8 @@ import pandas as pd
 
 from . import sweep
 from ..io import RESULTS, atomic_write, out_path, read_table
-from ..model.params import BONDED_DT_OVER_TE, make_model, measured_unstable
+from ..model.params import (BONDED_DT_OVER_TE, ParameterError, make_model,
+                            measured_unstable)
 from ..slug.build import SCALE_NAMES
 
 REPO = sweep.codes.REPO
@@ -91,6 +92,44 @@ SPREAD_SEEDS = (2, 3)
 SPREAD_EPS_F = (0.001, 0.01, 0.1)
 
 
+# the readings of section 4 that a figure can be run under (issue 16; the readings study
+# compares them at one vbar0): named options, their defaults left out of the cases' options,
+# so that the default reading's cases are the figures' own
+READING_NAMES = ("vbar0_unit", "bond_yield")
+
+
+def parse_reading(items) -> tuple:
+    """("vbar0_unit=contact", ...) -> the reading as sorted (name, value) pairs, defaults left
+    out; a clear error for an unknown name or value before anything runs"""
+    from ..model.specs import BOND_OPTIONS
+    out = {}
+    for it in items or ():
+        name, sep, value = it.partition("=")
+        if not sep or name not in READING_NAMES:
+            raise ParameterError(f"reading {it!r}: give NAME=VALUE with NAME one of "
+                                 f"{', '.join(READING_NAMES)}")
+        allowed = BOND_OPTIONS[name]
+        if value not in allowed:
+            raise ParameterError(f"reading {name} = {value!r} is unknown; allowed: "
+                                 f"{', '.join(allowed)}")
+        if value != next(iter(allowed)):
+            out[name] = value
+    return tuple(sorted(out.items()))
+
+
+def reading_tag(reading: tuple) -> str:
+    """the folder of a figure run under a reading: its non-default values, '' for the default"""
+    rd = dict(reading)
+    return "_".join(rd[n] for n in READING_NAMES if n in rd)
+
+
+def reading_from_tag(tag: str) -> tuple:
+    """reading_tag's inverse: the folder name back to the reading's (name, value) pairs"""
+    from ..model.specs import BOND_OPTIONS
+    return parse_reading([f"{n}={v}" for v in tag.split("_") for n in READING_NAMES
+                          if v in BOND_OPTIONS[n]])
+
+
 def _rigid(code, shape, scale, v0) -> sweep.Case:
     # at the bonded grains' step: at t_e/10 the rigid clumps' own step error (2-3%,
     # results/error_vs_runtime) would be mistaken for the connectors' effect
@@ -98,23 +137,33 @@ def _rigid(code, shape, scale, v0) -> sweep.Case:
                       (("dt_over_te", BONDED_DT_OVER_TE), ("v0", v0)))
 
 
-def eps_f_cases(shape: str, scale: str) -> List[sweep.Case]:
+def eps_f_cases(shape: str, scale: str, reading: tuple = ()) -> List[sweep.Case]:
     """Figs. 9/11 (and 12): plastic per eps_f in YADE and LAMMPS; brittle and elastic in the
-    three bonded codes; rigid in YADE and LIGGGHTS at each v0 and at the paper's 100 m/s"""
+    three bonded codes; rigid in YADE and LIGGGHTS at each v0 and at the paper's 100 m/s.
+    reading (parse_reading): vbar0_unit sets every v0; bond_yield = fibre is the plugin's
+    plastic connector only (YADE's plastic rows and the limits, which never yield, run
+    without it)"""
+    rd = dict(reading)
+    unit = tuple((k, v) for k, v in reading if k == "vbar0_unit")
+    plastic_codes = ("lammps",) if rd.get("bond_yield") == "fibre" else PLASTIC_CODES
+    v0s = {vb: v0_of(shape, vb, {"bond_failure": "plastic", **rd}) for vb in VBAR0}
+
+    def plastic(code, v0, e, seed=1):
+        return bonded_case(code, shape, scale, v0, "plastic", eps_f=e, seed=seed,
+                           options=reading)
     out = []
     for vb in sorted(VBAR0, reverse=True):   # the paper's velocity first, then the dearer ones
-        v0 = v0_of(shape, vb)
-        out += [bonded_case(c, shape, scale, v0, "plastic", eps_f=e) for c in PLASTIC_CODES
-                for e in EPS_F]
-        out += [bonded_case(c, shape, scale, v0, f) for c in LIMIT_CODES
+        v0 = v0s[vb]
+        out += [plastic(c, v0, e) for c in plastic_codes for e in EPS_F]
+        out += [bonded_case(c, shape, scale, v0, f, options=unit) for c in LIMIT_CODES
                 for f in ("brittle", "elastic")]
         # the same springs in LAMMPS' second implementation (moments in total form, both)
-        out.append(bonded_case("lammps", shape, scale, v0, "elastic", lammps_bond="plugin"))
+        out.append(bonded_case("lammps", shape, scale, v0, "elastic", lammps_bond="plugin",
+                               options=unit))
         out += [_rigid(c, shape, scale, v0) for c in ("yade", "liggghts")]
     if scale != "smoke":   # the seed spread of the plastic connectors at the paper's vbar0
-        v0 = v0_of(shape, VBAR0[-1])
-        out += [bonded_case(c, shape, scale, v0, "plastic", eps_f=e, seed=k)
-                for k in SPREAD_SEEDS for c in PLASTIC_CODES for e in SPREAD_EPS_F]
+        out += [plastic(c, v0s[VBAR0[-1]], e, seed=k)
+                for k in SPREAD_SEEDS for c in plastic_codes for e in SPREAD_EPS_F]
     return out + [_rigid(c, shape, scale, RIGID_REF_V0) for c in ("yade", "liggghts")]
 
 
@@ -233,10 +282,11 @@ def _run_cases(cases: List[sweep.Case], jobs: int, progress=print) -> List[dict]
     return sweep.run(cases, jobs=jobs, progress=lambda s: None)
 
 
-FIGURE_CASES = {"fig9": lambda sc: eps_f_cases("rod3", sc),
-                "fig11": lambda sc: eps_f_cases("cube8", sc),
-                "fig12": lambda sc: eps_f_cases("rod3", sc) + eps_f_cases("cube8", sc),
-                "figA1": a1_cases}
+FIGURE_CASES = {"fig9": lambda sc, rd=(): eps_f_cases("rod3", sc, rd),
+                "fig11": lambda sc, rd=(): eps_f_cases("cube8", sc, rd),
+                "fig12": lambda sc, rd=(): eps_f_cases("rod3", sc, rd)
+                + eps_f_cases("cube8", sc, rd),
+                "figA1": lambda sc, rd=(): a1_cases(sc)}   # the Appendix: its own unit
 
 
 # ------------------------------------------------------------------------------------------
@@ -254,7 +304,10 @@ def table(cases: List[sweep.Case], summaries: List[dict]) -> pd.DataFrame:
             else np.nan,
             "Kb_bar": m.Kb_bar if bonded else np.nan,
             "dp_over_db": m.dp_over_db if bonded else np.nan,
-            "dt_over_te": m.dt_over_te, "status": s["status"],
+            "dt_over_te": m.dt_over_te,
+            "vbar0_unit": m.options.get("vbar0_unit", "yield") if bonded else "",
+            "bond_yield": m.options.get("bond_yield", "hinge") if bonded else "",
+            "status": s["status"],
             "IT_over_I0": s.get("IT_over_I0", np.nan),
             "IT_z_minus_y_over_I0": s.get("IT_z_over_I0", np.nan) - s.get("IT_y_over_I0", np.nan),
             "psi": s.get("psi", np.nan), "n_bonds_broken": s.get("n_bonds_broken", np.nan),
@@ -279,13 +332,13 @@ def budget_columns(b: dict | None) -> dict:
 
 
 def _cases_and_summaries(fig: str, a):
-    cases = list(dict.fromkeys(FIGURE_CASES[fig](a.scale)))
+    cases = list(dict.fromkeys(FIGURE_CASES[fig](a.scale, a.reading)))
     for c in cases:       # every case validates before anything runs
         c.model, c.spec
     if a.rerun_codes:   # these codes' cases, all of them, to replace their committed rows
         cases = [c for c in cases if c.code in a.rerun_codes]
     elif a.codes:       # only these codes' cases not in the committed table yet (its rows stay)
-        t = committed(fig, a.scale)
+        t = committed(fig, a.scale, a.reading)
         kept = set(t[~t.status.isin(("not run", "failed"))].out_dir)   # results, not gaps
         cases = [c for c in cases if c.code in a.codes
                  and os.path.relpath(c.out_dir, REPO) not in kept]
@@ -295,17 +348,20 @@ def _cases_and_summaries(fig: str, a):
     return cases, run_cases(cases, a.jobs, progress=lambda s: print(s, flush=True))
 
 
-def table_path(fig: str, scale: str = TABLE_SCALE, out: bool = False) -> str:
-    """a fracture figure's table: results/<fig>/<fig>.csv at the committed figures' scale,
-    results/<fig>/<scale>/<fig>.csv at another (a study-scale sweep in progress); out: where a
+def table_path(fig: str, scale: str = TABLE_SCALE, out: bool = False,
+               reading: tuple = ()) -> str:
+    """a fracture figure's table: results/<fig>/<fig>.csv at the committed figures' scale and
+    reading, results/<fig>/<scale>/<fig>.csv at another scale (a study-scale sweep in
+    progress), results/<fig>/<scale>/<reading>/<fig>.csv under another reading; out: where a
     regenerated one is written (io.out_path)"""
-    parts = (fig,) if scale == TABLE_SCALE else (fig, scale)
+    parts = (fig,) if scale == TABLE_SCALE and not reading else (fig, scale)
+    parts += (reading_tag(reading),) if reading else ()
     return os.path.join(out_path(*parts) if out else os.path.join(RESULTS, *parts), f"{fig}.csv")
 
 
-def committed(fig: str, scale: str) -> pd.DataFrame:
-    """the committed table of a figure at a scale (none yet: empty)"""
-    path = table_path(fig, scale)
+def committed(fig: str, scale: str, reading: tuple = ()) -> pd.DataFrame:
+    """the committed table of a figure at a scale and reading (none yet: empty)"""
+    path = table_path(fig, scale, reading=reading)
     if not os.path.exists(path):
         return pd.DataFrame({"out_dir": [], "status": []})
     return read_table(path)
@@ -326,7 +382,18 @@ def main(argv=None) -> int:
     ap.add_argument("--rerun-codes", nargs="+", choices=("yade", "lammps", "liggghts"),
                     help="run these codes' cases again (all of them: a scene file changed) and "
                          "replace their rows of the committed table; the other rows stay")
+    ap.add_argument("--reading", nargs="+", default=(), metavar="NAME=VALUE",
+                    help="run the figures under a reading of section 4 other than the default "
+                         "(vbar0_unit=yield|contact, bond_yield=hinge|fibre; -> results/<fig>/"
+                         "<scale>/<reading>/); not Fig. A1, which has its own unit")
     a = ap.parse_args(argv)
+    try:
+        a.reading = parse_reading(a.reading)
+    except ParameterError as exc:
+        ap.error(str(exc))
+    if a.reading and "figA1" in a.figures:
+        ap.error("--reading: Fig. A1 has its own velocity unit (v0/sqrt(Kn/(d_p rho_p)) = 0.13) "
+                 "and elastic connectors only; run it without --reading")
     if (a.codes or a.rerun_codes) and a.from_table:
         ap.error("--codes and --rerun-codes add runs to the committed table; --from-table "
                  "runs nothing")
@@ -334,14 +401,14 @@ def main(argv=None) -> int:
         ap.error("--codes adds missing cases, --rerun-codes replaces rows: give one")
     from ..report.figures_fracture import plot_a1, plot_eps_f
     for fig in a.figures:
-        out = os.path.dirname(table_path(fig, a.scale, out=True))
+        out = os.path.dirname(table_path(fig, a.scale, out=True, reading=a.reading))
         os.makedirs(out, exist_ok=True)
         if a.from_table:
-            df = read_table(table_path(fig, a.scale))
+            df = read_table(table_path(fig, a.scale, reading=a.reading))
         else:
             df = table(*_cases_and_summaries(fig, a))
             if a.codes or a.rerun_codes:   # the committed rows as they are, the new after them
-                kept = committed(fig, a.scale)
+                kept = committed(fig, a.scale, a.reading)
                 df = pd.concat([kept[~kept.out_dir.isin(df.out_dir)], df], ignore_index=True)
             atomic_write(os.path.join(out, f"{fig}.csv"), df.to_csv(index=False))
         if fig == "figA1":
