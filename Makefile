@@ -21,7 +21,7 @@ FIGS = $(HARNESS) figures --scale $(SCALE) --seeds $(SEEDS)
 # fracture figures: FSCALE=smoke (default, committed: a bonded slug at vbar0 = 0.113 lasts
 # 4x longer than a rigid one at 100 m/s, at half the step, with YADE's connector watch in Python);
 # FSCALE=study writes results/fig9/study/ ... (with packings 2 and 3 for the seed spread)
-# READING="vbar0_unit=contact bond_yield=fibre" runs Figs. 9, 11, 12 under another reading of
+# READING=vbar0_unit=contact,bond_yield=fibre (one value, comma-separated) runs Figs. 9, 11, 12 under another reading of
 # section 4 (results/fig9/<scale>/<reading>/; the readings: harness/model/specs.py)
 FSCALE ?= smoke
 READING ?=

@@ -116,7 +116,7 @@ def test_figures_under_a_reading():
     assert abs(max(at) - v_c) < 1e-4 * v_c and len(at) == 3
     assert all(fracture.refused(c) for c in plastic if c.code == "yade")
     assert not any(fracture.refused(c) for c in plastic if c.code == "lammps")
-    rd2 = fracture.parse_reading(["bond_yield=fibre", "vbar0_unit=contact"])
+    rd2 = fracture.parse_reading("bond_yield=fibre,vbar0_unit=contact")
     assert fracture.reading_tag(rd2) == "contact_fibre"
     assert fracture.reading_from_tag("contact_fibre") == rd2
     assert {c.code for c in fracture.eps_f_cases("rod3", "smoke", rd2)
@@ -133,8 +133,8 @@ def test_reading_cli_refuses_before_running(tmp_path, monkeypatch):
     import pytest
     from harness.studies import fracture
     monkeypatch.setenv("DEM_RESULTS_OUT", str(tmp_path))   # nothing lands in results/
-    for argv in (["fig9", "--reading", "vbar0_unit=fast"], ["figA1", "--reading",
-                                                             "vbar0_unit=contact"]):
+    for argv in (["fig9", "--reading", "vbar0_unit=fast"],
+                 ["figA1", "--reading", "vbar0_unit=contact,bond_yield=fibre"]):
         with pytest.raises(SystemExit) as e:
             fracture.main(argv)
         assert e.value.code == 2

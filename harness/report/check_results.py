@@ -59,8 +59,8 @@ def _fracture():
     for fig in ("fig9", "fig11", "fig12"):   # the figures under another reading
         for path in sorted(glob.glob(os.path.join(fracture.RESULTS, fig, "*", "*", fig + ".csv"))):
             scale, tag = path.split(os.sep)[-3:-1]
-            fracture.main([fig, "--scale", scale, "--from-table", "--reading"]
-                          + [f"{k}={v}" for k, v in fracture.reading_from_tag(tag)])
+            fracture.main([fig, "--scale", scale, "--from-table", "--reading", ",".join(
+                f"{k}={v}" for k, v in fracture.reading_from_tag(tag))])
     report_fracture.main([])
 
 

@@ -64,7 +64,7 @@ def main(argv=None) -> int:
     ap.add_argument("--scale", default="smoke", choices=SCALE_NAMES)
     ap.add_argument("--seeds", type=int, nargs="+", default=[1],
                     help="packings of Figs. 5-8's mu_T = 1 cases (default: 1)")
-    ap.add_argument("--reading", nargs="+", default=(), metavar="NAME=VALUE",
+    ap.add_argument("--reading", default="", metavar="NAME=VALUE[,NAME=VALUE]",
                     help="the fracture figures under another reading (as `harness fracture`)")
     ap.add_argument("--summary", action="store_true", help="the counts only")
     a = ap.parse_args(argv)

@@ -99,9 +99,12 @@ READING_NAMES = ("vbar0_unit", "bond_yield")
 
 
 def parse_reading(items) -> tuple:
-    """("vbar0_unit=contact", ...) -> the reading as sorted (name, value) pairs, defaults left
-    out; a clear error for an unknown name or value before anything runs"""
+    """"vbar0_unit=contact,bond_yield=fibre" (or its items) -> the reading as sorted (name,
+    value) pairs, defaults left out; a clear error for an unknown name or value before anything
+    runs"""
     from ..model.specs import BOND_OPTIONS
+    if isinstance(items, str):
+        items = [it for it in items.split(",") if it.strip()]
     out = {}
     for it in items or ():
         name, sep, value = it.partition("=")
@@ -382,10 +385,11 @@ def main(argv=None) -> int:
     ap.add_argument("--rerun-codes", nargs="+", choices=("yade", "lammps", "liggghts"),
                     help="run these codes' cases again (all of them: a scene file changed) and "
                          "replace their rows of the committed table; the other rows stay")
-    ap.add_argument("--reading", nargs="+", default=(), metavar="NAME=VALUE",
+    ap.add_argument("--reading", default="", metavar="NAME=VALUE[,NAME=VALUE]",
                     help="run the figures under a reading of section 4 other than the default "
-                         "(vbar0_unit=yield|contact, bond_yield=hinge|fibre; -> results/<fig>/"
-                         "<scale>/<reading>/); not Fig. A1, which has its own unit")
+                         "(vbar0_unit=yield|contact, bond_yield=hinge|fibre, comma-separated; "
+                         "-> results/<fig>/<scale>/<reading>/); not Fig. A1, which has its own "
+                         "unit")
     a = ap.parse_args(argv)
     try:
         a.reading = parse_reading(a.reading)
