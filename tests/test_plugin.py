@@ -244,8 +244,32 @@ def test_plugin_broken_connector_gives_the_contact_back(tmp_path):
     # broke), and the spheres end apart (measured 1.008 d_p)
     m = _model(eps_f=1e-3)
     out = plugin_checks.contact(m, str(tmp_path))
-    n_broken, v1, sep = map(float, open(out).read().split())
+    n_broken, v1, sep, _ = map(float, open(out).read().split())
     assert n_broken == 1 and v1 < -0.95 and sep > m.d_p * 0.99
+
+
+def test_fibre_reading_needs_the_contact_beside_it(tmp_path):
+    # why bond_yield = fibre needs bond_contact = sum: a bonded pair crushed head-on at 40 m/s
+    # each (eps_f = 10%, no spin, six undamped contact times). The fibres yield in compression,
+    # and with the contact replaced nothing resists the overlap: the connector fails deep in
+    # it and the contact returns there with energy the pair never had (measured kinetic
+    # energy x4.1 at the end). With the contact beside the connector (the paper's sum) the
+    # pair ends with less than it had (measured 0.26): energy is not created
+    m = make_model(grain="rod3-bonded", eps_f=0.1, options={
+        "bond_failure": "plastic", "bond_yield": "fibre", "bond_contact": "sum"})
+    ke0 = m.m_p * 40.0 ** 2
+    got = {}
+    for lj12 in (0.0, 1.0):
+        out = plugin_checks.contact(m, str(tmp_path), v=40.0, spin=False, lj12=lj12,
+                                    n_contact_times=6)
+        n_broken, _, _, ke = map(float, open(out).read().split())
+        assert n_broken == 1
+        got[lj12] = ke / ke0
+    assert got[0.0] > 2.0 and got[1.0] < 1.0
+    from harness.model.params import ParameterError
+    with pytest.raises(ParameterError, match="bond_yield = fibre needs bond_contact = sum"):
+        make_model(grain="rod3-bonded", options={"bond_failure": "plastic",
+                                                 "bond_yield": "fibre"})
 
 
 # ------------------------------------------------------------------------------------------
@@ -329,6 +353,6 @@ def test_fibre_reading_is_the_plugins_only():
     with pytest.raises(ParameterError, match="bond_yield = fibre needs bond_failure = plastic"):
         make_model(grain="rod3-bonded", options={"bond_yield": "fibre", "bond_failure": "brittle"})
     from harness.run import impact
-    m = make_model(grain="rod3-bonded", options={"bond_yield": "fibre"})
+    m = make_model(grain="rod3-bonded", options={"bond_yield": "fibre", "bond_contact": "sum"})
     with pytest.raises(ParameterError, match="runs in code lammps"):
         impact.validate_case("yade", "rod3-bonded", m.alpha, m)

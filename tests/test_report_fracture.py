@@ -116,15 +116,21 @@ def test_figures_under_a_reading():
     assert abs(max(at) - v_c) < 1e-4 * v_c and len(at) == 3
     assert all(fracture.refused(c) for c in plastic if c.code == "yade")
     assert not any(fracture.refused(c) for c in plastic if c.code == "lammps")
-    rd2 = fracture.parse_reading("bond_yield=fibre,vbar0_unit=contact")
-    assert fracture.reading_tag(rd2) == "contact_fibre"
-    assert fracture.reading_from_tag("contact_fibre") == rd2
-    assert {c.code for c in fracture.eps_f_cases("rod3", "smoke", rd2)
-            if dict(c.options).get("bond_failure") == "plastic"} == {"lammps"}
+    rd2 = fracture.parse_reading("bond_yield=fibre,vbar0_unit=contact,bond_contact=sum")
+    assert fracture.reading_tag(rd2) == "contact_fibre_sum"
+    assert fracture.reading_from_tag("contact_fibre_sum") == rd2
+    cs2 = fracture.eps_f_cases("rod3", "smoke", rd2)
+    assert {c.code for c in cs2 if dict(c.options).get("bond_failure") == "plastic"} == {"lammps"}
+    # the contact beside the connector everywhere; YADE's limits refused (one interaction a pair)
+    assert all(c.model.options["bond_contact"] == "sum" for c in cs2 if c.model.bonded)
+    yade = [fracture.refused(c) for c in cs2 if c.code == "yade" and c.model.bonded]
+    assert yade and all(yade)
+    assert any("bond_contact = sum cannot run in YADE" in r["reason"] for r in yade)
     assert fracture.table_path("fig9", "study", reading=rd).endswith("fig9/study/contact/fig9.csv")
     assert fracture.table_path("fig9", "smoke", reading=rd).endswith("fig9/smoke/contact/fig9.csv")
     for bad, needle in ((["speed=fast"], "NAME one of vbar0_unit"),
-                        (["vbar0_unit=fast"], "allowed: yield, contact")):
+                        (["vbar0_unit=fast"], "allowed: yield, contact"),
+                        (["bond_yield=fibre"], "needs bond_contact = sum")):
         with pytest.raises(ParameterError, match=needle):
             fracture.parse_reading(bad)
 

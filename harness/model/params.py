@@ -306,6 +306,15 @@ def _bond_options(opts: dict, lammps_bond_given: bool) -> None:
             f"option bond_yield = fibre needs bond_failure = plastic in the LAMMPS plugin "
             f"(lammps_bond = plugin): it is a yield reading; here bond_failure = {fail}, "
             f"lammps_bond = {opts['lammps_bond']}")
+    if opts["bond_yield"] == "fibre" and opts["bond_contact"] != "sum":
+        # its fibres yield in compression too: with the contact replaced the spheres close in
+        # with no contact force, and when the connector fails the contact comes back at that
+        # overlap with energy the grains never had (docs/bond-mapping.md section 11)
+        raise ParameterError(
+            "option bond_yield = fibre needs bond_contact = sum: the fibres yield in compression, "
+            "and with the contact replaced the spheres interpenetrate unopposed; when the "
+            "connector fails the contact returns at that overlap (a pair at 40 m/s, eps_f = "
+            "10%: kinetic energy x4.1 after the failure; with the contact beside it, 0.26)")
 
 
 def make_model(grain: str = "sphere", options: Mapping[str, str] | None = None,

@@ -22,7 +22,8 @@ def reading_of(df: pd.DataFrame) -> dict:
     had their columns: the defaults)"""
     out = {}
     pl = df[df.failure == "plastic"]
-    for col, default in (("vbar0_unit", "yield"), ("bond_yield", "hinge")):
+    for col, default in (("vbar0_unit", "yield"), ("bond_yield", "hinge"),
+                         ("bond_contact", "replace")):
         vals = set(pl[col].dropna()) - {""} if col in pl else set()
         if len(vals) > 1:
             raise ValueError(f"a figure's table mixes readings: {col} = {sorted(vals)}")

@@ -225,7 +225,10 @@ def readings_checks(r: pd.DataFrame, bound) -> pd.DataFrame:
     v0 beside them; bound(shape, v0, eps_f) -> psi_max"""
     rows = []
     ok = r[r.status == "ok"]
-    for (grain, unit, yld), d in ok.groupby(["grain", "vbar0_unit", "bond_yield"], sort=False):
+    if "bond_contact" not in ok:   # a table from before the contact was a reading
+        ok = ok.assign(bond_contact="replace")
+    for (grain, unit, yld, cont), d in ok.groupby(["grain", "vbar0_unit", "bond_yield",
+                                                   "bond_contact"], sort=False):
         shape = grain.replace("-bonded", "")
         psi = {float(e): float(p) for e, p in zip(d.eps_f, d.psi)}
         lo, hi = psi.get(LO, float("nan")), psi.get(HI, float("nan"))
@@ -240,7 +243,8 @@ def readings_checks(r: pd.DataFrame, bound) -> pd.DataFrame:
                        (lo, hi), f"{pct(lo)} -> {pct(hi)}")]
         at_hi = d[np.isclose(d.eps_f, HI)]
         for what, agrees, needs, ours in stated:
-            rows.append({"grain": shape, "vbar0 unit": unit, "yield": yld, "v0 (m/s)": v0,
+            rows.append({"grain": shape, "vbar0 unit": unit, "yield": yld, "contact": cont,
+                         "v0 (m/s)": v0,
                          "statement": what, "here": ours,
                          "bound at 200% (%)": 100 * bound(shape, v0, HI),
                          "plastic work at 200% (%)":

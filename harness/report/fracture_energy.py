@@ -89,10 +89,13 @@ def readings() -> tuple:
     done = int((r.status == "ok").sum())
     parts = []
     for what, d in t.groupby("statement", sort=False):
-        yes = [f"{u} unit, {y} yield ({g})" for g, u, y, v in
-               zip(d.grain, d["vbar0 unit"], d["yield"], d.verdict) if v == "agrees"]
+        yes = [f"{u} unit, {y} yield, contact {c} ({g})" for g, u, y, c, v in
+               zip(d.grain, d["vbar0 unit"], d["yield"], d["contact"], d.verdict)
+               if v == "agrees"]
         parts.append(f"'{what}': " + ("; ".join(yes) if yes else "no reading"))
-    note = (f"Of the four readings ({done} of {len(r)} cases finished), the statements are "
+    from ..studies.readings import READINGS
+    note = (f"Of the {len(READINGS)} readings ({done} of {len(r)} cases finished), the "
+            "statements are "
             "reproduced by: " + ". ".join(parts) + ". Where the bound at 200% is below the "
             "paper's ~30%, no energy-conserving model under that reading can reach it.")
     return _md(t), note

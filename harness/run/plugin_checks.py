@@ -44,16 +44,23 @@ def restart(m, stage: str, work: str, nsteps: int = 3000):
     return final, res
 
 
-def contact(m, work: str) -> str:
-    """in.plugin_contact: two bonded spheres approaching at 1 m/s each, sphere 2 spun at a
-    quarter of the bending frequency, for three undamped contact times"""
+def contact(m, work: str, v: float = 1.0, spin: bool = True, yield_: str | None = None,
+            lj12: float | None = None, n_contact_times: float = 3.0) -> str:
+    """in.plugin_contact: two bonded spheres approaching at v each, sphere 2 spun at a
+    quarter of the bending frequency (spin False: not spun, the pair crushed head-on), for
+    three undamped contact times; yield_ and lj12 (the contact beside the connector: 1) the
+    model's unless given (a combination the model refuses, to show why)"""
     I_p = m.m_p * m.d_p ** 2 / 10
     w_b = math.sqrt(2 * m.beam.k_bend / I_p)
     t_c = math.pi / math.sqrt(m.Kn / (m.m_p / 2))
     out = os.path.join(work, "contact.txt")
     run_deck("in.plugin_contact", {
-        "d_p": m.d_p, "density": m.rho_p, "dt": m.dt, "nsteps": int(3 * t_c / m.dt),
-        "v": 1.0, "spin": 0.25 * w_b, "kn": m.Kn, "out": out, **bond_values(m)}, work)
+        "d_p": m.d_p, "density": m.rho_p, "dt": m.dt,
+        "nsteps": int(n_contact_times * t_c / m.dt), "v": v,
+        "spin": 0.25 * w_b if spin else 0.0, "kn": m.Kn, "out": out,
+        "yield": yield_ or m.options["bond_yield"],
+        "lj12": (1.0 if m.options["bond_contact"] == "sum" else 0.0) if lj12 is None else lj12,
+        **bond_values(m)}, work)
     return out
 
 

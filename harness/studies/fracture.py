@@ -95,7 +95,7 @@ SPREAD_EPS_F = (0.001, 0.01, 0.1)
 # the readings of section 4 that a figure can be run under (issue 16; the readings study
 # compares them at one vbar0): named options, their defaults left out of the cases' options,
 # so that the default reading's cases are the figures' own
-READING_NAMES = ("vbar0_unit", "bond_yield")
+READING_NAMES = ("vbar0_unit", "bond_yield", "bond_contact")
 
 
 def parse_reading(items) -> tuple:
@@ -117,6 +117,9 @@ def parse_reading(items) -> tuple:
                                  f"{', '.join(allowed)}")
         if value != next(iter(allowed)):
             out[name] = value
+    # the combination, as the plugin's plastic connector would take it (bond_yield = fibre
+    # needs bond_contact = sum: params._bond_options says why)
+    make_model(grain="rod3-bonded", options={"bond_failure": "plastic", **out})
     return tuple(sorted(out.items()))
 
 
@@ -144,10 +147,10 @@ def eps_f_cases(shape: str, scale: str, reading: tuple = ()) -> List[sweep.Case]
     """Figs. 9/11 (and 12): plastic per eps_f in YADE and LAMMPS; brittle and elastic in the
     three bonded codes; rigid in YADE and LIGGGHTS at each v0 and at the paper's 100 m/s.
     reading (parse_reading): vbar0_unit sets every v0; bond_yield = fibre is the plugin's
-    plastic connector only (YADE's plastic rows and the limits, which never yield, run
-    without it)"""
+    plastic connector only (YADE's plastic rows are left out, the limits, which never yield,
+    run without it); bond_contact = sum for every bonded case (YADE's are refused: refused)"""
     rd = dict(reading)
-    unit = tuple((k, v) for k, v in reading if k == "vbar0_unit")
+    unit = tuple((k, v) for k, v in reading if k != "bond_yield")   # the limits never yield
     plastic_codes = ("lammps",) if rd.get("bond_yield") == "fibre" else PLASTIC_CODES
     v0s = {vb: v0_of(shape, vb, {"bond_failure": "plastic", **rd}) for vb in VBAR0}
 
@@ -231,8 +234,14 @@ def same_run(case: sweep.Case, source: sweep.Case, s: dict, out_dir=None, source
 
 def refused(case: sweep.Case) -> dict | None:
     """the summary of a case refused before launch (params.measured_unstable: a YADE slug
-    measured unstable), or None when it runs"""
+    measured unstable; or a reading YADE's scene cannot hold), or None when it runs"""
     why = measured_unstable(case.code, case.model)
+    if why is None and case.code == "yade" and case.model.bonded:
+        from ..model.mapping import yade_bond_values
+        try:            # a reading YADE's scene cannot hold (bond_contact = sum)
+            yade_bond_values(case.model)
+        except ParameterError as exc:
+            why = str(exc)
     return None if why is None else {"code": case.code, "grain": case.grain,
                                      "alpha_deg": case.alpha, "scale": case.scale,
                                      "case_key": case.key(), "status": "refused",
@@ -310,6 +319,7 @@ def table(cases: List[sweep.Case], summaries: List[dict]) -> pd.DataFrame:
             "dt_over_te": m.dt_over_te,
             "vbar0_unit": m.options.get("vbar0_unit", "yield") if bonded else "",
             "bond_yield": m.options.get("bond_yield", "hinge") if bonded else "",
+            "bond_contact": m.options.get("bond_contact", "replace") if bonded else "",
             "status": s["status"],
             "IT_over_I0": s.get("IT_over_I0", np.nan),
             "IT_z_minus_y_over_I0": s.get("IT_z_over_I0", np.nan) - s.get("IT_y_over_I0", np.nan),
@@ -387,9 +397,10 @@ def main(argv=None) -> int:
                          "replace their rows of the committed table; the other rows stay")
     ap.add_argument("--reading", default="", metavar="NAME=VALUE[,NAME=VALUE]",
                     help="run the figures under a reading of section 4 other than the default "
-                         "(vbar0_unit=yield|contact, bond_yield=hinge|fibre, comma-separated; "
-                         "-> results/<fig>/<scale>/<reading>/); not Fig. A1, which has its own "
-                         "unit")
+                         "(vbar0_unit=yield|contact, bond_yield=hinge|fibre, "
+                         "bond_contact=replace|sum, comma-separated; fibre needs "
+                         "bond_contact=sum; -> results/<fig>/<scale>/<reading>/); not Fig. A1, "
+                         "which has its own unit")
     a = ap.parse_args(argv)
     try:
         a.reading = parse_reading(a.reading)

@@ -8,9 +8,13 @@ Readings (named options, recorded in every summary):
     vbar0_unit = yield    v0 / sqrt(Y_b/rho_p) (section 4.1; the figures')
                | contact  v0 / sqrt(K_n/(d_p rho_p)) (the Appendix's unit: 177 m/s for rods)
     bond_yield = hinge    each mode yields as a whole at N_y, M_p, T_p (the figures')
-               | fibre    the section's fibres yield: bending first at 0.59 M_p
-The runs are the sweep's cases (cached under their keys, resumable); yield-hinge is the
-figures' own plugin rows."""
+               | fibre    the section's fibres yield: bending first at 0.59 M_p, and in
+                          compression, so the contact acts beside the connector
+                          (bond_contact = sum, the paper's section 2.1)
+The hinge runs with the contact replaced (the figures'), and once beside it (sum, section
+4.1's unit): the control that tells the contact's own effect from the yield's. The runs are
+the sweep's cases (cached under their keys, resumable); yield-hinge-replace is the figures'
+own plugin rows."""
 from __future__ import annotations
 
 import argparse
@@ -25,23 +29,26 @@ from . import fracture, sweep
 from ..io import RESULTS, atomic_write, out_path, read_table
 
 TABLE = os.path.join(RESULTS, "readings", "readings.csv")   # what the report reads
-READINGS = (("yield", "hinge"), ("yield", "fibre"), ("contact", "hinge"), ("contact", "fibre"))
+READINGS = (("yield", "hinge", "replace"), ("yield", "fibre", "sum"),
+            ("contact", "hinge", "replace"), ("contact", "fibre", "sum"),
+            ("yield", "hinge", "sum"))   # the control: the contact beside the hinge
 SHAPES = ("rod3", "cube8")
 VBAR0 = 0.226
 
 
-def _case(shape, scale, unit, yield_, eps_f) -> sweep.Case:
+def _case(shape, scale, unit, yield_, contact, eps_f) -> sweep.Case:
     """a figure's plastic case under one reading (the default readings left out of its options,
-    so that yield-hinge is the figure's own case)"""
+    so that yield-hinge-replace is the figure's own case)"""
     opts = ((("vbar0_unit", unit),) if unit != "yield" else ()) + \
-        ((("bond_yield", yield_),) if yield_ != "hinge" else ())
+        ((("bond_yield", yield_),) if yield_ != "hinge" else ()) + \
+        ((("bond_contact", contact),) if contact != "replace" else ())
     v0 = fracture.v0_of(shape, VBAR0, {"bond_failure": "plastic", **dict(opts)})
     return fracture.bonded_case("lammps", shape, scale, v0, "plastic", options=opts,
                                 eps_f=eps_f)
 
 
 def cases(scale: str) -> List[sweep.Case]:
-    return [_case(sh, scale, u, y, e) for sh in SHAPES for u, y in READINGS
+    return [_case(sh, scale, u, y, c, e) for sh in SHAPES for u, y, c in READINGS
             for e in fracture.EPS_F]
 
 
@@ -51,7 +58,8 @@ def table(cs, summaries) -> pd.DataFrame:
         o = dict(c.options)
         b = s.get("energy_budget") or {}
         rows.append({"grain": c.grain, "vbar0_unit": o.get("vbar0_unit", "yield"),
-                     "bond_yield": o.get("bond_yield", "hinge"), "v0": c.model.v0,
+                     "bond_yield": o.get("bond_yield", "hinge"),
+                     "bond_contact": o.get("bond_contact", "replace"), "v0": c.model.v0,
                      "eps_f": dict(c.overrides)["eps_f"], "status": s.get("status"),
                      "psi": s.get("psi", np.nan), "IT_over_I0": s.get("IT_over_I0", np.nan),
                      "plastic_work_over_ke0": b.get("plastic_work_over_ke0", np.nan),
@@ -67,15 +75,22 @@ def plot(df: pd.DataFrame, path: str) -> None:
     import matplotlib.pyplot as plt
     from ..model import paper
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.8))
-    style = {("yield", "hinge"): ("o-", "tab:blue"), ("yield", "fibre"): ("s--", "tab:blue"),
-             ("contact", "hinge"): ("o-", "tab:red"), ("contact", "fibre"): ("s--", "tab:red")}
+    style = {("yield", "hinge", "replace"): ("o-", "tab:blue"),
+             ("yield", "hinge", "sum"): ("o:", "tab:cyan"),
+             ("yield", "fibre", "sum"): ("s--", "tab:blue"),
+             ("contact", "hinge", "replace"): ("o-", "tab:red"),
+             ("contact", "fibre", "sum"): ("s--", "tab:red")}
+    if "bond_contact" not in df:   # a table from before the contact was a reading
+        df = df.assign(bond_contact="replace")
     for ax, shape in zip(axes, SHAPES):
         d = df[(df.grain == shape + "-bonded") & (df.status == "ok")]
-        for (u, y), (mk, col) in style.items():
-            r = d[(d.vbar0_unit == u) & (d.bond_yield == y)].sort_values("eps_f")
+        for (u, y, c), (mk, col) in style.items():
+            r = d[(d.vbar0_unit == u) & (d.bond_yield == y) & (d.bond_contact == c)]
+            r = r.sort_values("eps_f")
             if len(r):
                 ax.plot(100 * r.eps_f, 100 * r.psi, mk, color=col,
-                        label=f"vbar0 unit {u} ({r.v0.iloc[0]:.0f} m/s), yield {y}")
+                        label=f"vbar0 unit {u} ({r.v0.iloc[0]:.0f} m/s), yield {y}, "
+                              f"contact {c}")
         for sh, q, vb, e, v, what in paper.FRACTURE_MARKS:
             if sh == shape and q == "psi" and vb in (None, VBAR0):
                 ax.plot(100 * e, 100 * v, "*", color="k", ms=14, label=what)
