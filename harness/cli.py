@@ -265,9 +265,10 @@ def build_parser() -> argparse.ArgumentParser:
     rn = sub.add_parser("run", help="one slug impact (section 3 of the paper)")
     rn.add_argument("--code", required=True, choices=("yade", "liggghts", "liggghts-ms", "lammps"),
                     help="liggghts-ms: LIGGGHTS fix multisphere bodies from its own insertion "
-                         "(rods and cubes), not the shared packing; lammps: bonded grains "
-                         "(bpm/rotational, or the beam/plastic plugin: option lammps_bond, "
-                         "the default for bond_failure=plastic)")
+                         "(rods and cubes), not the shared packing; lammps: rigid grains "
+                         "(fix rigid/small, a cross-check: not in the figures' sweeps) or "
+                         "bonded grains (bpm/rotational, or the beam/plastic plugin: option "
+                         "lammps_bond, the default for bond_failure=plastic)")
     rn.add_argument("--grain", required=True, choices=params.ALL_GRAINS,
                     help="*-bonded: sub-particles joined by the paper's beam connectors "
                          "(section 4); their values and options (Kb_bar, eps_f, vbar0, "

@@ -79,6 +79,35 @@ def test_codes_agree_on_the_same_packing(grain, tmp_path_factory):
         tolerances.check(f"cross_code.{q}", g[q] - y[q])
 
 
+@pytest.mark.parametrize("grain", ["sphere", "rod3"])
+def test_lammps_rigid_grains_on_the_same_packing(grain, tmp_path_factory):
+    """LAMMPS (fix rigid/small; spheres fix nve/sphere), the third rigid-grain code, on the same
+    smoke packing as YADE at 45 deg, mu_T = 1: the target's impulse is minus the slug's
+    momentum change to round-off (harness/studies/tolerances.py, balance.lammps), and the
+    momenta differ from YADE's by chaos, within the declared cross-code tolerance (cross_code.*,
+    measured between YADE and LIGGGHTS; LAMMPS minus YADE measured +0.0007 I0 spheres,
+    -0.0038 rods). Cubes take two minutes here and are left to the sweeps."""
+    y = run("yade", grain, 45.0, 1.0, tmp_path_factory)
+    lm = run("lammps", grain, 45.0, 1.0, tmp_path_factory)
+    assert y["status"] == lm["status"] == "ok"
+    assert lm["packing_key"] == y["packing_key"]
+    assert lm["momentum_balance_error"] < tolerances.TABLE["balance.lammps"].value
+    assert abs(lm["energy_budget"]["residual_over_ke0"]) < lm["energy_budget"]["tolerance"]
+    for q in ("IT_over_I0", "IT_z_over_I0", "IT_y_over_I0"):
+        tolerances.check(f"cross_code.{q}", lm[q] - y[q])
+
+
+def test_lammps_force_log_one_row_per_step():
+    """LAMMPS' fix print prints a chunk's first step twice (at the step, and at the next run's
+    setup): one row per step remains, their mean"""
+    import pandas as pd
+    from harness.run.runners import one_row_per_step
+    f = pd.DataFrame({"step": [1, 2, 2, 3], "fbz": [1.0, 2.0, 4.0, 5.0]})
+    g = one_row_per_step(f)
+    assert g.step.tolist() == [1, 2, 3] and g.fbz.tolist() == [1.0, 3.0, 5.0]
+    assert one_row_per_step(g) is g
+
+
 def test_summary_has_provenance(tmp_path):
     out = tmp_path / "case"
     r = subprocess.run([sys.executable, "-m", "harness", "run", "--code", "liggghts", "--grain",

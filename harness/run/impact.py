@@ -56,9 +56,6 @@ def validate_case(code: str, grain: str, alpha: float, m, slug: bool = True) -> 
         raise ParameterError(f"option bond_yield = fibre runs in code lammps (the beam/plastic "
                              f"plugin), not {code}: YADE's and LIGGGHTS' connectors yield per "
                              f"mode (bond_yield = hinge)")
-    if code == "lammps" and not m.bonded:
-        raise ParameterError(f"code lammps runs the bonded grains (rod3-bonded, cube8-bonded ...),"
-                             f" not {grain}: the rigid grains' second code is liggghts")
     if abs(m.alpha - alpha) > 1e-12:   # the summary's parameters must describe the scene
         raise ParameterError(f"parameter alpha: the model has {m.alpha:g} deg, the case "
                              f"{alpha:g} deg (make_model(alpha=...))")
@@ -72,7 +69,8 @@ def validate_case(code: str, grain: str, alpha: float, m, slug: bool = True) -> 
                                      "LAMMPS' bond style; code yade has one connector law "
                                      "(allowed for yade: leave lammps_bond out)")
     elif code == "lammps":
-        mapped = {"contact": mapping.lammps_vars(m), "bond": mapping.lammps_bond_vars(m)}
+        mapped = {"contact": mapping.lammps_vars(m),
+                  "bond": mapping.lammps_bond_vars(m) if m.bonded else {}}
     elif code == "liggghts" and m.bonded:
         mapped = {"contact": mapping.liggghts_vars(m), "bond": mapping.liggghts_bond_vars(m)}
         if m.options["lammps_bond"] != LAMMPS_BOND_DEFAULT[m.options["bond_failure"]]:

@@ -295,9 +295,10 @@ def run_yade(s: Setup) -> Run:
 
 
 def run_lammps(s: Setup) -> Run:
-    """bonded grains in LAMMPS (lammps_decks/in.bonded_impact with bpm/rotational, or
-    in.bonded_impact_plugin with the beam/plastic plugin: the option lammps_bond), in the
-    target's frame (rows of R: x, t, n), forces and momenta rotated back"""
+    """LAMMPS, in the target's frame (rows of R: x, t, n), forces and momenta rotated back:
+    bonded grains (lammps_decks/in.bonded_impact with bpm/rotational, or
+    in.bonded_impact_plugin with the beam/plastic plugin: the option lammps_bond), or rigid
+    grains (in.slug_impact: fix rigid/small, spheres fix nve/sphere)"""
     m, p, work, dt = s.m, s.p, s.work, s.m.dt
     R = target_rows(s.alpha)
     q = replace(p, pos=p.pos @ R.T, vel=p.vel @ R.T)
@@ -309,23 +310,30 @@ def run_lammps(s: Setup) -> Run:
     keep_lo = np.minimum(q.pos.min(axis=0), [-W / 2, -Lt / 2, 0.0]) - 8 * r
     keep_hi = np.maximum(q.pos.max(axis=0), [W / 2, Lt / 2, 0.0]) + 8 * r
     data = os.path.join(work, "slug.data")
-    q.write_lammps_data(data, list(zip(keep_lo - fly, keep_hi + fly)), style="bpm/sphere")
+    q.write_lammps_data(data, list(zip(keep_lo - fly, keep_hi + fly)),
+                        style="bpm/sphere" if m.bonded else "hybrid sphere molecular")
     files = {k: os.path.join(work, k) for k in ("forces.txt", "watch.txt", "final.dump",
                                                  "bonds.dump")}
     every = watch_steps(m)
-    # bpm/rotational (in.bonded_impact) or the beam/plastic plugin (in.bonded_impact_plugin)
-    style = m.options["lammps_bond"]
-    deck = mapping.LAMMPS_BOND_DECK[style]
-    bond = dict(s.mapped["bond"])
-    extra = {"lammps_bond": style, "lammps_deck": deck}
-    if style == "plugin":
-        extra["plugin_source_hash"] = plugin.source_hash()
-    bond["plugin"] = plugin.ensure_built()   # both decks: its fix contact/energy
+    if m.bonded:   # bpm/rotational (in.bonded_impact) or the plugin (in.bonded_impact_plugin)
+        style = m.options["lammps_bond"]
+        deck = mapping.LAMMPS_BOND_DECK[style]
+        bond = dict(s.mapped["bond"])
+        extra = {"lammps_bond": style, "lammps_deck": deck}
+        if style == "plugin":
+            extra["plugin_source_hash"] = plugin.source_hash()
+    else:          # rigid grains: one body per molecule, single spheres on their own
+        deck = "in.slug_impact"
+        bond = {"integrator": "sphere" if m.n_sub == 1 else "rigid",
+                "binsize": 2 * (2 * r + s.tune["skin_over_dp"] * 2 * r)}
+        extra = {"lammps_deck": deck}
+    bond["plugin"] = plugin.ensure_built()   # every deck: its fix contact/energy
     args = ["-in", os.path.join(codes.LAMMPS_DECKS, deck), "-echo", "none",
             "-log", "none"] + codes.var_args({
                 "deck_dir": codes.LAMMPS_DECKS, "data": data, "dt": dt,
                 "skin": s.tune["skin_over_dp"] * 2 * r,
-                "ghost_cut": 2 * 2 * r, "hw": W / 2, "hl": Lt / 2, "chunk": s.chunk,
+                "ghost_cut": 2 * 2 * r if m.bonded else rigid_ghost_cut(m, r, s.tune),
+                "hw": W / 2, "hl": Lt / 2, "chunk": s.chunk,
                 **{f"keep_{a}{e}": v[k] for e, v in (("lo", keep_lo), ("hi", keep_hi))
                    for k, a in enumerate("xyz")},
                 "max_chunks": s.max_chunks, "v_tol": V_TOL * m.v0, "imp_tol": IMP_TOL * s.I0,
@@ -339,7 +347,8 @@ def run_lammps(s: Setup) -> Run:
     if got:   # the plugin's own count (the log's rows are the result: the same number)
         extra["plugin_broken_count"] = int(float(got.group(1)))
     extra["energy_budget"] = energy.from_log(res.log)
-    forces = pd.read_csv(files["forces.txt"], sep=r"\s+", engine="c")
+    forces = one_row_per_step(pd.read_csv(files["forces.txt"], sep=r"\s+", engine="c"))
+    extra["force_log_one_row_per_step"] = True
     for h in ("b", "u"):   # to the lab frame
         cols = [f"f{h}{c}" for c in "xyz"]
         forces[cols] = forces[cols].to_numpy() @ R
@@ -354,7 +363,28 @@ def run_lammps(s: Setup) -> Run:
                n_atoms=p.n_sub, n_final=len(fin), finished="IMPACT OVER" in res.log,
                version="LAMMPS " + (got_v.group(1) if got_v else codes.version("lammps")),
                res=res, I0=s.I0, t_tail=s.t_tail,
-               bond_state=_lammps_bond_state(p, files["bonds.dump"]), summary=extra)
+               bond_state=_lammps_bond_state(p, files["bonds.dump"]) if m.bonded else None,
+               summary=extra)
+
+
+def one_row_per_step(forces: pd.DataFrame) -> pd.DataFrame:
+    """LAMMPS' fix print also prints at each run's setup, so the step that ends one chunk is
+    logged twice: once as the step applied it, once recomputed at the next run's setup (with
+    the full-step velocities; its first half-kick). Their mean is what the step delivered; summed
+    as two rows it was counted twice (docs/code-facts.md: about 1.4e-4 I0 per chunk boundary
+    in contact for smoke rods at t_e/10)."""
+    if not forces.step.duplicated().any():
+        return forces
+    return forces.groupby("step", sort=False, as_index=False).mean()
+
+
+def rigid_ghost_cut(m, r: float, tune: dict) -> float:
+    """LAMMPS fix rigid/small needs every atom of a body within its owner's ghost cutoff: the
+    grain's extent (its sub-particles' centres across, plus a diameter) and the skin"""
+    from ..model.grains import body_offsets
+    off = body_offsets(m.grain, m.d_p)
+    across = 2.0 * float(np.linalg.norm(off, axis=1).max())
+    return across + 2 * r + tune["skin_over_dp"] * 2 * r
 
 
 def _lammps_bond_state(p, path: str) -> pd.DataFrame:

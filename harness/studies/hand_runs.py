@@ -55,6 +55,9 @@ DECKS = {
     # the same rods with the paper's plastic connector (eps_f = 10%): the LAMMPS plugin
     "lammps_decks/in.bonded_impact_plugin": ("lammps", _bonded_case("lammps", "plastic"),
                                              ("forces", "watch", "final", "bonds_out")),
+    # rigid rods in LAMMPS (fix rigid/small), the third rigid-grain code
+    "lammps_decks/in.slug_impact": ("lammps", sweep.Case("lammps", "rod3", 45.0, 1.0, "smoke"),
+                                    ("forces", "watch", "final", "bonds_out")),
 }
 
 ALL = sorted(DECKS) + sorted(CHECKS)
@@ -182,7 +185,9 @@ def _forces(deck: str, cwd: str) -> pd.DataFrame:
         return pd.read_csv(os.path.join(cwd, "case.forces.csv"))
     f = pd.read_csv(os.path.join(cwd, f"{_stem(deck)}.forces.txt"), sep=r"\s+", engine="c")
     if code == "lammps":   # LAMMPS runs in the target's frame: back to the lab's
+        from ..run.runners import one_row_per_step
         from ..run.scene import target_rows
+        f = one_row_per_step(f)   # each chunk's first step is printed twice
         R = target_rows(case.alpha)
         for h in ("b", "u"):
             cols = [f"f{h}{c}" for c in "xyz"]

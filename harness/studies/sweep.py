@@ -41,6 +41,13 @@ SCENE_FILES = {"liggghts": [os.path.join(codes.LIGGGHTS_DECKS, f) for f in (
                    "bonded_impact.py", "bonds.py", "common.py")],
                "lammps": [os.path.join(codes.LAMMPS_DECKS, f) for f in (
                    "in.bonded_impact", "target_plate.in", "impact_run.in", "contact_law.in")],
+               # rigid grains in LAMMPS (issue 18): rigid/small bodies, the same plate and
+               # end test, the plugin's fix contact/energy for the budget
+               "lammps-rigid": [os.path.join(codes.LAMMPS_DECKS, f) for f in (
+                   "in.slug_impact", "rigid/impact_run.in", "target_plate.in", "impact_run.in",
+                   "contact_law.in", "integrate_sphere.in", "integrate_rigid.in")]
+               + [os.path.join(codes.REPO, "lammps_plugin", f) for f in (
+                   "fix_contact_energy.cpp", "fix_contact_energy.h")],
                # bonded grains in LIGGGHTS_Flexible_Fibers: its deck, and its build at the
                # pinned commit (liggghts_fork/build.sh)
                "liggghts-bonded": [os.path.join(codes.LIGGGHTS_DECKS, f) for f in (
@@ -96,6 +103,8 @@ class Case:
             return SCENE_FILES["liggghts-bonded"]
         if self.code == "lammps" and self.model.options.get("lammps_bond") == "plugin":
             return SCENE_FILES["lammps-plugin"]
+        if self.code == "lammps" and not self.model.bonded:
+            return SCENE_FILES["lammps-rigid"]
         return SCENE_FILES[self.code]
 
     @property
