@@ -39,11 +39,13 @@ def _impact():
     report_impact.main(["--scale", sweep.DEFAULT_SCALE])
 
 
-@_target("Figs. 5-8 and report_paper.md at the paper scale (the runs committed so far, seed 1)")
+@_target("Figs. 5-8 and report_paper.md at the paper scale (the runs committed so far, seeds "
+         "1-3 where run)")
 def _impact_paper():
     from . import figures_impact, impact as report_impact
-    figures_impact.main(["fig5", "fig6", "fig7", "fig8", "--scale", "paper", "--seeds", "1"])
-    report_impact.main(["--scale", "paper", "--seeds", "1"])
+    figures_impact.main(["fig5", "fig6", "fig7", "fig8", "--scale", "paper",
+                         "--seeds", "1", "2", "3"])
+    report_impact.main(["--scale", "paper", "--seeds", "1", "2", "3"])
 
 
 @_target("Figs. 9, 11, 12, A1 (from their committed tables) and fracture_report.md")

@@ -64,6 +64,13 @@ def compare(agg: pd.DataFrame) -> pd.DataFrame:
                 if ny1 > 1 and nl1 > 1:
                     noise = math.sqrt(sy1**2 / max(ny, 1) + sl1**2 / max(nl, 1))
                     how = "spread at mu_T = 1"
+                elif max(ny1, nl1) > 1:
+                    # one code ran packings 2 and 3: the spread is the scene's (same packings,
+                    # same law), so it stands in for the other's too (at the study scale,
+                    # where both ran them, the two codes' spreads agree: rms ratio 1.19)
+                    s1 = sy1 if ny1 > 1 else sl1
+                    noise = s1 * math.sqrt(1 / max(ny, 1) + 1 / max(nl, 1))
+                    how = f"{'yade' if ny1 > 1 else 'liggghts'} spread for both"
                 else:
                     noise, how = np.nan, "no spread measured"
             diff = li - y
