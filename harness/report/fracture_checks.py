@@ -215,7 +215,7 @@ def paper_checks(d9, d11, dA1, spread=None, dA1_plugin=None) -> pd.DataFrame:
     return pd.DataFrame(c.rows)
 
 
-def pct(x: float) -> str:
+def _pct(x: float) -> str:
     return f"{100 * x:.1f}%" if math.isfinite(x) else "not run yet"
 
 
@@ -224,23 +224,30 @@ def readings_checks(r: pd.DataFrame, bound) -> pd.DataFrame:
     (results/readings/readings.csv: LAMMPS plugin), with the energy bound of the reading's
     v0 beside them; bound(shape, v0, eps_f) -> psi_max"""
     rows = []
-    ok = r[r.status == "ok"]
-    if "bond_contact" not in ok:   # a table from before the contact was a reading
-        ok = ok.assign(bond_contact="replace")
-    for (grain, unit, yld, cont), d in ok.groupby(["grain", "vbar0_unit", "bond_yield",
-                                                   "bond_contact"], sort=False):
+    if "bond_contact" not in r:   # a table from before the contact was a reading
+        r = r.assign(bond_contact="replace")
+    for (grain, unit, yld, cont), d in r.groupby(["grain", "vbar0_unit", "bond_yield",
+                                                  "bond_contact"], sort=False):
         shape = grain.replace("-bonded", "")
+        unstable = {float(e) for e, st in zip(d.eps_f, d.status) if st == "unstable"}
+        d = d[d.status == "ok"]
+        if not len(d):
+            continue
         psi = {float(e): float(p) for e, p in zip(d.eps_f, d.psi)}
         lo, hi = psi.get(LO, float("nan")), psi.get(HI, float("nan"))
+
+        def pct(x, e, unstable=unstable):   # a flagged run is no result, not a gap
+            return ("unstable (energy budget open)" if not math.isfinite(x) and e in unstable
+                    else _pct(x))
         v0 = float(d.v0.iloc[0])
         if shape == "rod3":   # (statement, agrees, the values it needs, ours)
             stated = [("psi near 100% at low eps_f", lo >= PSI_LOW_MIN, (lo,),
-                       f"{pct(lo)} at {100 * LO:g}%"),
+                       f"{pct(lo, LO)} at {100 * LO:g}%"),
                       ("psi ~30% at eps_f = 200%", PSI_200[0] <= hi <= PSI_200[1], (hi,),
-                       pct(hi))]
+                       pct(hi, HI))]
         else:
             stated = [("psi decreases strongly as eps_f grows", lo - hi >= CUBE_FALL_MIN,
-                       (lo, hi), f"{pct(lo)} -> {pct(hi)}")]
+                       (lo, hi), f"{pct(lo, LO)} -> {pct(hi, HI)}")]
         at_hi = d[np.isclose(d.eps_f, HI)]
         for what, agrees, needs, ours in stated:
             rows.append({"grain": shape, "vbar0 unit": unit, "yield": yld, "contact": cont,
@@ -250,6 +257,7 @@ def readings_checks(r: pd.DataFrame, bound) -> pd.DataFrame:
                          "plastic work at 200% (%)":
                          100 * float(at_hi.plastic_work_over_ke0.iloc[0]) if len(at_hi)
                          else float("nan"),
-                         "verdict": "agrees" if agrees else ("differs" if np.isfinite(needs).all()
-                                                             else "not run yet")})
+                         "verdict": "agrees" if agrees else (
+                             "differs" if np.isfinite(needs).all() else
+                             "no result (unstable)" if "unstable" in ours else "not run yet")})
     return pd.DataFrame(rows)
