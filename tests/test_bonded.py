@@ -189,7 +189,9 @@ def test_plastic_connectors_yield_then_fail(tmp_path):
     ("yade", "cube8-bonded", {"bond_failure": "elastic"}, "elastic.*--code lammps"),
     ("liggghts", "rod3-bonded", {"bond_failure": "elastic"}, "elastic is refused for code "
      "liggghts in a slug.*allowed for liggghts: brittle"),
-    ("lammps", "rod3", {}, "bonded grains")])
+    # fibres yield in compression: without the contact beside them energy is created
+    ("lammps", "rod3-bonded", {"bond_failure": "plastic", "bond_yield": "fibre"},
+     "bond_yield = fibre needs bond_contact = sum")])
 def test_refused_before_any_code_runs(code, grain, opts, match):
     with pytest.raises(ParameterError, match=match):
         impact.validate_case(code, grain, 45.0, make_model(grain=grain, alpha=45.0, options=opts))
