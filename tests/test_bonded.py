@@ -342,3 +342,17 @@ def test_psi_above_the_energy_bound_is_flagged(tmp_path, monkeypatch):
                             ORIENT["rod3"], [0, 0, -20.0]), max_time_over_L=40)
     assert s["energy_bound"]["psi_max"] == pytest.approx(0.0605, abs=5e-4)
     assert s["status"] == "unstable" and "exceeds" in s["reason"]
+
+
+def test_plugin_with_the_contact_replaced_is_refused_where_it_created_energy():
+    # smoke rods at the Appendix's 177 m/s: the budget opened by -10% (eps_f = 1) and -27%
+    # (eps_f = 2) with the contact replaced, and closed to 3e-4 with it beside the connector
+    # (measured_limits._plugin_replace); at section 4.1's speeds every eps_f closes
+    def model(v0, eps_f, contact):
+        return make_model(grain="rod3-bonded", alpha=45.0, v0=v0, eps_f=eps_f,
+                          options={"bond_failure": "plastic", "bond_contact": contact})
+    with pytest.raises(ParameterError, match="allowed: bond_contact = sum"):
+        impact.validate_case("lammps", "rod3-bonded", 45.0, model(177.131, 1.0, "replace"))
+    for ok in (model(177.131, 1.0, "sum"), model(177.131, 0.3, "replace"),
+               model(19.9871, 2.0, "replace")):
+        impact.validate_case("lammps", "rod3-bonded", 45.0, ok)

@@ -115,7 +115,12 @@ def test_figures_under_a_reading():
     at = {round(c.model.v0, 2) for c in plastic}
     assert abs(max(at) - v_c) < 1e-4 * v_c and len(at) == 3
     assert all(fracture.refused(c) for c in plastic if c.code == "yade")
-    assert not any(fracture.refused(c) for c in plastic if c.code == "lammps")
+    # the plugin with the contact replaced: refused where it created energy (eps_f > 30%)
+    assert all(bool(fracture.refused(c)) == (c.model.eps_f > 0.3)
+               for c in plastic if c.code == "lammps")
+    with_sum = fracture.eps_f_cases("rod3", "study", fracture.parse_reading(
+        "vbar0_unit=contact,bond_contact=sum"))
+    assert not any(fracture.refused(c) for c in with_sum if c.code == "lammps")
     rd2 = fracture.parse_reading("bond_yield=fibre,vbar0_unit=contact,bond_contact=sum")
     assert fracture.reading_tag(rd2) == "contact_fibre_sum"
     assert fracture.reading_from_tag("contact_fibre_sum") == rd2

@@ -26,6 +26,15 @@ YADE_PLASTIC_DT_OVER_TE_STABLE = BONDED_DT_OVER_TE
 # same with elastic connectors in a slug: smoke rods at t_e/40 gained kinetic energy (x5.6 at
 # vbar0 = 0.113; a sphere outran the box at 0.17; ok at 0.226: docs/bond-mapping.md); its
 # brittle connectors ran stable at all three speeds, one grain on its own in every test
+# The LAMMPS plugin's plastic connectors with the contact replaced (bond_contact = replace): a
+# connector that survives a large plastic deformation no longer holds its spheres apart, they
+# interpenetrate unopposed, and when it fails the contact returns at that overlap with energy
+# the grains never had. Smoke rods at the Appendix's 177 m/s (results/readings): the budget
+# closes at eps_f <= 30% (3e-4, -4.5e-3), opens at 100% and 200% (-10%, -27%; -9.75% at t_e/80:
+# not the step); the same case with the contact beside the connector closes to 3.2e-4. At
+# section 4.1's speeds (to 23.5 m/s) every eps_f closes (results/fig9, fig11, readings).
+PLUGIN_REPLACE_VBAR0_STABLE = 0.226
+PLUGIN_REPLACE_EPS_F_STABLE = 0.3
 ALTERNATIVE = ("run it with --code lammps (LAMMPS conserves the connectors' energy: "
                 "bpm/rotational, or the beam/plastic plugin, lammps_bond=plugin)")
 
@@ -34,9 +43,12 @@ def measured_unstable(code: str, m: "Model", slug: bool = True) -> str | None:
     """why this case was measured unstable and is refused (None: it is not): YADE's bonded
     slugs with elastic connectors, or plastic ones above vbar0 = YADE_PLASTIC_VBAR0_STABLE or
     above dt = t_e/40 (see above); a model made with allow_unstable is never refused"""
-    if code not in ("yade", "liggghts") or not m.bonded or not slug or m.allow_unstable:
+    if code not in ("yade", "liggghts", "lammps") or not m.bonded or not slug \
+            or m.allow_unstable:
         return None
     fail = m.options["bond_failure"]
+    if code == "lammps":
+        return _plugin_replace(m) if fail == "plastic" else None
     if code == "liggghts":
         if fail != "elastic":
             return None
@@ -66,3 +78,19 @@ def measured_unstable(code: str, m: "Model", slug: bool = True) -> str | None:
                     f"t_e/20 and stable at t_e/40 (docs/bond-mapping.md section 6); allowed for "
                     f"yade: dt_over_te <= {YADE_PLASTIC_DT_OVER_TE_STABLE}, or " + ALTERNATIVE)
     return None
+
+
+def _plugin_replace(m: "Model") -> str | None:
+    """the plugin's plastic connectors with the contact replaced, fast and lasting (above)"""
+    vb = m.v0 / m.v_yield
+    if (m.options["bond_contact"] != "replace" or vb <= PLUGIN_REPLACE_VBAR0_STABLE * (1 + 1e-4)
+            or m.eps_f <= PLUGIN_REPLACE_EPS_F_STABLE * (1 + 1e-9)):
+        return None
+    return (f"bond_failure = plastic with bond_contact = replace at vbar0 = {vb:.4g} in section "
+            f"4.1's unit (v0 = {m.v0:g} m/s) and eps_f = {m.eps_f:g} is refused for code lammps "
+            f"in a slug: connectors that survive large plastic deformations let their spheres "
+            f"interpenetrate with the contact replaced, and the returning contact creates energy "
+            f"(smoke rods at 177 m/s: the budget -10% at eps_f = 1, -27% at 2; "
+            f"docs/bond-mapping.md section 11); allowed: bond_contact = sum (the same case closes "
+            f"to 3e-4), or eps_f <= {PLUGIN_REPLACE_EPS_F_STABLE:g}, or vbar0 <= "
+            f"{PLUGIN_REPLACE_VBAR0_STABLE}")

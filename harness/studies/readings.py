@@ -11,8 +11,10 @@ Readings (named options, recorded in every summary):
                | fibre    the section's fibres yield: bending first at 0.59 M_p, and in
                           compression, so the contact acts beside the connector
                           (bond_contact = sum, the paper's section 2.1)
-The hinge runs with the contact replaced (the figures'), and once beside it (sum, section
-4.1's unit): the control that tells the contact's own effect from the yield's. The runs are
+The hinge runs with the contact replaced (the figures'), and beside it (sum): in section 4.1's
+unit the control that tells the contact's own effect from the yield's, at the Appendix's speeds
+the only way its budget closes (connectors that survive large plastic deformations let the
+spheres interpenetrate with the contact replaced). The runs are
 the sweep's cases (cached under their keys, resumable); yield-hinge-replace is the figures'
 own plugin rows."""
 from __future__ import annotations
@@ -29,9 +31,12 @@ from . import fracture, sweep
 from ..io import RESULTS, atomic_write, out_path, read_table
 
 TABLE = os.path.join(RESULTS, "readings", "readings.csv")   # what the report reads
-READINGS = (("yield", "hinge", "replace"), ("yield", "fibre", "sum"),
-            ("contact", "hinge", "replace"), ("contact", "fibre", "sum"),
-            ("yield", "hinge", "sum"))   # the control: the contact beside the hinge
+# the figures' own (yield, hinge, replace) and its control with the contact beside the hinge;
+# the contact beside the connector for fibres (compressive yield) and at the Appendix's speeds
+# (connectors that survive large plastic deformations let the spheres interpenetrate with the
+# contact replaced: measured_limits, refused there)
+READINGS = (("yield", "hinge", "replace"), ("yield", "hinge", "sum"),
+            ("yield", "fibre", "sum"), ("contact", "hinge", "sum"), ("contact", "fibre", "sum"))
 SHAPES = ("rod3", "cube8")
 VBAR0 = 0.226
 
@@ -78,7 +83,7 @@ def plot(df: pd.DataFrame, path: str) -> None:
     style = {("yield", "hinge", "replace"): ("o-", "tab:blue"),
              ("yield", "hinge", "sum"): ("o:", "tab:cyan"),
              ("yield", "fibre", "sum"): ("s--", "tab:blue"),
-             ("contact", "hinge", "replace"): ("o-", "tab:red"),
+             ("contact", "hinge", "sum"): ("o-", "tab:red"),
              ("contact", "fibre", "sum"): ("s--", "tab:red")}
     if "bond_contact" not in df:   # a table from before the contact was a reading
         df = df.assign(bond_contact="replace")
