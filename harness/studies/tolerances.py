@@ -215,8 +215,8 @@ _add(Tolerance("balance.liggghts", 1e-4, "momentum balance error / I0, LIGGGHTS"
                f"of the 21 LIGGGHTS runs in {TABLE_SRC}: {_bal['liggghts']:.2g})"))
 _add(Tolerance("balance.lammps", 1e-12, "momentum balance error / I0, LAMMPS rigid grains",
                "smoke", "floor: round-off (fix rigid/small after the wall, one force row per "
-               "step: 1.5e-15 spheres, 1.2e-15 rods measured; a run's setup force is its first "
-               "half-kick, and the two rows of a chunk's first step are averaged)"))
+               "step: 1.5e-15 spheres, 1.2e-15 rods measured by tests/test_impact.py; the two "
+               "rows of a chunk's first step are averaged, docs/code-facts.md)"))
 _add(Tolerance("balance.watch", watch.BALANCE_TOL, "momentum balance error / I0, any code",
                "all", "harness/run/watch.py: BALANCE_TOL (a run beyond it is not a result)"))
 _add(Tolerance("watch.kinetic_energy", watch.KE_TOL, "kinetic energy gain / initial", "all",
