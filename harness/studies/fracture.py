@@ -99,8 +99,8 @@ READING_NAMES = ("vbar0_unit", "bond_yield", "bond_contact")
 
 
 def parse_reading(items) -> tuple:
-    """"vbar0_unit=contact,bond_yield=fibre" (or its items) -> the reading as sorted (name,
-    value) pairs, defaults left out; a clear error for an unknown name or value before anything
+    """"vbar0_unit=contact,bond_yield=fibre" (or its items) -> the reading as (name, value)
+    pairs in READING_NAMES order, defaults left out; a clear error for an unknown name or value before anything
     runs"""
     from ..model.specs import BOND_OPTIONS
     if isinstance(items, str):
@@ -120,7 +120,8 @@ def parse_reading(items) -> tuple:
     # the combination, as the plugin's plastic connector would take it (bond_yield = fibre
     # needs bond_contact = sum: params._bond_options says why)
     make_model(grain="rod3-bonded", options={"bond_failure": "plastic", **out})
-    return tuple(sorted(out.items()))
+    # in READING_NAMES order, as the readings study's cases: the same case, the same key
+    return tuple((n, out[n]) for n in READING_NAMES if n in out)
 
 
 def reading_tag(reading: tuple) -> str:

@@ -185,8 +185,6 @@ def _plugin(deck: str, case: str, call: Callable, outputs: tuple, out: str) -> C
     return Check("lammps", case, run, outputs, f"{stem(deck)}.{out}", numbers)
 
 
-
-
 def _plugin_checks() -> dict:
     from ..run import plugin, plugin_checks as pc
     from ..model.grains import quat_between

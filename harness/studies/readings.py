@@ -44,9 +44,8 @@ VBAR0 = 0.226
 def _case(shape, scale, unit, yield_, contact, eps_f) -> sweep.Case:
     """a figure's plastic case under one reading (the default readings left out of its options,
     so that yield-hinge-replace is the figure's own case)"""
-    opts = ((("vbar0_unit", unit),) if unit != "yield" else ()) + \
-        ((("bond_yield", yield_),) if yield_ != "hinge" else ()) + \
-        ((("bond_contact", contact),) if contact != "replace" else ())
+    opts = fracture.parse_reading([f"vbar0_unit={unit}", f"bond_yield={yield_}",
+                                   f"bond_contact={contact}"])
     v0 = fracture.v0_of(shape, VBAR0, {"bond_failure": "plastic", **dict(opts)})
     return fracture.bonded_case("lammps", shape, scale, v0, "plastic", options=opts,
                                 eps_f=eps_f)
