@@ -19,7 +19,8 @@ from .measured_limits import (ALTERNATIVE, YADE_PLASTIC_DT_OVER_TE_STABLE,  # no
                               YADE_PLASTIC_VBAR0_STABLE, measured_unstable)
 from .specs import (ALL_GRAINS, BOND_OPTIONS, BOND_SPECS, BONDED_DT_OVER_TE,  # noqa: F401
                     BONDED_GRAINS, DT_SAFETY, GRAIN_SHAPES, LAMMPS_BOND_ALLOWED,
-                    LAMMPS_BOND_DEFAULT, OPTIONS, PAPER_DT_OVER_TE, SPECS, WHY_NOT_LAMMPS_BOND,
+                    LAMMPS_BOND_DEFAULT, OPTIONS, PAPER_DT_OVER_TE, READING_DEFAULTS, SPECS,
+                    WHY_NOT_LAMMPS_BOND,
                     ParameterError, Spec)
 
 
@@ -168,7 +169,7 @@ class Model:
     def v_unit(self) -> float:
         """the velocity unit of vbar0 under the option vbar0_unit: v_yield (section 4.1) or
         sqrt(K_n / (d_p rho_p)) (the Appendix)"""
-        if self.options.get("vbar0_unit", "yield") == "contact":
+        if self.options.get("vbar0_unit", READING_DEFAULTS["vbar0_unit"]) == "contact":
             return math.sqrt(self.Kn / (self.d_p * self.rho_p))
         return self.v_yield
 
@@ -262,8 +263,8 @@ class Model:
         """values, options and derived numbers; lammps_bond only where it says something: for
         code lammps, or where it is not the default of the failure model (LAMMPS_BOND_DEFAULT)"""
         opts = dict(self.options)
-        for k, default in (("vbar0_unit", "yield"), ("bond_yield", "hinge")):
-            if opts.get(k) == default:   # the default: keys as before the option
+        for k in ("vbar0_unit", "bond_yield"):   # bond_contact came first: always recorded
+            if opts.get(k) == READING_DEFAULTS[k]:   # the default: keys as before the option
                 del opts[k]
         if (code != "lammps" and "lammps_bond" in opts
                 and opts["lammps_bond"] == LAMMPS_BOND_DEFAULT[opts["bond_failure"]]):

@@ -149,6 +149,16 @@ BOND_OPTIONS: Dict[str, Dict[str, str]] = {
         "failure rule) or elastic; the default for bond_failure = brittle, elastic",
     },
 }
+# the readings of the paper that issue 16 names, in the order their tags are spelled, and each
+# one's default (the first listed): one place for every table, figure and check that fills them
+READING_NAMES = ("vbar0_unit", "bond_yield", "bond_contact")
+READING_DEFAULTS = {n: next(iter(BOND_OPTIONS[n])) for n in READING_NAMES}
+
+
+def with_reading_columns(df):
+    """a table with every reading's column: one from before a reading had its column ran
+    under that reading's default"""
+    return df.assign(**{n: d for n, d in READING_DEFAULTS.items() if n not in df})
 # the LAMMPS bond style each failure model gets unless lammps_bond is given; a summary's record
 # leaves lammps_bond out where it is this default and the code is not LAMMPS (Model.record), so
 # that the keys of cases that never chose it stay as they were

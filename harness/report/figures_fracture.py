@@ -8,6 +8,7 @@ import pandas as pd
 
 from ..studies.fracture import A1_KB_BAR, EPS_F, RIGID_REF_V0, VBAR0, v0_of
 from ..model.params import BONDED_DT_OVER_TE
+from ..model.specs import READING_DEFAULTS
 
 
 def who(df: pd.DataFrame) -> pd.Series:
@@ -22,8 +23,7 @@ def reading_of(df: pd.DataFrame) -> dict:
     had their columns: the defaults)"""
     out = {}
     pl = df[df.failure == "plastic"]
-    for col, default in (("vbar0_unit", "yield"), ("bond_yield", "hinge"),
-                         ("bond_contact", "replace")):
+    for col, default in READING_DEFAULTS.items():
         vals = set(pl[col].dropna()) - {""} if col in pl else set()
         if len(vals) > 1:
             raise ValueError(f"a figure's table mixes readings: {col} = {sorted(vals)}")

@@ -9,6 +9,7 @@ import numpy as np
 import pandas as pd
 
 from ..model import paper
+from ..model.specs import with_reading_columns
 from .figures_fracture import who
 from ..studies.fracture import EPS_F, VBAR0
 
@@ -224,8 +225,7 @@ def readings_checks(r: pd.DataFrame, bound) -> pd.DataFrame:
     (results/readings/readings.csv: LAMMPS plugin), with the energy bound of the reading's
     v0 beside them; bound(shape, v0, eps_f) -> psi_max"""
     rows = []
-    if "bond_contact" not in r:   # a table from before the contact was a reading
-        r = r.assign(bond_contact="replace")
+    r = with_reading_columns(r)
     for (grain, unit, yld, cont), d in r.groupby(["grain", "vbar0_unit", "bond_yield",
                                                   "bond_contact"], sort=False):
         shape = grain.replace("-bonded", "")

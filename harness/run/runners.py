@@ -339,7 +339,8 @@ def run_lammps(s: Setup) -> Run:
                 "max_chunks": s.max_chunks, "v_tol": V_TOL * m.v0, "imp_tol": IMP_TOL * s.I0,
                 "t_tail": s.t_tail, "forces": files["forces.txt"],
                 "watch": files["watch.txt"], "watch_every": every,
-                "final": files["final.dump"], "bonds_out": files["bonds.dump"],
+                "final": files["final.dump"],
+                **({"bonds_out": files["bonds.dump"]} if m.bonded else {}),
                 **bond, **s.mapped["contact"]})
     res = codes.run("lammps", args, cwd=work, log_path=os.path.join(work, "log"),
                     timeout=TIMEOUT_S, np=s.np_)

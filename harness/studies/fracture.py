@@ -95,7 +95,7 @@ SPREAD_EPS_F = (0.001, 0.01, 0.1)
 # the readings of section 4 that a figure can be run under (issue 16; the readings study
 # compares them at one vbar0): named options, their defaults left out of the cases' options,
 # so that the default reading's cases are the figures' own
-READING_NAMES = ("vbar0_unit", "bond_yield", "bond_contact")
+from ..model.specs import READING_DEFAULTS, READING_NAMES  # noqa: E402,F401
 
 
 def parse_reading(items) -> tuple:
@@ -318,9 +318,7 @@ def table(cases: List[sweep.Case], summaries: List[dict]) -> pd.DataFrame:
             "Kb_bar": m.Kb_bar if bonded else np.nan,
             "dp_over_db": m.dp_over_db if bonded else np.nan,
             "dt_over_te": m.dt_over_te,
-            "vbar0_unit": m.options.get("vbar0_unit", "yield") if bonded else "",
-            "bond_yield": m.options.get("bond_yield", "hinge") if bonded else "",
-            "bond_contact": m.options.get("bond_contact", "replace") if bonded else "",
+            **{n: m.options.get(n, d) if bonded else "" for n, d in READING_DEFAULTS.items()},
             "status": s["status"],
             "IT_over_I0": s.get("IT_over_I0", np.nan),
             "IT_z_minus_y_over_I0": s.get("IT_z_over_I0", np.nan) - s.get("IT_y_over_I0", np.nan),

@@ -57,7 +57,7 @@ DECKS = {
                                              ("forces", "watch", "final", "bonds_out")),
     # rigid rods in LAMMPS (fix rigid/small), the third rigid-grain code
     "lammps_decks/in.slug_impact": ("lammps", sweep.Case("lammps", "rod3", 45.0, 1.0, "smoke"),
-                                    ("forces", "watch", "final", "bonds_out")),
+                                    ("forces", "watch", "final")),
 }
 
 ALL = sorted(DECKS) + sorted(CHECKS)

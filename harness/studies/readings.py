@@ -28,6 +28,7 @@ import numpy as np
 import pandas as pd
 
 from . import fracture, sweep
+from ..model.specs import READING_DEFAULTS, with_reading_columns
 from ..io import RESULTS, atomic_write, out_path, read_table
 
 TABLE = os.path.join(RESULTS, "readings", "readings.csv")   # what the report reads
@@ -61,9 +62,8 @@ def table(cs, summaries) -> pd.DataFrame:
     for c, s in zip(cs, summaries):
         o = dict(c.options)
         b = s.get("energy_budget") or {}
-        rows.append({"grain": c.grain, "vbar0_unit": o.get("vbar0_unit", "yield"),
-                     "bond_yield": o.get("bond_yield", "hinge"),
-                     "bond_contact": o.get("bond_contact", "replace"), "v0": c.model.v0,
+        rows.append({"grain": c.grain, **{n: o.get(n, d) for n, d in READING_DEFAULTS.items()},
+                     "v0": c.model.v0,
                      "eps_f": dict(c.overrides)["eps_f"], "status": s.get("status"),
                      "psi": s.get("psi", np.nan), "IT_over_I0": s.get("IT_over_I0", np.nan),
                      "plastic_work_over_ke0": b.get("plastic_work_over_ke0", np.nan),
@@ -84,8 +84,7 @@ def plot(df: pd.DataFrame, path: str) -> None:
              ("yield", "fibre", "sum"): ("s--", "tab:blue"),
              ("contact", "hinge", "sum"): ("o-", "tab:red"),
              ("contact", "fibre", "sum"): ("s--", "tab:red")}
-    if "bond_contact" not in df:   # a table from before the contact was a reading
-        df = df.assign(bond_contact="replace")
+    df = with_reading_columns(df)
     for ax, shape in zip(axes, SHAPES):
         d = df[(df.grain == shape + "-bonded") & (df.status == "ok")]
         for (u, y, c), (mk, col) in style.items():
