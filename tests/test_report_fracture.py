@@ -149,3 +149,53 @@ def test_reading_cli_refuses_before_running(tmp_path, monkeypatch):
         with pytest.raises(SystemExit) as e:
             fracture.main(argv)
         assert e.value.code == 2
+
+
+def _readings_cases(psi_rule):
+    """a made-up readings table: every reading of the study, every eps_f, rods and cubes;
+    psi_rule(unit, yield, contact, shape, eps_f) -> psi (None: not run yet)"""
+    from harness.studies.readings import READINGS
+    rows = []
+    for shape, v41, vapp in (("rod3", 19.99, 177.13), ("cube8", 23.54, 208.59)):
+        for u, y, c in READINGS:
+            for e in EPS_F:
+                p = psi_rule(u, y, c, shape, e)
+                rows.append({"grain": shape + "-bonded", "vbar0_unit": u, "bond_yield": y,
+                             "bond_contact": c, "v0": v41 if u == "yield" else vapp,
+                             "eps_f": e, "status": "not run" if p is None else "ok",
+                             "psi": np.nan if p is None else p, "IT_over_I0": 0.79,
+                             "plastic_work_over_ke0": 0.05})
+    return pd.DataFrame(rows)
+
+
+def test_conclusion_names_the_readings_that_reproduce_each_psi_statement():
+    """a reading that gives the paper's rod curve (100% at 0.1%, 30% at 200%) is named as
+    reproducing every rod psi statement, one that gives 0 at 200% is not, and a cube reading
+    that has not run is left undecided, never counted either way"""
+    from harness.report import fracture_conclusion as fc
+    from harness.report.fracture_checks import readings_checks
+
+    def rule(u, y, c, shape, e):
+        if shape == "cube8":
+            return None if u == "contact" else 0.0
+        if u == "contact" and y == "hinge":
+            return 1.0 if e < 0.3 else 0.3
+        return 0.5 if e < 0.01 else 0.0
+    r = _readings_cases(rule)
+    rt = readings_checks(r, lambda shape, v0, e: min(1.0, (v0 / 20.0) ** 2 * 0.06))
+    checks = pd.DataFrame({"paper": list(fc.PSI_STATEMENTS) + ["rods: I_T/I0 about 10% below "
+                                                               "the rigid value for eps_f < 10%"],
+                           "verdict": ["differs", "differs", "agrees", "differs"]})
+    t = fc.table(checks, rt)
+    rods = t.set_index("paper")["readings that reproduce it (LAMMPS plugin)"]
+    assert rods["rods: psi near 100% at low eps_f"] == "Appendix unit, hinge, sum"
+    assert rods["rods: psi still ~30% at eps_f = 200% for vbar0 = 0.226"] == \
+        "Appendix unit, hinge, sum"
+    cube = t.set_index("paper").loc["cubes: psi decreases strongly as eps_f grows"]
+    assert cube["readings that reproduce it (LAMMPS plugin)"] == "none"
+    assert "not run yet: Appendix unit, hinge, sum; Appendix unit, fibre, sum" in \
+        cube["readings that do not"]
+    text = "\n".join(fc.summary(t, r, rt, rigid_100=0.83))
+    assert "reproduced under Appendix unit, hinge, sum (smoke" in text
+    assert "not yet decided: Appendix unit, hinge, sum; Appendix unit, fibre, sum" in text
+    assert "-4.8%" in text       # 0.79 against the rigid 0.83

@@ -19,10 +19,12 @@ import numpy as np
 import pandas as pd
 
 from .figures_fracture import who
-from ..studies.fracture import A1_V_OVER_KN, EPS_F, VBAR0, table_path
+from ..studies.fracture import A1_V_OVER_KN, EPS_F, RIGID_REF_V0, VBAR0, table_path
 from .fracture_checks import NOISE_K, SHAPES, at_vbar0, paper_checks
 from .tables import md as _md
-from .fracture_energy import budget_md, budget_note, energy_bounds, measured_budget, readings
+from .fracture_conclusion import markdown as conclusion_md
+from .fracture_energy import (budget_md, budget_note, energy_bounds, measured_budget, readings,
+                              readings_table)
 from ..io import REPO, RESULTS, atomic_write, out_path
 from ..model.params import BONDED_DT_OVER_TE, make_model
 
@@ -242,12 +244,19 @@ def cross_code(df, shape, spread) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
+def _rigid_at(d: pd.DataFrame, v0: float) -> float:
+    """the rigid grains' I_T/I0 at v0, the mean over the codes that ran them"""
+    r = d[(d.failure == "rigid") & (d.status == "ok") & np.isclose(d.v0, v0)] if len(d) else d
+    return float(r.IT_over_I0.mean()) if len(r) else float("nan")
+
+
 def write() -> str:
     import jinja2
     tables = {f: read(f) for f in ("fig9", "fig11", "figA1")}
     d9, d11, dA1 = (without_plugin_elastic(tables[f]) for f in ("fig9", "fig11", "figA1"))
     spread = seed_spread()
     readings_md = readings()
+    r_cases, r_checks = readings_table()
     two = two_lammps(tables)
     m = make_model(grain="rod3-bonded")
     checks = paper_checks(d9, d11, dA1, spread, dA1_plugin=tables["figA1"])
@@ -294,6 +303,7 @@ def write() -> str:
         if len(exp) else float("nan"),
         bounds=_md(energy_bounds()), budget=budget_md(measured_budget(tables)),
         readings=readings_md[0], readings_note=readings_md[1],
+        conclusion=conclusion_md(checks, r_cases, r_checks, _rigid_at(d9, RIGID_REF_V0)),
         budget_note=budget_note(measured_budget(tables)),
         n_agree=int((checks.verdict == "agrees").sum()) if len(checks) else 0,
         n_checks=int((checks.verdict != "not resolved").sum()) if len(checks) else 0,

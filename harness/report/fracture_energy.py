@@ -73,17 +73,25 @@ def energy_bounds() -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
-def readings() -> tuple:
-    """the readings study's table (results/readings/readings.csv) judged statement by
-    statement, and the sentence that sums it up"""
+def readings_table():
+    """(the readings study's cases, their statements judged) from
+    results/readings/readings.csv; (None, None) where it has not run"""
     from ..model.bonds import energy_bound
     from .fracture_checks import readings_checks
     from ..studies.readings import TABLE as path
     if not os.path.exists(path):
-        return "(the readings study has not run: `make readings`)", ""
+        return None, None
     r = pd.read_csv(path)
-    t = readings_checks(r, lambda shape, v0, e: energy_bound(
+    return r, readings_checks(r, lambda shape, v0, e: energy_bound(
         make_model(grain=shape + "-bonded", v0=v0, eps_f=e))["psi_max"])
+
+
+def readings() -> tuple:
+    """the readings study's table (results/readings/readings.csv) judged statement by
+    statement, and the sentence that sums it up"""
+    r, t = readings_table()
+    if r is None:
+        return "(the readings study has not run: `make readings`)", ""
     if not len(t):
         return "(no finished case in results/readings/readings.csv yet)", ""
     done = int((r.status == "ok").sum())

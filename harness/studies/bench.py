@@ -41,6 +41,7 @@ Run it on an otherwise idle machine: the numbers are timings.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import os
 import platform
 import sys
@@ -82,6 +83,12 @@ TUNE_CHECK = [("liggghts", {"binsize_over_dp": 1.3}, [("cube8", "study"), ("sphe
 PROFILE_SCENES = [("sphere", "study"), ("sphere", "paper"), ("rod3", "study"),
                   ("cube8", "study")]
 PROFILE = (("profile", 1),)     # the tuning slot of a profiled run (no setting is changed)
+# the "watch" part (issue 18): the paper-scale case that misses its target, on the machine of
+# the day, with the run watch reduced every step (as before the cut) and sampled (the decks
+# now), and the one neighbour setting not yet tried on it, all three back to back
+WATCH_SCENES = [("liggghts", "cube8", "paper")]
+WATCH_VARIANTS = ((("sampled", 1),), (("sampled", 1), ("skin_over_dp", 0.5)),
+                  (("watch_every", 1),))
 
 
 def _machine() -> str:
@@ -149,6 +156,9 @@ def plan(parts, scales, grains, repeats, paper_repeats):
                  for k in range(paper_repeats if sc == "paper" else repeats)]
     if "grains" in parts:
         todo += [(c, "sphere", "paper", 1, n, 0, ()) for n in STACKS for c in sweep.CODES]
+    if "watch" in parts:
+        todo += [(c, g, sc, 1, 1, 0, v) for c, g, sc in WATCH_SCENES
+                 if g in grains and sc in scales for v in WATCH_VARIANTS]
     if "profile" in parts:
         todo += [(c, g, sc, 1, 1, 0, PROFILE) for g, sc in PROFILE_SCENES
                  if g in grains and sc in scales for c in sweep.CODES]
@@ -157,6 +167,22 @@ def plan(parts, scales, grains, repeats, paper_repeats):
         # never at paper scale (hours per case here); study scale once
         todo += cost(bonded, small, lambda sc: repeats if sc == "smoke" else 1)
     return todo
+
+
+WATCH_SLOTS = ("sampled", "watch_every")   # the watch part's labels, not tuning settings
+
+
+@contextlib.contextmanager
+def _watch_every(every):
+    """the runners' run watch every ``every`` steps (None: as the decks have it)"""
+    from ..run import runners
+    keep = runners.watch_steps
+    if every:
+        runners.watch_steps = lambda m: int(every)
+    try:
+        yield
+    finally:
+        runners.watch_steps = keep
 
 
 def _stacked(case: sweep.Case, n: int):
@@ -232,12 +258,14 @@ def run(parts, scales, grains, repeats: int, paper_repeats: int, max_case_s=None
             extra = {"case_key": case.key(), "bench": {"stack": stack, "ranks": ranks}}
             kw = {"np": ranks}
             if tune != PROFILE:
-                kw["tuning"] = dict(tune) or None
+                kw["tuning"] = {n: v for n, v in tune if n not in WATCH_SLOTS} or None
             elif code == "yade":      # LIGGGHTS' summaries carry its timers anyway
                 kw["yade_wrapper"] = "timed.py"
             if stack > 1:   # (the run's time bound follows the given packing's length)
                 kw["packing"] = _stacked(case, stack)
-            s = impact.run_case(code, case.grain, ALPHA, scale, case.model, out, extra=extra, **kw)
+            with _watch_every(dict(tune).get("watch_every")):
+                s = impact.run_case(code, case.grain, ALPHA, scale, case.model, out,
+                                    extra=extra, **kw)
             ran += 1
         if s.get("status") != "ok":
             progress(f"bench: {case.name} {tag}: {s.get('status')} ({s.get('reason')})")
@@ -292,6 +320,29 @@ def tuning_table(df: pd.DataFrame, spread: dict) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
+def watch_table(df: pd.DataFrame) -> pd.DataFrame:
+    """the watch part, per scene: CPU and I_T/I0 of each variant against the sampled decks'
+    (the same machine, back to back): the cut's speed-up, and the skin's on top of it"""
+    rows = []
+    for code, grain, scale in WATCH_SCENES:
+        d = df[(df.code == code) & (df.grain == grain) & (df.scale == scale)
+               & df.tuning.str.contains("sampled|watch_every", regex=True)]
+        base = d[d.tuning == "sampled = 1"]
+        if not len(base):
+            continue
+        t0, q0 = float(base.cpu_s.iloc[0]), float(base.IT_over_I0.iloc[0])
+        for r in d.itertuples():
+            rows.append({"code": code, "grain": grain, "scale": scale,
+                         "variant": {"sampled = 1": "watch sampled (the decks)",
+                                     "watch_every = 1": "watch every step (before the cut)"}.get(
+                                         r.tuning, r.tuning.replace("sampled = 1, ",
+                                                                    "watch sampled, ")),
+                         "cpu_s": r.cpu_s, "core_minutes": r.cpu_s / 60,
+                         "cpu_over_sampled": r.cpu_s / t0, "IT_over_I0": r.IT_over_I0,
+                         "IT_minus_sampled": r.IT_over_I0 - q0})
+    return pd.DataFrame(rows)
+
+
 # the error-against-run-time scene whose seed spread (seeds 1-3) judges a setting on a grain;
 # the spheres' scene is frictionless (the tightest spread measured), and a paper-scale check
 # is judged by the study-scale spread (no paper-scale seeds are run)
@@ -339,8 +390,9 @@ def medians(df: pd.DataFrame) -> pd.DataFrame:
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description="benchmark of each code on the identical case")
-    ap.add_argument("--parts", nargs="+", default=["cost", "ranks", "tune", "grains", "profile"],
-                    choices=("cost", "ranks", "tune", "grains", "profile"))
+    ap.add_argument("--parts", nargs="+",
+                    default=["cost", "ranks", "tune", "grains", "profile", "watch"],
+                    choices=("cost", "ranks", "tune", "grains", "profile", "watch"))
     ap.add_argument("--scales", nargs="+", default=list(SCALE_NAMES),
                     choices=SCALE_NAMES)
     ap.add_argument("--grains", nargs="+",
@@ -381,6 +433,10 @@ def main(argv=None) -> int:
     if len(tt):
         atomic_write(os.path.join(out, "tuning.csv"), tt.to_csv(index=False,
                                                                 float_format="%.5g"))
+    wt = watch_table(df)
+    if len(wt):
+        atomic_write(os.path.join(out, "watch_cut_paper.csv"),
+                     wt.to_csv(index=False, float_format="%.6g"))
     machines = _machines(args.kept_only)
     atomic_write(os.path.join(out, "machine.txt"), "\n".join(machines) + "\n")
     plot(med, os.path.join(out, "cost.png"), "; ".join(machines))

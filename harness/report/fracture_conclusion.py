@@ -1,0 +1,129 @@
+"""The fracture report's conclusion: every paper statement of section 4 and the Appendix, the
+verdict of the figures (section 4.1's reading, both plastic codes), the readings that
+reproduce it (the readings study, LAMMPS plugin), the energy bound, and what follows."""
+from __future__ import annotations
+
+import pandas as pd
+
+from .tables import md as _md
+
+# the figures' psi statements and the readings study's name for each
+PSI_STATEMENTS = {"rods: psi near 100% at low eps_f": ("rod3", "psi near 100% at low eps_f"),
+                  "rods: psi still ~30% at eps_f = 200% for vbar0 = 0.226":
+                  ("rod3", "psi ~30% at eps_f = 200%"),
+                  "cubes: psi decreases strongly as eps_f grows":
+                  ("cube8", "psi decreases strongly as eps_f grows")}
+UNIT = {"yield": "4.1's unit", "contact": "Appendix unit"}
+
+
+def _reading(r) -> str:
+    return f"{UNIT.get(r['vbar0 unit'], r['vbar0 unit'])}, {r['yield']}, {r['contact']}"
+
+
+def _codes(statement: str) -> str:
+    if "[lammps plugin]" in statement:
+        return "LAMMPS plugin"
+    if statement.startswith("appendix"):
+        return "LAMMPS bpm"
+    return "YADE, LAMMPS (plugin; bpm for the brittle limit)"
+
+
+def table(checks: pd.DataFrame, rt) -> pd.DataFrame:
+    """one row per statement: the figures' verdict, the readings that reproduce it and
+    those that do not (finished cases only), the lowest bound at 200% of the readings"""
+    rows = []
+    for c in checks.itertuples():
+        row = {"paper": c.paper, "figures (4.1's unit, hinge, replace)": c.verdict,
+               "codes": _codes(c.paper)}
+        key = PSI_STATEMENTS.get(c.paper)
+        if key is None or rt is None or not len(rt):
+            row.update({"readings that reproduce it (LAMMPS plugin)": "-",
+                        "readings that do not": "-", "bound at 200% (%)": "-"})
+        else:
+            d = rt[(rt.grain == key[0]) & (rt.statement == key[1])]
+            yes = [_reading(r) for _, r in d.iterrows() if r.verdict == "agrees"]
+            no = [_reading(r) for _, r in d.iterrows() if r.verdict == "differs"]
+            from ..studies.readings import READINGS
+            seen = {_reading(r) for _, r in d.iterrows()}
+            open_ = [_reading(r) for _, r in d.iterrows()
+                     if r.verdict not in ("agrees", "differs")] + [
+                k for k in (_reading({"vbar0 unit": u, "yield": y, "contact": c})
+                            for u, y, c in READINGS) if k not in seen]
+            row["readings that reproduce it (LAMMPS plugin)"] = "; ".join(yes) or "none"
+            row["readings that do not"] = ("; ".join(no) or "none") + (
+                f" (not run yet: {'; '.join(open_)})" if open_ else "")
+            b = {UNIT[u]: v for u, v in zip(d["vbar0 unit"], d["bound at 200% (%)"])}
+            row["bound at 200% (%)"] = ", ".join(f"{k} {v:.0f}" for k, v in b.items()) or "-"
+        rows.append(row)
+    return pd.DataFrame(rows)
+
+
+def _low_eps_it(r: pd.DataFrame, reading: str, shape: str = "rod3") -> float:
+    """I_T/I0 of a reading's finished cases below eps_f = 10% (the paper's 'eps_f < 10%')"""
+    d = r[(r.grain == shape + "-bonded") & (r.status == "ok") & (r.eps_f < 0.1)]
+    d = d[[_reading({"vbar0 unit": u, "yield": y, "contact": c}) == reading
+           for u, y, c in zip(d.vbar0_unit, d.bond_yield, d.bond_contact)]]
+    return float(d.IT_over_I0.mean()) if len(d) else float("nan")
+
+
+def summary(t: pd.DataFrame, r, rt, rigid_100) -> list:
+    """the conclusion's sentences, from the verdicts; r: the readings study's cases, rt: its
+    statements judged, rigid_100: the rigid rods' I_T/I0 at 100 m/s (Fig. 9's reference)"""
+    fig = t["figures (4.1's unit, hinge, replace)"]
+    out = [f"The figures (section 4.1's velocity unit, a plastic hinge per mode, the contact "
+           f"replaced by the connector; YADE and the LAMMPS plugin agree) reproduce "
+           f"{int((fig == 'agrees').sum())} of the {int((fig != 'not resolved').sum())} "
+           f"statements resolved at the smoke scale ({int((fig == 'not resolved').sum())} "
+           f"more are within its noise)."]
+    if rt is None or not len(rt):
+        return out + ["The readings study has not run (`make readings`)."]
+    b41 = rt[(rt["vbar0 unit"] == "yield") & (rt.statement == "psi ~30% at eps_f = 200%")]
+    if len(b41):
+        out.append(f"Under section 4.1's unit no energy-conserving model can reach the rods' "
+                   f"~30% at eps_f = 200%: the slug's kinetic energy pays for at most "
+                   f"{b41['bound at 200% (%)'].iloc[0]:.0f}% (the energy bound), and every "
+                   f"reading in that unit gives 0 from eps_f = 10% on.")
+    rods = rt[rt.grain == "rod3"]
+    verdicts = {}
+    for _, q in rods.iterrows():
+        verdicts.setdefault(_reading(q), []).append(q.verdict)
+    full = [k for k, v in verdicts.items() if all(x == "agrees" for x in v)]
+    if full:
+        at200 = rods[rods.statement == "psi ~30% at eps_f = 200%"]
+        at200 = {_reading(q): q.here for _, q in at200.iterrows() if _reading(q) in full}
+        out.append("Every rod psi statement is reproduced under " + " and under ".join(full)
+                   + " (smoke scale, LAMMPS plugin, budgets closed): the paper's rod curve "
+                   "is what the Appendix's velocity unit gives, with the contact beside the "
+                   "connector. At eps_f = 200% they leave " + " and ".join(at200.values())
+                   + " against the paper's ~30%: the study scale (1,750 grains) tells whether "
+                   "that gap is the smoke slug's.")
+    for _, c in t[t.paper.str.startswith("cubes: psi")].iterrows():
+        no = c["readings that do not"]
+        pending = no.split("(not run yet: ")[1].rstrip(")") if "not run yet" in no else ""
+        out.append(f"Cubes, '{c.paper.split(': ', 1)[1]}': the figures "
+                   f"{'agree' if c.iloc[1] == 'agrees' else 'differ'} only by counting the "
+                   f"brittle limit as its low end (the brittle connector is not the "
+                   f"eps_f -> 0 limit of the plastic one); the plastic connector alone "
+                   f"reproduces it under: {c['readings that reproduce it (LAMMPS plugin)']}"
+                   + (f" (not yet decided: {pending})" if pending else "") + ".")
+    never = t[(fig == "differs") & ~t.paper.isin(PSI_STATEMENTS)]
+    if len(never):
+        it = {k: _low_eps_it(r, k) for k in verdicts if k.startswith(UNIT["contact"])}
+        it = {k: v for k, v in it.items() if v == v}
+        line = ("Not reproduced by the figures, and not a question of psi: "
+                + "; ".join(f"'{p}'" for p in never.paper) + ".")
+        if it and rigid_100 == rigid_100:
+            line += (" Under the Appendix's unit, where the rods fragment almost fully below "
+                     "eps_f = 10%, their I_T/I0 is " + ", ".join(
+                         f"{v:.3f} ({k.split(', ', 1)[1]})" for k, v in it.items())
+                     + f" against {rigid_100:.3f} for rigid rods at 100 m/s ("
+                     + ", ".join(f"{100 * (v / rigid_100 - 1):+.1f}%" for v in it.values())
+                     + "; the paper about -10%): no reading tried moves I_T as much as the "
+                     "paper has it.")
+        out.append(line)
+    return out
+
+
+def markdown(checks: pd.DataFrame, r, rt, rigid_100: float) -> str:
+    t = table(checks, rt)
+    return _md(t) + "\n\n" + "\n".join(f"- {s}" for s in summary(t, r, rt, rigid_100))
