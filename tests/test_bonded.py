@@ -69,6 +69,9 @@ def test_intact_slow_broken_fast(code, grain, tmp_path):
     v_slow = 4.0 if (code, grain) == ("liggghts", "rod3") else 5.0
     slow = one_grain(code, grain + "-bonded", tmp_path / "slow", v_slow)
     assert slow["n_bonds_broken"] == 0 and slow["psi"] == 0.0
+    # a budget where the code has one, else the summary says why not (run/energy.py)
+    assert (slow.get("energy_budget") is None) == (code != "lammps")
+    assert ("energy_budget_not_measured" in slow) == (code != "lammps")
     fast = one_grain(code, grain + "-bonded", tmp_path / "fast", 100.0)
     assert fast["psi"] == 1.0
     if grain == "rod3":

@@ -27,6 +27,7 @@ from .fracture_energy import (budget_md, budget_note, energy_bounds, measured_bu
                               readings_table)
 from ..io import REPO, RESULTS, atomic_write, out_path
 from ..model.params import BONDED_DT_OVER_TE, make_model
+from ..run import energy
 
 TEMPLATES = os.path.join(REPO, "templates")
 Q = {"IT_over_I0": "I_T/I0", "IT_z_minus_y_over_I0": "(I_T^z - I_T^y)/I0", "psi": "psi"}
@@ -305,6 +306,7 @@ def write() -> str:
         readings=readings_md[0], readings_note=readings_md[1],
         conclusion=conclusion_md(checks, r_cases, r_checks, _rigid_at(d9, RIGID_REF_V0)),
         budget_note=budget_note(measured_budget(tables)),
+        not_measured=energy.NOT_MEASURED,
         n_agree=int((checks.verdict == "agrees").sum()) if len(checks) else 0,
         n_checks=int((checks.verdict != "not resolved").sum()) if len(checks) else 0,
         n_statements=len(checks))

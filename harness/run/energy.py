@@ -69,6 +69,17 @@ def budget(e: dict, measured_release: bool) -> dict:
     return out
 
 
+# why a bonded run in these codes carries no budget (docs/code-facts.md)
+NOT_MEASURED = {
+    "yade": "YADE's ViscEl contact law tracks no dissipation (O.energy holds no dashpot or "
+            "friction work), and summing their power over the interactions in the scene's "
+            "Python every step would cost many times the run (not tried)",
+    "liggghts": "LIGGGHTS_Flexible_Fibers adds each step's dashpot force to a per-atom vector "
+                "but never turns it into energy (fix calculate/wall_dissipated_energy is an "
+                "empty stub), and bond_gran tracks none: a budget needs a patch not written",
+}
+
+
 def verdict(b: dict | None) -> tuple[str, str]:
     """('', '') when the budget closes or cannot be judged, else ('unstable', why)"""
     if b is None or b["closes"] is None:

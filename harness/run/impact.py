@@ -238,6 +238,8 @@ def _run_case(code, grain, alpha, scale, model, out_dir, max_time_over_L, snap_t
                                      f"{summary['energy_bound']['psi_max']:.4g} the slug's "
                                      "kinetic energy can pay for (bonds.energy_bound)")
     summary.update(r.summary)
+    if m.bonded and summary.get("energy_budget") is None and code in energy.NOT_MEASURED:
+        summary["energy_budget_not_measured"] = energy.NOT_MEASURED[code]
     if m.bonded and summary["status"] == "ok":   # an energy budget that stays open (run/energy.py)
         status, why = energy.verdict(summary.get("energy_budget"))
         if status:
