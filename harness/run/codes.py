@@ -107,6 +107,27 @@ def env_for(code: str) -> dict:
 
 
 @functools.lru_cache(maxsize=None)
+@functools.lru_cache(maxsize=None)
+def machine() -> str:
+    """the CPU, core count, memory and kernel a run is made on: part of its provenance (a
+    rigid-grain realisation is bit for bit only on the same CPU model, docs/code-facts.md)"""
+    import platform
+    cpu = platform.processor() or platform.machine()
+    try:
+        with open("/proc/cpuinfo") as f:
+            cpu = next(line.split(":", 1)[1].strip() for line in f if "model name" in line)
+    except (OSError, StopIteration):
+        pass
+    mem = ""
+    try:
+        with open("/proc/meminfo") as f:
+            kb = int(next(line.split()[1] for line in f if line.startswith("MemTotal")))
+        mem = f", {kb / 2 ** 20:.0f} GiB"
+    except (OSError, StopIteration, ValueError):
+        pass
+    return f"{cpu}, {os.cpu_count()} cores{mem}, {platform.system()} {platform.release()}"
+
+
 def version(code: str) -> str:
     exe = executable(code)
     if code == "yade":

@@ -203,7 +203,8 @@ def _run_case(code, grain, alpha, scale, model, out_dir, max_time_over_L, snap_t
     tail = tail_of(r, s.chunk, dt)
     status, reason, tol_overlap = verdict(m, r, watch, tail, balance)
     summary = {
-        "code": code, "code_version": r.version, "binary": r.res.binary, "grain": grain, "alpha_deg": alpha,
+        "code": code, "code_version": r.version, "binary": r.res.binary,
+        "machine": codes.machine(), "grain": grain, "alpha_deg": alpha,
         "scale": scale, "parameters": m.record(code), "seed": s.spec.seed, "packing": src,
         "packing_key": s.spec.key(), "dt": dt, "dt_over_te": m.dt_over_te,
         "steps": int(f.step.max()), "n_grains": r.n_atoms // (s.p.n_sub // s.p.n_grains),

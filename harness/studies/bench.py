@@ -43,7 +43,6 @@ from __future__ import annotations
 import argparse
 import contextlib
 import os
-import platform
 import sys
 import time
 
@@ -51,6 +50,7 @@ import numpy as np
 import pandas as pd
 
 from . import sweep
+from ..run import codes
 from ..report.bench_tables import (GROUP, engine_times, local_scaling,  # noqa: F401
                            profile_table, scaling, study_seed_spread)
 from ..report.bench_tables import medians as _medians
@@ -83,29 +83,17 @@ TUNE_CHECK = [("liggghts", {"binsize_over_dp": 1.3}, [("cube8", "study"), ("sphe
 PROFILE_SCENES = [("sphere", "study"), ("sphere", "paper"), ("rod3", "study"),
                   ("cube8", "study")]
 PROFILE = (("profile", 1),)     # the tuning slot of a profiled run (no setting is changed)
-# the "watch" part (issue 18): the paper-scale case that misses its target, on the machine of
-# the day, with the run watch reduced every step (as before the cut) and sampled (the decks
-# now), and the one neighbour setting not yet tried on it, all three back to back
-WATCH_SCENES = [("liggghts", "cube8", "paper")]
-WATCH_VARIANTS = ((("sampled", 1),), (("sampled", 1), ("skin_over_dp", 0.5)),
-                  (("watch_every", 1),))
+# the "watch" part (issue 18): the paper-scale cases on the machine of the day, with the run
+# watch sampled (the decks now) and reduced every step (as before the cut), back to back
+# (WATCH_VARIANTS: other settings per grain, none yet)
+SAMPLED, EVERY_STEP = (("sampled", 1),), (("watch_every", 1),)
+WATCH_SCENES = [("liggghts", "sphere", "paper"), ("liggghts", "rod3", "paper"),
+                ("liggghts", "cube8", "paper")]
+WATCH_VARIANTS: dict = {}
 
 
 def _machine() -> str:
-    cpu = platform.processor() or platform.machine()
-    try:
-        with open("/proc/cpuinfo") as f:
-            cpu = next(line.split(":", 1)[1].strip() for line in f if "model name" in line)
-    except (OSError, StopIteration):
-        pass
-    mem = ""
-    try:
-        with open("/proc/meminfo") as f:
-            kb = int(next(line.split()[1] for line in f if line.startswith("MemTotal")))
-        mem = f", {kb / 2 ** 20:.0f} GiB"
-    except (OSError, StopIteration, ValueError):
-        pass
-    return f"{cpu}, {os.cpu_count()} cores{mem}, {platform.system()} {platform.release()}"
+    return codes.machine()
 
 
 def _codes(grain: str):
@@ -158,7 +146,8 @@ def plan(parts, scales, grains, repeats, paper_repeats):
         todo += [(c, "sphere", "paper", 1, n, 0, ()) for n in STACKS for c in sweep.CODES]
     if "watch" in parts:
         todo += [(c, g, sc, 1, 1, 0, v) for c, g, sc in WATCH_SCENES
-                 if g in grains and sc in scales for v in WATCH_VARIANTS]
+                 if g in grains and sc in scales
+                 for v in WATCH_VARIANTS.get(g, (SAMPLED, EVERY_STEP))]
     if "profile" in parts:
         todo += [(c, g, sc, 1, 1, 0, PROFILE) for g, sc in PROFILE_SCENES
                  if g in grains and sc in scales for c in sweep.CODES]
@@ -296,7 +285,8 @@ def tuning_table(df: pd.DataFrame, spread: dict) -> pd.DataFrame:
     scenes = {(TUNE_GRAIN, TUNE_SCALE)} | {gs for _, _, sc in TUNE_CHECK for gs in sc}
     in_scene = np.array([(g, sc) in scenes for g, sc in zip(df.grain, df.scale)], bool)
     d = df[in_scene & (df["stack"] == 1).to_numpy() & (df.ranks == 1).to_numpy()
-           & (df.tuning != "profile").to_numpy()]
+           & (df.tuning != "profile").to_numpy()
+           & ~df.tuning.str.contains("|".join(WATCH_SLOTS)).to_numpy()]   # (watch_table's)
     rows = []
     for (code, grain, scale), dc in d.groupby(["code", "grain", "scale"]):
         base = dc[dc.tuning == "default"]
