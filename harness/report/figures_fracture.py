@@ -65,8 +65,9 @@ def plot_eps_f(df: pd.DataFrame, shape: str, quantity: str, path: str, title: st
                 for fail, x in (("brittle", lo), ("elastic", hi)):
                     d = at[(at.failure == fail) & (at.who == code)]
                     if len(d):
+                        # one legend entry per code: the two limits differ by their side
                         ax.plot([x] * len(d), f * d[q], mk, color=col, mfc="none", ms=8,
-                                label=f"{fail} limit, {code}")
+                                label=f"{code} limits: brittle (left), elastic (right)")
             sp = spread[np.isclose(spread.v0, v0) & (spread.failure == "plastic")]
             if len(sp):
                 ax.plot(pct * sp.eps_f, f * sp[q], "x", color=col, ms=6,
