@@ -155,3 +155,19 @@ def test_liggghts_timers_summed_over_chunks():
     assert t == pytest.approx({"Pair": 0.2, "Neigh": 0.1, "Comm": 0.02, "Outpt": 0.002,
                                "Other": 0.678})
     assert impact.liggghts_timers("no table") == {}
+
+
+def test_watch_part_pairs_each_paper_case_and_its_table_compares_them():
+    """the watch part runs each paper-scale LIGGGHTS case twice (watch sampled, every step),
+    and its table gives the every-step run's cost against the sampled one's"""
+    import pandas as pd
+    from harness.studies import bench
+    todo = bench.plan(["watch"], ["paper"], ["sphere", "rod3", "cube8"], 3, 1)
+    assert [(t[1], t[6]) for t in todo] == [(g, v) for g in ("sphere", "rod3", "cube8")
+                                            for v in (bench.SAMPLED, bench.EVERY_STEP)]
+    assert bench.plan(["watch"], ["study"], ["cube8"], 3, 1) == []
+    df = pd.DataFrame({"code": "liggghts", "grain": "cube8", "scale": "paper",
+                       "tuning": ["sampled = 1", "watch_every = 1", "default"],
+                       "cpu_s": [100.0, 125.0, 90.0], "IT_over_I0": [0.79, 0.79, 0.78]})
+    t = bench.watch_table(df)
+    assert list(t.cpu_over_sampled) == [1.0, 1.25] and list(t.IT_minus_sampled) == [0.0, 0.0]

@@ -1,6 +1,7 @@
 """``make bench``: what a case costs in each code -> results/bench/.
 
-    python -m harness bench [--parts cost ranks tune grains profile] [--scales smoke study paper]
+    python -m harness bench [--parts cost ranks tune grains profile watch]
+                            [--scales smoke study paper]
                             [--grains sphere rod3 cube8 rod3-bonded rod3-bonded-plastic]
                             [--repeats 3]
                             [--paper-repeats 1] [--max-case-s S]
@@ -8,7 +9,7 @@
 The same scene per code, grain and scale: the 45 deg target, mu_T = 1, packing seed 1, dt =
 t_e/10 (rigid grains, YADE and LIGGGHTS) or the bonded rods of Fig. 9 at vbar0 = 0.226 and
 t_e/40: its brittle limit (YADE, LAMMPS bpm/rotational, LIGGGHTS bond_gran) and its plastic
-connectors at eps_f = 10% (rod3-bonded-plastic: YADE, the LAMMPS plugin). Five parts, run in
+connectors at eps_f = 10% (rod3-bonded-plastic: YADE, the LAMMPS plugin). Six parts, run in
 this order:
 
 - cost: every code x grain x scale, ``repeats`` times (medians quoted; paper scale
@@ -26,6 +27,9 @@ this order:
   timers: YADE's engine timers (yade_scripts/timed.py), LIGGGHTS' own breakdown (every
   LIGGGHTS summary has it, code_timers_s): where the time goes, per part and per step and
   grain (profile.csv).
+- watch: the paper-scale LIGGGHTS cases with the run watch sampled (the decks) and reduced
+  every step (as before issue 18's cut), back to back on the machine of the day
+  (watch_cut_paper.csv: the cut's speed-up, momenta compared).
 
 Per run: wall and CPU seconds of the code's process (all ranks), its peak memory, the steps and
 sub-particles (hence sub-particle-steps per second), and the harness' own time outside the
@@ -144,13 +148,13 @@ def plan(parts, scales, grains, repeats, paper_repeats):
                  for k in range(paper_repeats if sc == "paper" else repeats)]
     if "grains" in parts:
         todo += [(c, "sphere", "paper", 1, n, 0, ()) for n in STACKS for c in sweep.CODES]
+    if "profile" in parts:
+        todo += [(c, g, sc, 1, 1, 0, PROFILE) for g, sc in PROFILE_SCENES
+                 if g in grains and sc in scales for c in sweep.CODES]
     if "watch" in parts:
         todo += [(c, g, sc, 1, 1, 0, v) for c, g, sc in WATCH_SCENES
                  if g in grains and sc in scales
                  for v in WATCH_VARIANTS.get(g, (SAMPLED, EVERY_STEP))]
-    if "profile" in parts:
-        todo += [(c, g, sc, 1, 1, 0, PROFILE) for g, sc in PROFILE_SCENES
-                 if g in grains and sc in scales for c in sweep.CODES]
     bonded = [g for g in (BONDED, BONDED_PLASTIC) if g in grains]
     if "cost" in parts and bonded:
         # never at paper scale (hours per case here); study scale once
@@ -312,11 +316,11 @@ def tuning_table(df: pd.DataFrame, spread: dict) -> pd.DataFrame:
 
 def watch_table(df: pd.DataFrame) -> pd.DataFrame:
     """the watch part, per scene: CPU and I_T/I0 of each variant against the sampled decks'
-    (the same machine, back to back): the cut's speed-up, and the skin's on top of it"""
+    (the same machine, back to back): the cut's speed-up, and any other setting's on top"""
     rows = []
     for code, grain, scale in WATCH_SCENES:
         d = df[(df.code == code) & (df.grain == grain) & (df.scale == scale)
-               & df.tuning.str.contains("sampled|watch_every", regex=True)]
+               & df.tuning.str.contains("|".join(WATCH_SLOTS), regex=True)]
         base = d[d.tuning == "sampled = 1"]
         if not len(base):
             continue
