@@ -159,6 +159,8 @@ def with_reading_columns(df):
     """a table with every reading's column: one from before a reading had its column ran
     under that reading's default"""
     return df.assign(**{n: d for n, d in READING_DEFAULTS.items() if n not in df})
+
+
 # the LAMMPS bond style each failure model gets unless lammps_bond is given; a summary's record
 # leaves lammps_bond out where it is this default and the code is not LAMMPS (Model.record), so
 # that the keys of cases that never chose it stay as they were

@@ -256,8 +256,9 @@ def write() -> str:
     tables = {f: read(f) for f in ("fig9", "fig11", "figA1")}
     d9, d11, dA1 = (without_plugin_elastic(tables[f]) for f in ("fig9", "fig11", "figA1"))
     spread = seed_spread()
-    readings_md = readings()
     r_cases, r_checks = readings_table()
+    readings_md = readings(r_cases, r_checks)
+    budget = measured_budget(tables)
     two = two_lammps(tables)
     m = make_model(grain="rod3-bonded")
     checks = paper_checks(d9, d11, dA1, spread, dA1_plugin=tables["figA1"])
@@ -302,10 +303,10 @@ def write() -> str:
         checks=_md(checks), cumulative=_md(exp) if len(exp) else "",
         max_dpsi=float((exp["psi (cumulative axial)"] - exp["psi (Fig. 9)"]).abs().max())
         if len(exp) else float("nan"),
-        bounds=_md(energy_bounds()), budget=budget_md(measured_budget(tables)),
+        bounds=_md(energy_bounds()), budget=budget_md(budget),
         readings=readings_md[0], readings_note=readings_md[1],
         conclusion=conclusion_md(checks, r_cases, r_checks, _rigid_at(d9, RIGID_REF_V0)),
-        budget_note=budget_note(measured_budget(tables)),
+        budget_note=budget_note(budget),
         not_measured=energy.NOT_MEASURED,
         n_agree=int((checks.verdict == "agrees").sum()) if len(checks) else 0,
         n_checks=int((checks.verdict != "not resolved").sum()) if len(checks) else 0,

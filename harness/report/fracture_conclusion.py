@@ -3,8 +3,11 @@ verdict of the figures (section 4.1's reading, both plastic codes), the readings
 reproduce it (the readings study, LAMMPS plugin), the energy bound, and what follows."""
 from __future__ import annotations
 
+import math
+
 import pandas as pd
 
+from ..studies.readings import READINGS
 from .tables import md as _md
 
 # the figures' psi statements and the readings study's name for each
@@ -14,10 +17,28 @@ PSI_STATEMENTS = {"rods: psi near 100% at low eps_f": ("rod3", "psi near 100% at
                   "cubes: psi decreases strongly as eps_f grows":
                   ("cube8", "psi decreases strongly as eps_f grows")}
 UNIT = {"yield": "4.1's unit", "contact": "Appendix unit"}
+FIGURES = "figures (4.1's unit, hinge, replace)"    # the column of the figures' verdict
+
+
+def _label(unit, yield_, contact) -> str:
+    return f"{UNIT.get(unit, unit)}, {yield_}, {contact}"
 
 
 def _reading(r) -> str:
-    return f"{UNIT.get(r['vbar0 unit'], r['vbar0 unit'])}, {r['yield']}, {r['contact']}"
+    """the label of a row of fracture_checks.readings_checks"""
+    return _label(r["vbar0 unit"], r["yield"], r["contact"])
+
+
+def _verdicts(rt: pd.DataFrame, key) -> tuple:
+    """(agree, differ, not run yet): the readings' labels for one psi statement, every reading
+    of the study in one of them"""
+    d = rt[(rt.grain == key[0]) & (rt.statement == key[1])]
+    yes = [_reading(r) for _, r in d.iterrows() if r.verdict == "agrees"]
+    no = [_reading(r) for _, r in d.iterrows() if r.verdict == "differs"]
+    seen = {_reading(r) for _, r in d.iterrows()}
+    open_ = [_reading(r) for _, r in d.iterrows() if r.verdict not in ("agrees", "differs")]
+    open_ += [k for k in (_label(*rd) for rd in READINGS) if k not in seen]
+    return yes, no, open_
 
 
 def _codes(statement: str) -> str:
@@ -30,25 +51,17 @@ def _codes(statement: str) -> str:
 
 def table(checks: pd.DataFrame, rt) -> pd.DataFrame:
     """one row per statement: the figures' verdict, the readings that reproduce it and
-    those that do not (finished cases only), the lowest bound at 200% of the readings"""
+    those that do not (finished cases only) or have not run, the bound at 200% per unit"""
     rows = []
     for c in checks.itertuples():
-        row = {"paper": c.paper, "figures (4.1's unit, hinge, replace)": c.verdict,
-               "codes": _codes(c.paper)}
+        row = {"paper": c.paper, FIGURES: c.verdict, "codes": _codes(c.paper)}
         key = PSI_STATEMENTS.get(c.paper)
         if key is None or rt is None or not len(rt):
             row.update({"readings that reproduce it (LAMMPS plugin)": "-",
                         "readings that do not": "-", "bound at 200% (%)": "-"})
         else:
+            yes, no, open_ = _verdicts(rt, key)
             d = rt[(rt.grain == key[0]) & (rt.statement == key[1])]
-            yes = [_reading(r) for _, r in d.iterrows() if r.verdict == "agrees"]
-            no = [_reading(r) for _, r in d.iterrows() if r.verdict == "differs"]
-            from ..studies.readings import READINGS
-            seen = {_reading(r) for _, r in d.iterrows()}
-            open_ = [_reading(r) for _, r in d.iterrows()
-                     if r.verdict not in ("agrees", "differs")] + [
-                k for k in (_reading({"vbar0 unit": u, "yield": y, "contact": c})
-                            for u, y, c in READINGS) if k not in seen]
             row["readings that reproduce it (LAMMPS plugin)"] = "; ".join(yes) or "none"
             row["readings that do not"] = ("; ".join(no) or "none") + (
                 f" (not run yet: {'; '.join(open_)})" if open_ else "")
@@ -61,7 +74,7 @@ def table(checks: pd.DataFrame, rt) -> pd.DataFrame:
 def _low_eps_it(r: pd.DataFrame, reading: str, shape: str = "rod3") -> float:
     """I_T/I0 of a reading's finished cases below eps_f = 10% (the paper's 'eps_f < 10%')"""
     d = r[(r.grain == shape + "-bonded") & (r.status == "ok") & (r.eps_f < 0.1)]
-    d = d[[_reading({"vbar0 unit": u, "yield": y, "contact": c}) == reading
+    d = d[[_label(u, y, c) == reading
            for u, y, c in zip(d.vbar0_unit, d.bond_yield, d.bond_contact)]]
     return float(d.IT_over_I0.mean()) if len(d) else float("nan")
 
@@ -69,7 +82,7 @@ def _low_eps_it(r: pd.DataFrame, reading: str, shape: str = "rod3") -> float:
 def summary(t: pd.DataFrame, r, rt, rigid_100) -> list:
     """the conclusion's sentences, from the verdicts; r: the readings study's cases, rt: its
     statements judged, rigid_100: the rigid rods' I_T/I0 at 100 m/s (Fig. 9's reference)"""
-    fig = t["figures (4.1's unit, hinge, replace)"]
+    fig = t[FIGURES]
     out = [f"The figures (section 4.1's velocity unit, a plastic hinge per mode, the contact "
            f"replaced by the connector; YADE and the LAMMPS plugin agree) reproduce "
            f"{int((fig == 'agrees').sum())} of the {int((fig != 'not resolved').sum())} "
@@ -98,10 +111,9 @@ def summary(t: pd.DataFrame, r, rt, rigid_100) -> list:
                    + " against the paper's ~30%: the study scale (1,750 grains) tells whether "
                    "that gap is the smoke slug's.")
     for _, c in t[t.paper.str.startswith("cubes: psi")].iterrows():
-        no = c["readings that do not"]
-        pending = no.split("(not run yet: ")[1].rstrip(")") if "not run yet" in no else ""
+        pending = "; ".join(_verdicts(rt, PSI_STATEMENTS[c.paper])[2])
         out.append(f"Cubes, '{c.paper.split(': ', 1)[1]}': the figures "
-                   f"{'agree' if c.iloc[1] == 'agrees' else 'differ'} only by counting the "
+                   f"{'agree' if c[FIGURES] == 'agrees' else 'differ'} only by counting the "
                    f"brittle limit as its low end (the brittle connector is not the "
                    f"eps_f -> 0 limit of the plastic one); the plastic connector alone "
                    f"reproduces it under: {c['readings that reproduce it (LAMMPS plugin)']}"
@@ -109,10 +121,10 @@ def summary(t: pd.DataFrame, r, rt, rigid_100) -> list:
     never = t[(fig == "differs") & ~t.paper.isin(PSI_STATEMENTS)]
     if len(never):
         it = {k: _low_eps_it(r, k) for k in verdicts if k.startswith(UNIT["contact"])}
-        it = {k: v for k, v in it.items() if v == v}
+        it = {k: v for k, v in it.items() if not math.isnan(v)}
         line = ("Not reproduced by the figures, and not a question of psi: "
                 + "; ".join(f"'{p}'" for p in never.paper) + ".")
-        if it and rigid_100 == rigid_100:
+        if it and not math.isnan(rigid_100):
             line += (" Under the Appendix's unit, where the rods fragment almost fully below "
                      "eps_f = 10%, their I_T/I0 is " + ", ".join(
                          f"{v:.3f} ({k.split(', ', 1)[1]})" for k, v in it.items())

@@ -86,10 +86,9 @@ def readings_table():
         make_model(grain=shape + "-bonded", v0=v0, eps_f=e))["psi_max"])
 
 
-def readings() -> tuple:
-    """the readings study's table (results/readings/readings.csv) judged statement by
-    statement, and the sentence that sums it up"""
-    r, t = readings_table()
+def readings(r, t) -> tuple:
+    """the readings study's table judged statement by statement (readings_table's pair), and
+    the sentence that sums it up"""
     if r is None:
         return "(the readings study has not run: `make readings`)", ""
     if not len(t):

@@ -107,7 +107,6 @@ def env_for(code: str) -> dict:
 
 
 @functools.lru_cache(maxsize=None)
-@functools.lru_cache(maxsize=None)
 def machine() -> str:
     """the CPU, core count, memory and kernel a run is made on: part of its provenance (a
     rigid-grain realisation is bit for bit only on the same CPU model, docs/code-facts.md)"""
@@ -128,6 +127,7 @@ def machine() -> str:
     return f"{cpu}, {os.cpu_count()} cores{mem}, {platform.system()} {platform.release()}"
 
 
+@functools.lru_cache(maxsize=None)
 def version(code: str) -> str:
     exe = executable(code)
     if code == "yade":

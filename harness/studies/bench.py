@@ -96,10 +96,6 @@ WATCH_SCENES = [("liggghts", "sphere", "paper"), ("liggghts", "rod3", "paper"),
 WATCH_VARIANTS: dict = {}
 
 
-def _machine() -> str:
-    return codes.machine()
-
-
 def _codes(grain: str):
     return {BONDED: ("yade", "lammps", "liggghts"),
             BONDED_PLASTIC: ("yade", "lammps")}.get(grain, sweep.CODES)
@@ -200,7 +196,7 @@ def _machines(kept_only: bool) -> list:
     path = os.path.join(OUT, "machine.txt")
     recorded = open(path).read().split("\n") if os.path.exists(path) else []
     recorded = [m for m in recorded if m.strip()]
-    here = _machine()
+    here = codes.machine()
     if kept_only or here in recorded:
         return recorded or [here]
     if recorded:

@@ -35,6 +35,7 @@ from . import sweep
 from ..io import RESULTS, atomic_write, out_path, read_table
 from ..model.params import (BONDED_DT_OVER_TE, ParameterError, make_model,
                             measured_unstable)
+from ..model.specs import READING_DEFAULTS, READING_NAMES  # noqa: F401 (the readings' names)
 from ..slug.build import SCALE_NAMES
 
 REPO = sweep.codes.REPO
@@ -93,15 +94,14 @@ SPREAD_EPS_F = (0.001, 0.01, 0.1)
 
 
 # the readings of section 4 that a figure can be run under (issue 16; the readings study
-# compares them at one vbar0): named options, their defaults left out of the cases' options,
-# so that the default reading's cases are the figures' own
-from ..model.specs import READING_DEFAULTS, READING_NAMES  # noqa: E402,F401
+# compares them at one vbar0): named options (specs.READING_NAMES), their defaults left out of
+# the cases' options, so that the default reading's cases are the figures' own
 
 
 def parse_reading(items) -> tuple:
     """"vbar0_unit=contact,bond_yield=fibre" (or its items) -> the reading as (name, value)
-    pairs in READING_NAMES order, defaults left out; a clear error for an unknown name or value before anything
-    runs"""
+    pairs in READING_NAMES order, defaults left out; a clear error for an unknown name or value
+    before anything runs"""
     from ..model.specs import BOND_OPTIONS
     if isinstance(items, str):
         items = [it for it in items.split(",") if it.strip()]
