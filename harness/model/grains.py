@@ -9,6 +9,8 @@ import math
 
 import numpy as np
 
+from . import vec
+
 
 def body_offsets(shape: str, d_p: float) -> np.ndarray:
     """(n, 3) sub-particle centres relative to the grain centroid, body frame.
@@ -36,7 +38,7 @@ def subparticle_positions(shape: str, d_p: float, cents, quats) -> np.ndarray:
     if len(off) == 1:
         return (cents[:, None, :] + np.zeros((len(cents), 1, 3))).reshape(-1, 3)
     R = np.stack([quat_to_matrix(q) for q in quats])
-    return (cents[:, None, :] + np.einsum("nij,kj->nki", R, off)).reshape(-1, 3)
+    return (cents[:, None, :] + vec.rotate(off[None, :, :], R)).reshape(-1, 3)
 
 
 def inertia_tensor(offsets: np.ndarray, d_p: float, rho: float) -> np.ndarray:
@@ -46,13 +48,13 @@ def inertia_tensor(offsets: np.ndarray, d_p: float, rho: float) -> np.ndarray:
     own = 0.4 * m * (d_p / 2.0) ** 2
     J = np.zeros((3, 3))
     for r in offsets:
-        J += own * np.eye(3) + m * (np.dot(r, r) * np.eye(3) - np.outer(r, r))
+        J += own * np.eye(3) + m * (float(vec.dot(r, r)) * np.eye(3) - np.outer(r, r))
     return J
 
 
 def quat_to_matrix(q) -> np.ndarray:
     """rotation matrix of a unit quaternion (w, x, y, z)."""
-    w, x, y, z = np.asarray(q, float) / np.linalg.norm(q)
+    w, x, y, z = vec.unit(q)
     return np.array([
         [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
         [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
@@ -66,18 +68,15 @@ def matrix_to_quat(R: np.ndarray) -> np.ndarray:
     x = math.copysign(math.sqrt(max(0.0, 1 + R[0, 0] - R[1, 1] - R[2, 2])) / 2, R[2, 1] - R[1, 2])
     y = math.copysign(math.sqrt(max(0.0, 1 - R[0, 0] + R[1, 1] - R[2, 2])) / 2, R[0, 2] - R[2, 0])
     z = math.copysign(math.sqrt(max(0.0, 1 - R[0, 0] - R[1, 1] + R[2, 2])) / 2, R[1, 0] - R[0, 1])
-    q = np.array([w, x, y, z])
-    return q / np.linalg.norm(q)
+    return vec.unit([w, x, y, z])
 
 
 def quat_between(a, b) -> np.ndarray:
     """unit quaternion (w, x, y, z) rotating direction a onto direction b."""
-    a = np.asarray(a, float) / np.linalg.norm(a)
-    b = np.asarray(b, float) / np.linalg.norm(b)
-    c = np.dot(a, b)
+    a = vec.unit(a)
+    b = vec.unit(b)
+    c = float(vec.dot(a, b))
     if c < -1 + 1e-12:  # opposite: any perpendicular axis
         axis = np.cross(a, [1, 0, 0] if abs(a[0]) < 0.9 else [0, 1, 0])
-        axis /= np.linalg.norm(axis)
-        return np.array([0.0, *axis])
-    q = np.array([1.0 + c, *np.cross(a, b)])
-    return q / np.linalg.norm(q)
+        return np.array([0.0, *vec.unit(axis)])
+    return vec.unit([1.0 + c, *np.cross(a, b)])

@@ -15,6 +15,7 @@ import pandas as pd
 
 from . import codes
 from ..io import atomic_write, write_gz, write_json
+from ..model import vec
 from . import energy, impulse
 from .runners import IMP_TOL, RUNNERS, TUNING, V_TOL, Run, Setup, tuning_values
 from .scene import SNAP_DTBAR, contact_time, frame, prepare, read_snapshots, target_size
@@ -204,7 +205,7 @@ def _run_case(code, grain, alpha, scale, model, out_dir, max_time_over_L, snap_t
     status, reason, tol_overlap = verdict(m, r, watch, tail, balance)
     summary = {
         "code": code, "code_version": r.version, "binary": r.res.binary,
-        "machine": codes.machine(), "grain": grain, "alpha_deg": alpha,
+        "machine": codes.machine(), "derivation": vec.DERIVATION, "grain": grain, "alpha_deg": alpha,
         "scale": scale, "parameters": m.record(code), "seed": s.spec.seed, "packing": src,
         "packing_key": s.spec.key(), "dt": dt, "dt_over_te": m.dt_over_te,
         "steps": int(f.step.max()), "n_grains": r.n_atoms // (s.p.n_sub // s.p.n_grains),

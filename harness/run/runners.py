@@ -12,7 +12,7 @@ import numpy as np
 import pandas as pd
 
 from . import codes, plugin
-from ..model import mapping
+from ..model import mapping, vec
 from . import energy
 from .scene import (MS_STRETCH, frame, half_triangles, multisphere_scene, target_rows,
                     target_size)
@@ -301,7 +301,7 @@ def run_lammps(s: Setup) -> Run:
     grains (in.slug_impact: fix rigid/small, spheres fix nve/sphere)"""
     m, p, work, dt = s.m, s.p, s.work, s.m.dt
     R = target_rows(s.alpha)
-    q = replace(p, pos=p.pos @ R.T, vel=p.vel @ R.T)
+    q = replace(p, pos=vec.rotate(p.pos, R), vel=vec.rotate(p.vel, R))
     W, Lt = target_size(s.alpha)
     r = float(p.radius.max())
     # LAMMPS aborts when one sphere of a live bond leaves the box: grains (molecules) outside
@@ -352,7 +352,7 @@ def run_lammps(s: Setup) -> Run:
     extra["force_log_one_row_per_step"] = True
     for h in ("b", "u"):   # to the lab frame
         cols = [f"f{h}{c}" for c in "xyz"]
-        forces[cols] = forces[cols].to_numpy() @ R
+        forces[cols] = vec.rotate(forces[cols].to_numpy(), R.T)
     with open(files["final.dump"]) as f:   # every grain may have left the box
         rows = f.read().splitlines()[9:]
     fin = np.array([[float(v) for v in x.split()] for x in rows if x.strip()]).reshape(-1, 5)
@@ -360,7 +360,7 @@ def run_lammps(s: Setup) -> Run:
     got_v = re.search(r"LAMMPS \(([^)]+)\)", res.log)
     watch = pd.read_csv(files["watch.txt"], sep=r"\s+", engine="c")
     return Run(forces=forces, watch=watch, watch_every=every,
-               p_final=p_slug @ R if p_slug is not None else None, step_b=step_b,
+               p_final=vec.rotate(p_slug, R.T) if p_slug is not None else None, step_b=step_b,
                n_atoms=p.n_sub, n_final=len(fin), finished="IMPACT OVER" in res.log,
                version="LAMMPS " + (got_v.group(1) if got_v else codes.version("lammps")),
                res=res, I0=s.I0, t_tail=s.t_tail,

@@ -18,6 +18,7 @@ import numpy as np
 import pandas as pd
 
 from ..model.grains import body_offsets
+from ..model import vec
 
 # target sizes of the paper: width x length along the slope
 TARGET = {"normal": (50e-3, 50e-3), "inclined": (50e-3, 100e-3)}
@@ -60,7 +61,7 @@ def write_stl(path: str, tris, normal) -> None:
 def place_slug(pos: np.ndarray, radius: float, alpha_deg: float, gap: float) -> np.ndarray:
     """translate the slug along z so that its closest sub-particle is ``gap`` from the plane."""
     n, _ = frame(alpha_deg)
-    dist = pos @ n - radius        # signed distance of each surface to the plane
+    dist = vec.dot(pos, n) - radius        # signed distance of each surface to the plane
     shift = gap - dist.min()
     return pos + np.array([0.0, 0.0, shift / n[2]])
 

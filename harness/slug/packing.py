@@ -33,6 +33,7 @@ from typing import Any, Dict, List, Optional
 import numpy as np
 
 from ..model.grains import body_offsets, quat_to_matrix, subparticle_positions
+from ..model import vec
 from ..io import atomic_write, csv_fault, json_fault, write_gz
 
 COLUMNS = ("id", "grain", "x", "y", "z", "radius", "vx", "vy", "vz")
@@ -244,13 +245,13 @@ def single_grain(shape: str, d_p: float, density: float, centroid, quat, velocit
                  meta: Dict[str, Any] | None = None) -> Packing:
     """one grain, placed and oriented, moving rigidly at ``velocity``."""
     R = quat_to_matrix(quat)
-    pos = np.asarray(centroid, float) + body_offsets(shape, d_p) @ R.T
+    pos = np.asarray(centroid, float) + vec.rotate(body_offsets(shape, d_p), R)
     n = len(pos)
     return Packing(grain=np.zeros(n, int), pos=pos, radius=np.full(n, d_p / 2.0),
                    vel=np.tile(np.asarray(velocity, float), (n, 1)), density=density,
                    shape=shape, meta=dict(meta or {}),
                    centroids=np.asarray(centroid, float).reshape(1, 3),
-                   quats=np.asarray(quat, float).reshape(1, 4) / np.linalg.norm(quat))
+                   quats=vec.unit(quat).reshape(1, 4))
 
 
 def concat(parts: List[Packing]) -> Packing:

@@ -28,7 +28,7 @@ import numpy as np
 import pandas as pd
 
 from ..run import codes
-from ..model import contact_law as cl, mapping
+from ..model import contact_law as cl, mapping, vec
 from ..model.grains import body_offsets, quat_between, quat_to_matrix
 from ..slug.packing import Packing, concat, single_grain
 from ..model.params import PAPER_DT_OVER_TE, Model, make_model
@@ -135,7 +135,7 @@ def build_packing(case: Case, m: Model) -> Packing:
                          (-v / 2, 0, 0))
         return concat([a, b])
     q = quat_between(POSE_AXIS[case.pose], (0, 0, -1))
-    lowest = -(body_offsets(case.grain, m.d_p) @ quat_to_matrix(q).T)[:, 2].min()
+    lowest = -vec.rotate(body_offsets(case.grain, m.d_p), quat_to_matrix(q))[:, 2].min()
     th = math.radians(case.angle)
     vel = (v * math.sin(th), 0.0, -v * math.cos(th))
     return single_grain(case.grain, m.d_p, m.rho_p, (0, 0, lowest + r + gap * math.cos(th)), q,
