@@ -9,7 +9,9 @@
 # -- a bond broken by a stress style kept its pair's contact switched off
 # (disableNormalContact) until the next re-neighbouring, while the pair interpenetrated (3% of
 # d_p measured) and then sprang apart with energy it never had (a single rod at 5 m/s: kinetic
-# energy x300), so the break clears the atoms' bond type at once, as the soft styles do.
+# energy x300), so the break clears the atoms' bond type at once, as the soft styles do;
+# energy_budget.patch -- fix energy/budget, the bonded runs' energy budget measured where the
+# contact models and bond_gran compute their forces (reads only: the same runs bit for bit).
 # Measured: Debian gcc 12 + libopenmpi-dev, VTK and superquadrics off, 4-9 min at -j2.
 set -euo pipefail
 COMMIT=0fc7c5b048a15d8f20bfd7249bc73c7c5aa3215c

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from harness.studies import bond_checks
-from harness.run import impact
+from harness.run import energy, impact
 from harness.model.grains import quat_between
 from harness.slug.packing import single_grain
 from harness.model.params import ParameterError, make_model
@@ -69,11 +69,15 @@ def test_intact_slow_broken_fast(code, grain, tmp_path):
     v_slow = 4.0 if (code, grain) == ("liggghts", "rod3") else 5.0
     slow = one_grain(code, grain + "-bonded", tmp_path / "slow", v_slow)
     assert slow["n_bonds_broken"] == 0 and slow["psi"] == 0.0
-    # a budget where the code has one, else the summary says why not (run/energy.py)
-    assert (slow.get("energy_budget") is None) == (code != "lammps")
-    assert ("energy_budget_not_measured" in slow) == (code != "lammps")
     fast = one_grain(code, grain + "-bonded", tmp_path / "fast", 100.0)
     assert fast["psi"] == 1.0
+    # a budget where the code has one, else the summary says why not (run/energy.py); the
+    # LIGGGHTS one is measured term by term (fix energy/budget), so it closes to the 1%
+    for s in (slow, fast):
+        assert (s.get("energy_budget") is None) == (code == "yade")
+        assert ("energy_budget_not_measured" in s) == (code == "yade")
+        if code == "liggghts":
+            assert abs(s["energy_budget"]["residual_over_ke0"]) <= energy.ENERGY_TOL
     if grain == "rod3":
         assert fast["n_bonds_initial"] == 2 and fast["n_bonds_broken"] == 2
     else:

@@ -23,8 +23,8 @@ from ..studies.fracture import A1_V_OVER_KN, EPS_F, RIGID_REF_V0, VBAR0, table_p
 from .fracture_checks import NOISE_K, SHAPES, at_vbar0, paper_checks
 from .tables import md as _md
 from .fracture_conclusion import markdown as conclusion_md
-from .fracture_energy import (budget_md, budget_note, energy_bounds, measured_budget, readings,
-                              readings_table)
+from .fracture_energy import (budget_md, budget_note, energy_bounds, measured_budget,
+                              measured_budget_limits, readings, readings_table)
 from ..io import REPO, RESULTS, atomic_write, out_path
 from ..model.params import BONDED_DT_OVER_TE, make_model
 from ..run import energy
@@ -304,6 +304,7 @@ def write() -> str:
         max_dpsi=float((exp["psi (cumulative axial)"] - exp["psi (Fig. 9)"]).abs().max())
         if len(exp) else float("nan"),
         bounds=_md(energy_bounds()), budget=budget_md(budget),
+        budget_liggghts=budget_md(measured_budget_limits(tables), "LIGGGHTS"),
         readings=readings_md[0], readings_note=readings_md[1],
         conclusion=conclusion_md(checks, r_cases, r_checks, _rigid_at(d9, RIGID_REF_V0)),
         budget_note=budget_note(budget),

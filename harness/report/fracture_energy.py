@@ -14,8 +14,8 @@ from .fracture_checks import SHAPES
 from .tables import md as _md
 
 
-def budget_md(b: pd.DataFrame) -> str:
-    return _md(b) if len(b) else "(no plugin run with a budget in the committed tables yet)"
+def budget_md(b: pd.DataFrame, what: str = "plugin") -> str:
+    return _md(b) if len(b) else f"(no {what} run with a budget in the committed tables yet)"
 
 
 def budget_note(b: pd.DataFrame) -> str:
@@ -46,6 +46,24 @@ def measured_budget(tables: dict) -> pd.DataFrame:
               & d.plastic_work_over_ke0.notna()]
         for _, r in d.sort_values(["vbar0", "eps_f"]).iterrows():
             rows.append({"grain": r.grain, "vbar0": r.vbar0, "eps_f": f"{100 * r.eps_f:g}%",
+                         "psi %": 100 * r.psi,
+                         **{f"{c} %": 100 * r[f"{c}_over_ke0"] for c in cols}})
+    return pd.DataFrame(rows)
+
+
+def measured_budget_limits(tables: dict) -> pd.DataFrame:
+    """the same for LIGGGHTS' bond package (fix energy/budget, liggghts_fork/
+    energy_budget.patch): the brittle and elastic limits of Figs. 9 and 11, with the energy the
+    broken connectors held and what the code created by itself (run/energy.CREATED)"""
+    cols = ["released", "friction", "dashpots", "kinetic_end", "created", "energy_residual"]
+    rows = []
+    for fig in ("fig9", "fig11"):
+        d = tables[fig]
+        if "created_over_ke0" not in d:
+            continue
+        d = d[(d.code == "liggghts") & (d.status == "ok") & d.energy_residual_over_ke0.notna()]
+        for _, r in d.sort_values(["failure", "vbar0"]).iterrows():
+            rows.append({"grain": r.grain, "connector": r.failure, "vbar0": r.vbar0,
                          "psi %": 100 * r.psi,
                          **{f"{c} %": 100 * r[f"{c}_over_ke0"] for c in cols}})
     return pd.DataFrame(rows)

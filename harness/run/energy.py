@@ -1,5 +1,7 @@
 """The energy budget of a bonded run (LAMMPS decks: lammps_decks/target_plate.in's ENERGY line,
-the plugin's PLUGIN WORK line; docs/bond-mapping.md section 10).
+the plugin's PLUGIN WORK line; docs/bond-mapping.md section 10; LIGGGHTS_Flexible_Fibers:
+the BUDGET line of liggghts_decks/impact_run_bonded.in, from fix energy/budget of
+liggghts_fork/energy_budget.patch).
 
 Every term is measured on its own (none is the remainder):
     E_mech(0) = KE + E_bonds + E_contacts            (at the end, of what is left in the box)
@@ -7,6 +9,7 @@ Every term is measured on its own (none is the remainder):
               + W_plastic                            (the plugin's connectors, per mode)
               + E_released                           (elastic energy of connectors when they broke)
               + E_out                                (grains deleted on leaving the box)
+              - E_created                            (what a code puts in on its own: LIGGGHTS)
               + residual
 The budget closes when |residual| <= ENERGY_TOL E_kin(0); a run whose budget stays open is
 flagged like an open momentum balance. bpm/rotational gives no connector energies: its budget
@@ -41,8 +44,40 @@ def from_log(log: str) -> dict | None:
     return budget(e, measured_release=bool(work))
 
 
-def budget(e: dict, measured_release: bool) -> dict:
-    """the closed budget: every term over E_kin(0), and the residual"""
+# fix energy/budget's 24 elements (liggghts_fork/energy_budget.patch), then the deck's e_out
+_LIGGGHTS = ("ke_trans", "ke_rot", "bond_axial", "bond_shear", "bond_bending", "bond_twist",
+             "contact_n_gg", "contact_t_gg", "contact_n_gt", "contact_t_gt",
+             "dashpot_n_gg", "dashpot_t_gg", "friction_gg", "dashpot_n_gt", "dashpot_t_gt",
+             "friction_gt", "dashpot_bonds", "released_stress", "released_face",
+             "created_by_setups", "mech0", "ke0", "mech_now", "created_by_reopened_contacts",
+             "out_mech")
+# energy LIGGGHTS_Flexible_Fibers creates by itself (measured by the fix, docs/code-facts.md):
+# bond_gran adds its shear, bending and twist increments again at every run's setup (the chunk
+# loop), and a pair whose compressed connector breaks with its contact replaced
+# (disableNormalContact 1) gets its contact back already overlapped
+CREATED = ("created_by_setups", "created_by_reopened_contacts")
+
+
+def from_liggghts_log(log: str) -> dict | None:
+    """the budget of one LIGGGHTS_Flexible_Fibers bonded run from its log; None without one"""
+    got = re.search(r"^BUDGET (.+)$", log, re.M)
+    if not got:
+        return None
+    v = dict(zip(_LIGGGHTS, _floats(got.group(1))))
+    e = {k: v[k] for k in ("ke_trans", "ke_rot", "contact_n_gg", "contact_t_gg", "contact_n_gt",
+                           "contact_t_gt", "friction_gg", "friction_gt", "mech0", "ke0",
+                           "out_mech", "dashpot_bonds")}
+    e["bonds_elastic"] = sum(v[f"bond_{k}"] for k in ("axial", "shear", "bending", "twist"))
+    e["dashpot_gg"] = v["dashpot_n_gg"] + v["dashpot_t_gg"]
+    e["dashpot_gt"] = v["dashpot_n_gt"] + v["dashpot_t_gt"]
+    e["released"] = v["released_stress"] + v["released_face"]
+    e["out_plastic"] = 0.0
+    return budget(e, measured_release=True, created={k: v[k] for k in CREATED})
+
+
+def budget(e: dict, measured_release: bool, created: dict | None = None) -> dict:
+    """the closed budget: every term over E_kin(0), and the residual; ``created``: energy the
+    code put in by itself (a source beside E_mech(0), each measured)"""
     ke0 = e["ke0"]
     plastic = {k: e.get(f"plastic_{k}_live", 0.0) + e.get(f"plastic_{k}_broken", 0.0)
                for k in MODES}
@@ -57,10 +92,14 @@ def budget(e: dict, measured_release: bool) -> dict:
         "released_by_broken": e.get("released", 0.0),
         "carried_out": e["out_mech"] + e["out_plastic"],
     }
-    residual = e["mech0"] - sum(terms.values())
+    if "dashpot_bonds" in e:
+        terms["dashpot_bonds"] = e["dashpot_bonds"]
+    created = created or {}
+    residual = e["mech0"] + sum(created.values()) - sum(terms.values())
     out = {"ke0_J": ke0, "mech0_over_ke0": e["mech0"] / ke0,
            **{f"{k}_over_ke0": v / ke0 for k, v in terms.items()},
            "plastic_work_over_ke0": sum(plastic.values()) / ke0,
+           **{f"{k}_over_ke0": v / ke0 for k, v in created.items()},
            "residual_over_ke0": residual / ke0, "tolerance": ENERGY_TOL,
            "released_measured": measured_release}
     # bpm/rotational: no connector energy (its single() returns none, no log at failure), so
@@ -73,10 +112,8 @@ def budget(e: dict, measured_release: bool) -> dict:
 NOT_MEASURED = {
     "yade": "YADE's ViscEl contact law tracks no dissipation (O.energy holds no dashpot or "
             "friction work), and summing their power over the interactions in the scene's "
-            "Python every step would cost many times the run (not tried)",
-    "liggghts": "LIGGGHTS_Flexible_Fibers adds each step's dashpot force to a per-atom vector "
-                "but never turns it into energy (fix calculate/wall_dissipated_energy is an "
-                "empty stub), and bond_gran tracks none: a budget needs a patch not written",
+            "Python every step would cost about 15 times the run (measured: 23 us an "
+            "interaction a pass, some 2,000 interactions in a smoke slug, 3.2 ms a step)",
 }
 
 
@@ -87,4 +124,9 @@ def verdict(b: dict | None) -> tuple[str, str]:
     if not b["closes"]:
         return "unstable", (f"energy budget open: residual {b['residual_over_ke0']:+.2e} of the "
                             f"initial kinetic energy (allowed {ENERGY_TOL:g})")
+    made = sum(b.get(f"{k}_over_ke0", 0.0) for k in CREATED)
+    if made > ENERGY_TOL:
+        return "unstable", (f"the code created {made:.2e} of the initial kinetic energy by "
+                            f"itself (allowed {ENERGY_TOL:g}): " + ", ".join(
+                                f"{k} {b.get(k + '_over_ke0', 0.0):.2e}" for k in CREATED))
     return "", ""

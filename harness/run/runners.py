@@ -207,7 +207,7 @@ def run_liggghts_bonded(s: Setup) -> Run:
                 "imp_tol": IMP_TOL * s.I0, "t_tail": s.t_tail, "forces": files["forces.txt"],
                 "watch": files["watch.txt"], "watch_every": every, "final": files["final.dump"],
                 "bonds_out": files["bonds.dump"], "escaped": files["escaped.dump"],
-                **s.mapped["bond"], **s.mapped["contact"]})
+                "budget": 1, **s.mapped["bond"], **s.mapped["contact"]})
     res = codes.run(codes.LIGGGHTS_FF, args, cwd=work, log_path=os.path.join(work, "log"),
                     timeout=TIMEOUT_S, np=s.np_)
     forces = pd.read_csv(files["forces.txt"], sep=" ", engine="c")
@@ -221,7 +221,8 @@ def run_liggghts_bonded(s: Setup) -> Run:
                res=res, I0=s.I0, t_tail=s.t_tail, timers=liggghts_timers(res.log),
                bond_state=liggghts_bond_state(p, files["bonds.dump"], files["escaped.dump"]),
                # bond_gran's one shear spring (mapping.liggghts_bond_vars), whatever bond_shear
-               summary={"liggghts_deck": "in.bonded_impact", "bond_shear_run": "parallel_bond"})
+               summary={"liggghts_deck": "in.bonded_impact", "bond_shear_run": "parallel_bond",
+                        "energy_budget": energy.from_liggghts_log(res.log)})
 
 
 def liggghts_bond_state(p, bonds_path: str, escaped_path: str) -> pd.DataFrame:

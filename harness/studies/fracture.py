@@ -37,6 +37,7 @@ from ..model.params import (BONDED_DT_OVER_TE, ParameterError, make_model,
                             measured_unstable)
 from ..model.specs import READING_DEFAULTS, READING_NAMES  # noqa: F401 (the readings' names)
 from ..slug.build import SCALE_NAMES
+from ..run import energy
 
 REPO = sweep.codes.REPO
 VBAR0 = (0.113, 0.170, 0.226)              # 0.226: the paper; 0.113, 0.170: ours
@@ -338,8 +339,9 @@ def budget_columns(b: dict | None) -> dict:
     terms = {"energy_residual": ("residual",), "plastic_work": ("plastic_work",),
              "friction": ("friction_grain_grain", "friction_grain_target"),
              "dashpots": ("dashpot_grain_grain", "dashpot_grain_target"),
-             "kinetic_end": ("kinetic_end",)}
-    return {f"{col}_over_ke0": sum(b[f"{k}_over_ke0"] for k in ks) if b else np.nan
+             "kinetic_end": ("kinetic_end",), "released": ("released_by_broken",),
+             "created": energy.CREATED}
+    return {f"{col}_over_ke0": sum(b.get(f"{k}_over_ke0", 0.0) for k in ks) if b else np.nan
             for col, ks in terms.items()}
 
 

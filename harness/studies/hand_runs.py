@@ -25,6 +25,7 @@ import tempfile
 import pandas as pd
 
 from ..io import write_json
+from ..model import vec
 from ..run import codes, impact, impulse
 from . import sweep
 from .hand_run_checks import CHECKS, stem as _stem
@@ -162,8 +163,10 @@ def defaults(deck: str) -> dict:
     return dict(re.findall(r"^variable (\w+)\s+index (\S+)", text, re.M))
 
 
-def hand_run(deck: str, cwd: str, log: str = "none") -> subprocess.CompletedProcess:
-    """the deck as a user runs it, with only its folder given (cwd: where its outputs go)"""
+def hand_run(deck: str, cwd: str, log: str = "none", extra: dict | None = None
+             ) -> subprocess.CompletedProcess:
+    """the deck as a user runs it, with only its folder given (cwd: where its outputs go);
+    extra: -var values over its defaults (a deck's switch, e.g. budget 0)"""
     code, decks, _ = _dirs(deck)
     if code == "yade":
         res = subprocess.run([codes.executable(code), "-n", "-x",
@@ -175,7 +178,7 @@ def hand_run(deck: str, cwd: str, log: str = "none") -> subprocess.CompletedProc
         return res
     cmd = [codes.executable(code), "-in", os.path.join(decks, os.path.basename(deck)),
            "-var", "deck_dir", decks,
-           "-log", log]
+           "-log", log] + codes.var_args(extra or {})
     return subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, env=codes.env_for(code))
 
 
@@ -191,7 +194,7 @@ def _forces(deck: str, cwd: str) -> pd.DataFrame:
         R = target_rows(case.alpha)
         for h in ("b", "u"):
             cols = [f"f{h}{c}" for c in "xyz"]
-            f[cols] = f[cols].to_numpy() @ R
+            f[cols] = vec.rotate(f[cols].to_numpy(), R.T)
     return f
 
 
