@@ -11,7 +11,12 @@
 # d_p measured) and then sprang apart with energy it never had (a single rod at 5 m/s: kinetic
 # energy x300), so the break clears the atoms' bond type at once, as the soft styles do;
 # energy_budget.patch -- fix energy/budget, the bonded runs' energy budget measured where the
-# contact models and bond_gran compute their forces (reads only: the same runs bit for bit).
+# contact models and bond_gran compute their forces (reads only: the same runs bit for bit);
+# setup_bond_history.patch -- a run's setup re-advanced bond_gran's incremental shear, twist and
+# bending springs (one more step's increment with the full-step velocities at every `run`, and
+# the decks run in chunks): measured by the budget as energy created, 1.6% of the kinetic energy
+# of the smoke rods at vbar0 = 0.113 and x62 with elastic connectors; the setup now applies the
+# stored history as the contact models do (shearupdate off at setup).
 # Measured: Debian gcc 12 + libopenmpi-dev, VTK and superquadrics off, 4-9 min at -j2.
 set -euo pipefail
 COMMIT=0fc7c5b048a15d8f20bfd7249bc73c7c5aa3215c

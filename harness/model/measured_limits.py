@@ -22,10 +22,12 @@ from .specs import BONDED_DT_OVER_TE
 # the rule is for slugs. Brittle connectors: stable (fig9, results/error_vs_runtime to t_e/20).
 YADE_PLASTIC_VBAR0_STABLE = 0.226
 YADE_PLASTIC_DT_OVER_TE_STABLE = BONDED_DT_OVER_TE
-# LIGGGHTS' bond_gran (incremental shear and moments, rotated with the bond each step) does the
-# same with elastic connectors in a slug: smoke rods at t_e/40 gained kinetic energy (x5.6 at
-# vbar0 = 0.113; a sphere outran the box at 0.17; ok at 0.226: docs/bond-mapping.md); its
-# brittle connectors ran stable at all three speeds, one grain on its own in every test
+# LIGGGHTS' bond_gran with elastic connectors in a slug: smoke rods at t_e/40 gained kinetic
+# energy (x5.6 at vbar0 = 0.113; a sphere outran the box at 0.17; ok at 0.226). The energy
+# budget traced it to the run setups re-advancing bond_gran's springs, fixed by
+# liggghts_fork/setup_bond_history.patch, with which the 0.113 case is stable (budget closed,
+# docs/bond-mapping.md section 5); the refusal stays until the stability cells (0.17 above all)
+# are rerun with the patch. Brittle connectors and one grain on its own: stable
 # The LAMMPS plugin's plastic connectors with the contact replaced (bond_contact = replace): a
 # connector that survives a large plastic deformation no longer holds its spheres apart, they
 # interpenetrate unopposed, and when it fails the contact returns at that overlap with energy
@@ -53,9 +55,11 @@ def measured_unstable(code: str, m: "Model", slug: bool = True) -> str | None:
         if fail != "elastic":
             return None
         return ("bond_failure = elastic is refused for code liggghts in a slug: bond_gran's "
-                "incremental shear and moments were measured gaining energy in slugs of rods "
-                "(kinetic energy x5.6 at vbar0 = 0.113, t_e/40; docs/bond-mapping.md section "
-                "5); allowed for liggghts: brittle, or " + ALTERNATIVE)
+                "connectors were measured gaining energy in slugs of rods (kinetic energy x5.6 "
+                "at vbar0 = 0.113, t_e/40), from the run setups that liggghts_fork/"
+                "setup_bond_history.patch now fixes; refused until re-measured "
+                "(docs/bond-mapping.md section 5); allowed for liggghts: brittle, or "
+                + ALTERNATIVE)
     if fail == "elastic":
         return ("bond_failure = elastic is refused for code yade in a slug: YADE's elastic "
                 "connectors were measured unstable at every step (moments gaining energy at "

@@ -52,9 +52,9 @@ _LIGGGHTS = ("ke_trans", "ke_rot", "bond_axial", "bond_shear", "bond_bending", "
              "created_by_setups", "mech0", "ke0", "mech_now", "created_by_reopened_contacts",
              "out_mech")
 # energy LIGGGHTS_Flexible_Fibers creates by itself (measured by the fix, docs/code-facts.md):
-# bond_gran adds its shear, bending and twist increments again at every run's setup (the chunk
-# loop), and a pair whose compressed connector breaks with its contact replaced
-# (disableNormalContact 1) gets its contact back already overlapped
+# what a run's setup puts into the bonds (bond_gran advanced its springs again there until
+# liggghts_fork/setup_bond_history.patch; now round-off), and the overlap a pair whose compressed
+# connector breaks with its contact replaced (disableNormalContact 1) gets its contact back with
 CREATED = ("created_by_setups", "created_by_reopened_contacts")
 
 
