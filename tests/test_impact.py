@@ -91,7 +91,12 @@ def test_lammps_rigid_grains_on_the_same_packing(grain, tmp_path_factory):
     lm = run("lammps", grain, 45.0, 1.0, tmp_path_factory)
     assert y["status"] == lm["status"] == "ok"
     assert lm["packing_key"] == y["packing_key"]
-    assert lm["momentum_balance_error"] < tolerances.TABLE["balance.lammps"].value
+    # round-off where the balance is taken after the impact; before it (grains that left the
+    # box early), the chunk boundary's averaged force row leaves a quarter step of the setup's
+    # recomputed dashpot force in it (which of the two depends on the realisation)
+    after = lm["momentum_balance_step"] == lm["steps"]
+    bal = "balance.lammps" if after else "balance.lammps_mid_impact"
+    assert lm["momentum_balance_error"] < tolerances.TABLE[bal].value
     assert abs(lm["energy_budget"]["residual_over_ke0"]) < lm["energy_budget"]["tolerance"]
     for q in ("IT_over_I0", "IT_z_over_I0", "IT_y_over_I0"):
         tolerances.check(f"cross_code.{q}", lm[q] - y[q])

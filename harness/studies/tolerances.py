@@ -217,6 +217,14 @@ _add(Tolerance("balance.lammps", 1e-12, "momentum balance error / I0, LAMMPS rig
                "smoke", "floor: round-off (fix rigid/small after the wall, one force row per "
                "step: 1.5e-15 spheres, 1.2e-15 rods measured by tests/test_impact.py; the two "
                "rows of a chunk's first step are averaged, docs/code-facts.md)"))
+_add(Tolerance("balance.lammps_mid_impact", 1e-6, "momentum balance error / I0, LAMMPS rigid "
+               "grains, taken before the impact ended", "smoke",
+               "floor: when grains leave the box mid-impact the balance is taken at the last "
+               "chunk boundary with every grain in the box, whose force row is the mean of the "
+               "step's force and its recomputation at the next run's setup: a quarter step of "
+               "their difference stays in it (1.2e-8 measured by tests/test_impact.py, smoke "
+               "rods, 2026-12-17; harness/run/runners.py one_row_per_step; 0 once the target "
+               "is unloaded)"))
 _add(Tolerance("balance.watch", watch.BALANCE_TOL, "momentum balance error / I0, any code",
                "all", "harness/run/watch.py: BALANCE_TOL (a run beyond it is not a result)"))
 _add(Tolerance("watch.kinetic_energy", watch.KE_TOL, "kinetic energy gain / initial", "all",
