@@ -41,7 +41,6 @@ def rotate(v, R) -> np.ndarray:
                      for i in range(R.shape[-2])], axis=-1)
 
 
-
 # recorded in every summary beside its machine: runs without it derived their clumps through
 # OpenBLAS, so only a rerun on the same CPU model gives their realisation bit for bit
 DERIVATION = "portable (harness/model/vec.py)"

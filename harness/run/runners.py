@@ -349,11 +349,8 @@ def run_lammps(s: Setup) -> Run:
     if got:   # the plugin's own count (the log's rows are the result: the same number)
         extra["plugin_broken_count"] = int(float(got.group(1)))
     extra["energy_budget"] = energy.from_log(res.log)
-    forces = one_row_per_step(pd.read_csv(files["forces.txt"], sep=r"\s+", engine="c"))
+    forces = lammps_forces(files["forces.txt"], R)
     extra["force_log_one_row_per_step"] = True
-    for h in ("b", "u"):   # to the lab frame
-        cols = [f"f{h}{c}" for c in "xyz"]
-        forces[cols] = vec.rotate(forces[cols].to_numpy(), R.T)
     with open(files["final.dump"]) as f:   # every grain may have left the box
         rows = f.read().splitlines()[9:]
     fin = np.array([[float(v) for v in x.split()] for x in rows if x.strip()]).reshape(-1, 5)
@@ -367,6 +364,16 @@ def run_lammps(s: Setup) -> Run:
                res=res, I0=s.I0, t_tail=s.t_tail,
                bond_state=_lammps_bond_state(p, files["bonds.dump"]) if m.bonded else None,
                summary=extra)
+
+
+def lammps_forces(path: str, R: np.ndarray) -> pd.DataFrame:
+    """a LAMMPS deck's force log (run in the target's frame, rows of R: x, t, n), one row per
+    step, the halves' forces back in the lab frame"""
+    forces = one_row_per_step(pd.read_csv(path, sep=r"\s+", engine="c"))
+    for h in ("b", "u"):
+        cols = [f"f{h}{c}" for c in "xyz"]
+        forces[cols] = vec.rotate(forces[cols].to_numpy(), R.T)
+    return forces
 
 
 def one_row_per_step(forces: pd.DataFrame) -> pd.DataFrame:

@@ -24,7 +24,8 @@ def expected(path: str, v0: float) -> dict:
     r = p.pos - C
     J = np.zeros((3, 3))
     for mi, ri, rad in zip(m, r, p.radius):
-        J += mi * (float(vec.dot(ri, ri)) * np.eye(3) - np.outer(ri, ri)) + 0.4 * mi * rad * rad * np.eye(3)
+        J += (mi * (float(vec.dot(ri, ri)) * np.eye(3) - np.outer(ri, ri))
+              + 0.4 * mi * rad * rad * np.eye(3))
     return {"n_bodies": p.n_grains, "mass": M, "momentum": [0.0, 0.0, -M * v0],
             "centroid": C.tolist(), "inertia": J.tolist()}
 

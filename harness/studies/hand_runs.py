@@ -25,7 +25,6 @@ import tempfile
 import pandas as pd
 
 from ..io import write_json
-from ..model import vec
 from ..run import codes, impact, impulse
 from . import sweep
 from .hand_run_checks import CHECKS, stem as _stem
@@ -186,16 +185,12 @@ def _forces(deck: str, cwd: str) -> pd.DataFrame:
     code, case, _ = DECKS[deck]
     if code == "yade":
         return pd.read_csv(os.path.join(cwd, "case.forces.csv"))
-    f = pd.read_csv(os.path.join(cwd, f"{_stem(deck)}.forces.txt"), sep=r"\s+", engine="c")
+    path = os.path.join(cwd, f"{_stem(deck)}.forces.txt")
     if code == "lammps":   # LAMMPS runs in the target's frame: back to the lab's
-        from ..run.runners import one_row_per_step
+        from ..run.runners import lammps_forces
         from ..run.scene import target_rows
-        f = one_row_per_step(f)   # each chunk's first step is printed twice
-        R = target_rows(case.alpha)
-        for h in ("b", "u"):
-            cols = [f"f{h}{c}" for c in "xyz"]
-            f[cols] = vec.rotate(f[cols].to_numpy(), R.T)
-    return f
+        return lammps_forces(path, target_rows(case.alpha))
+    return pd.read_csv(path, sep=r"\s+", engine="c")
 
 
 def momenta(deck: str, cwd: str) -> dict:
