@@ -194,8 +194,9 @@ def test_plastic_connectors_yield_then_fail(tmp_path):
     # elastic connectors at any speed
     ("yade", "rod3-bonded", {}, "measured stable up to vbar0 = 0.226.*--code lammps"),
     ("yade", "cube8-bonded", {"bond_failure": "elastic"}, "elastic.*--code lammps"),
-    ("liggghts", "rod3-bonded", {"bond_failure": "elastic"}, "elastic is refused for code "
-     "liggghts in a slug.*allowed for liggghts: brittle"),
+    ("liggghts", "rod3-bonded", {"bond_failure": "elastic"}, "elastic at vbar0 = 1.131 in "
+     "section 4.1's unit .* is refused for code liggghts in a slug.*allowed for liggghts: "
+     "brittle, vbar0 <= 0.226"),
     # fibres yield in compression: without the contact beside them energy is created
     ("lammps", "rod3-bonded", {"bond_failure": "plastic", "bond_yield": "fibre"},
      "bond_yield = fibre needs bond_contact = sum")])
@@ -246,6 +247,22 @@ def test_yade_refusal_is_for_slugs_and_the_measured_range():
         grain="rod3-bonded", options={"bond_failure": "elastic"}, allow_unstable=True))
 
 
+def test_liggghts_elastic_refusal_is_the_measured_range():
+    # with liggghts_fork/setup_bond_history.patch every elastic cell of Figs. 9 and 11 (rods,
+    # cubes, vbar0 0.113-0.226, t_e/40) ran ok with its budget closed: those run, beyond is refused
+    from harness.model.params import measured_unstable
+    el = {"bond_failure": "elastic"}
+    for g in ("rod3-bonded", "cube8-bonded"):
+        for vb in (0.113, 0.17, 0.226):
+            assert not measured_unstable("liggghts", make_model(grain=g, vbar0=vb, options=el))
+        assert "vbar0 = 0.25 " in measured_unstable("liggghts",
+                                                     make_model(grain=g, vbar0=0.25, options=el))
+    assert "dt_over_te = 0.05" in measured_unstable("liggghts", make_model(
+        grain="rod3-bonded", vbar0=0.17, dt_over_te=0.05, options=el))
+    assert not measured_unstable("liggghts", make_model(grain="rod3-bonded", options=el),
+                                 slug=False)
+
+
 @pytest.mark.parametrize("code", ["yade", "lammps"])
 def test_too_large_step_for_the_connectors_is_caught(code, tmp_path):
     # 1.5 x the grain's connector-mode critical step (the explicit override): the run watch
@@ -267,11 +284,11 @@ def test_fracture_cases_validate_and_have_their_own_folders(fig):
     for c in cases:   # nothing else is refused later
         if c not in refused:
             impact.validate_case(c.code, c.grain, c.alpha, c.model)
-    # the refused ones: YADE's and LIGGGHTS' elastic connectors (measured unstable in slugs),
-    # each listed with its reason, the same the run would give
-    assert refused and all(c.code in ("yade", "liggghts")
+    # the refused ones: YADE's elastic connectors (measured unstable in slugs), one per vbar0,
+    # each listed with its reason, the same the run would give; LIGGGHTS' run (measured range)
+    assert refused and all(c.code == "yade"
                            and dict(c.options)["bond_failure"] == "elastic" for c in refused)
-    assert len(refused) == (1 if fig == "figA1" else 6)
+    assert len(refused) == (1 if fig == "figA1" else 3)
     for c in refused:
         with pytest.raises(ParameterError, match="--code lammps"):
             impact.validate_case(c.code, c.grain, c.alpha, c.model)

@@ -22,12 +22,15 @@ from .specs import BONDED_DT_OVER_TE
 # the rule is for slugs. Brittle connectors: stable (fig9, results/error_vs_runtime to t_e/20).
 YADE_PLASTIC_VBAR0_STABLE = 0.226
 YADE_PLASTIC_DT_OVER_TE_STABLE = BONDED_DT_OVER_TE
-# LIGGGHTS' bond_gran with elastic connectors in a slug: smoke rods at t_e/40 gained kinetic
-# energy (x5.6 at vbar0 = 0.113; a sphere outran the box at 0.17; ok at 0.226). The energy
-# budget traced it to the run setups re-advancing bond_gran's springs, fixed by
-# liggghts_fork/setup_bond_history.patch, with which the 0.113 case is stable (budget closed,
-# docs/bond-mapping.md section 5); the refusal stays until the stability cells (0.17 above all)
-# are rerun with the patch. Brittle connectors and one grain on its own: stable
+# LIGGGHTS' bond_gran with elastic connectors in a slug: before liggghts_fork/
+# setup_bond_history.patch, smoke rods at t_e/40 gained kinetic energy (x5.6 at vbar0 = 0.113; a
+# sphere outran the box at 0.17), traced by the energy budget to the run setups re-advancing
+# bond_gran's springs. With the patch every elastic cell of Figs. 9 and 11 (smoke rods and cubes,
+# vbar0 = 0.113, 0.17, 0.226, t_e/40) ends ok, its budget closed to 5e-4 (results/fig9, fig11;
+# docs/bond-mapping.md section 5). Refused outside that range until measured there (the
+# stability study's 100 m/s rows). Brittle connectors and one grain on its own: stable
+LIGGGHTS_ELASTIC_VBAR0_STABLE = 0.226
+LIGGGHTS_ELASTIC_DT_OVER_TE_STABLE = BONDED_DT_OVER_TE
 # The LAMMPS plugin's plastic connectors with the contact replaced (bond_contact = replace): a
 # connector that survives a large plastic deformation no longer holds its spheres apart, they
 # interpenetrate unopposed, and when it fails the contact returns at that overlap with energy
@@ -52,14 +55,7 @@ def measured_unstable(code: str, m: "Model", slug: bool = True) -> str | None:
     if code == "lammps":
         return _plugin_replace(m) if fail == "plastic" else None
     if code == "liggghts":
-        if fail != "elastic":
-            return None
-        return ("bond_failure = elastic is refused for code liggghts in a slug: bond_gran's "
-                "connectors were measured gaining energy in slugs of rods (kinetic energy x5.6 "
-                "at vbar0 = 0.113, t_e/40), from the run setups that liggghts_fork/"
-                "setup_bond_history.patch now fixes; refused until re-measured "
-                "(docs/bond-mapping.md section 5); allowed for liggghts: brittle, or "
-                + ALTERNATIVE)
+        return _liggghts_elastic(m) if fail == "elastic" else None
     if fail == "elastic":
         return ("bond_failure = elastic is refused for code yade in a slug: YADE's elastic "
                 "connectors were measured unstable at every step (moments gaining energy at "
@@ -98,3 +94,22 @@ def _plugin_replace(m: "Model") -> str | None:
             f"docs/bond-mapping.md section 11); allowed: bond_contact = sum (the same case closes "
             f"to 3e-4), or eps_f <= {PLUGIN_REPLACE_EPS_F_STABLE:g}, or vbar0 <= "
             f"{PLUGIN_REPLACE_VBAR0_STABLE}")
+
+
+def _liggghts_elastic(m: "Model") -> str | None:
+    """bond_gran's elastic connectors outside the range measured stable (above)"""
+    vb = m.v0 / m.v_yield        # measured in section 4.1's unit
+    if vb > LIGGGHTS_ELASTIC_VBAR0_STABLE * (1 + 1e-4):
+        what = f"vbar0 = {vb:.4g} in section 4.1's unit (v0 = {m.v0:g} m/s)"
+    elif m.dt_over_te > LIGGGHTS_ELASTIC_DT_OVER_TE_STABLE * (1 + 1e-9):
+        what = f"dt_over_te = {m.dt_over_te:g}"
+    else:
+        return None
+    return (f"bond_failure = elastic at {what} is refused for code liggghts in a slug: "
+            f"bond_gran's elastic connectors were measured stable (energy budget closed) up to "
+            f"vbar0 = {LIGGGHTS_ELASTIC_VBAR0_STABLE} at dt_over_te <= "
+            f"{LIGGGHTS_ELASTIC_DT_OVER_TE_STABLE:g} only (results/fig9, fig11; they gained "
+            f"energy before liggghts_fork/setup_bond_history.patch, docs/bond-mapping.md "
+            f"section 5); allowed for liggghts: brittle, vbar0 <= "
+            f"{LIGGGHTS_ELASTIC_VBAR0_STABLE} at dt_over_te <= "
+            f"{LIGGGHTS_ELASTIC_DT_OVER_TE_STABLE:g}, or " + ALTERNATIVE)

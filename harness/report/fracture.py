@@ -102,6 +102,11 @@ def two_lammps(tables: dict) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
+def _range(x: pd.Series) -> str:
+    x = x.dropna()
+    return f"{x.min():+.4f} to {x.max():+.4f} ({len(x)} cases)" if len(x) else "(none ok)"
+
+
 def _pair(fig, key, a, b) -> dict:
     row = {"figure": fig, **key, "bpm": a.status, "plugin": b.status}
     both = a.status == "ok" and b.status == "ok"
@@ -300,6 +305,8 @@ def write() -> str:
         a1=_md(dA1[["code", "Kb_bar", "dp_over_db", "status", "IT_over_I0",
                     "IT_z_minus_y_over_I0"]]) if len(dA1) else "(not run)",
         two_lammps=_md(two), two_lammps_why=two_lammps_summary(two),
+        two_lammps_figures=_range(two[two.figure != "stability"]["I_T/I0 plugin - bpm"])
+        if len(two) else "(not run yet)",
         checks=_md(checks), cumulative=_md(exp) if len(exp) else "",
         max_dpsi=float((exp["psi (cumulative axial)"] - exp["psi (Fig. 9)"]).abs().max())
         if len(exp) else float("nan"),

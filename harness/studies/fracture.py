@@ -353,7 +353,8 @@ def _cases_and_summaries(fig: str, a):
         cases = [c for c in cases if c.code in a.rerun_codes]
     elif a.codes:       # only these codes' cases not in the committed table yet (its rows stay)
         t = committed(fig, a.scale, a.reading)
-        kept = set(t[~t.status.isin(("not run", "failed"))].out_dir)   # results, not gaps
+        # results, not gaps (a refused row is asked again: a refusal lifted by a new measurement)
+        kept = set(t[~t.status.isin(("not run", "failed", "refused"))].out_dir)
         cases = [c for c in cases if c.code in a.codes
                  and os.path.relpath(c.out_dir, REPO) not in kept]
     if a.cached_only:
@@ -391,8 +392,9 @@ def main(argv=None) -> int:
     ap.add_argument("--from-table", action="store_true", help="the figures from the committed "
                     "table (results/<fig>/<fig>.csv) alone: nothing run, no summary read")
     ap.add_argument("--codes", nargs="+", choices=("yade", "lammps", "liggghts"),
-                    help="add these codes' cases that the committed table lacks (its rows stay "
-                         "as they are: a rerun on another machine is another realisation)")
+                    help="add these codes' cases that the committed table lacks or holds as "
+                         "not run, failed or refused (its other rows stay as they are: a rerun "
+                         "on another machine is another realisation)")
     ap.add_argument("--rerun-codes", nargs="+", choices=("yade", "lammps", "liggghts"),
                     help="run these codes' cases again (all of them: a scene file changed) and "
                          "replace their rows of the committed table; the other rows stay")

@@ -4,7 +4,7 @@
 
 Stiff and extreme variants of the paper's scene (45 deg target, mu_T = 1, smoke-scale slug)
 run in YADE and LIGGGHTS; bonded rods with stiff elastic connectors (Kb_bar 10 to 1000) in
-YADE, LAMMPS bpm/rotational and the LAMMPS beam/plastic plugin, and with Fig. 9's plastic
+YADE, LAMMPS bpm/rotational, LIGGGHTS bond_gran and the LAMMPS beam/plastic plugin, and with Fig. 9's plastic
 connectors in YADE and the plugin; at time steps from a tenth of the critical step to twice it, the
 step set on purpose above the harness' safe bound (the explicit override). Each run ends ok,
 unstable (the run watch of harness/run/watch.py: NaN, kinetic energy gain, overlap above
@@ -18,7 +18,8 @@ runs is listed as refused. Writes
     stability.png     the map (status against dt / dt_crit, one column per code) and the drift
 
 Runs are cached in results/runs/smoke/ like every sweep (a killed study resumes);
-``--variants`` runs only the named variants and keeps the committed table's other rows.
+``--variants`` runs only the named variants and keeps the committed table's other rows
+(``--codes``: only these codes' runs of them).
 """
 from __future__ import annotations
 
@@ -36,6 +37,7 @@ from ..model.params import ParameterError, make_model
 
 
 SCALE = "smoke"
+ALL_CODES = ("yade", "liggghts", "lammps")
 ALPHA = 45.0
 # the variants: (label, mu_T, model overrides); Kn x 1000 is the stiffness of a much harder
 # grain, v0 = 1000 m/s is past where a linear law can describe the contact (overlap ~ d_p)
@@ -59,8 +61,8 @@ VARIANTS: List[Tuple[str, float, Dict[str, float]]] = [
 DT_FACTORS = (0.1, 0.25, 0.5, 0.75, 1.0, 1.25, 1.5, 2.0)
 STIFF_FACTORS = (0.25, 0.5, 0.75, 1.0, 1.25, 1.5, 2.0)   # Kn x 1000: 0.1 costs 300k steps
 # bonded rods Phi = 3 (dt_crit is then the grain's stiffest connector mode, harness/model/bonds.py):
-# elastic connectors at v0 = 100 m/s, Kb_bar 10 to 1000, in YADE and LAMMPS bpm/rotational and
-# again through the beam/plastic plugin (the same springs, moments in total form); plastic
+# elastic connectors at v0 = 100 m/s, Kb_bar 10 to 1000, in YADE, LAMMPS bpm/rotational and
+# LIGGGHTS bond_gran, and again through the beam/plastic plugin (the same springs, moments in total form); plastic
 # connectors at Fig. 9's case (vbar0 = 0.226, eps_f = 10%) in the two codes that have them
 BONDED_GRAIN = "rod3-bonded"
 ELASTIC = (("bond_failure", "elastic"),)
@@ -76,7 +78,8 @@ def _plastic_overrides() -> Dict[str, float]:
 
 # (label, mu_T, model overrides, options, codes)
 BONDED_VARIANTS: List[Tuple[str, float, Dict[str, float], tuple, tuple]] = [
-    *[(f"connectors Kb_bar {kb:g}", 1.0, {"Kb_bar": kb}, ELASTIC, ("yade", "lammps"))
+    *[(f"connectors Kb_bar {kb:g}", 1.0, {"Kb_bar": kb}, ELASTIC,
+       ("yade", "lammps", "liggghts"))
       for kb in (10.0, 100.0, 1000.0)],
     *[(f"plugin elastic Kb_bar {kb:g}", 1.0, {"Kb_bar": kb}, PLUGIN_ELASTIC, ("lammps",))
       for kb in (10.0, 100.0, 1000.0)],
@@ -237,6 +240,9 @@ def main(argv=None) -> int:
                     "runs.csv and refused.csv alone: nothing run, no summary read")
     ap.add_argument("--variants", nargs="+", choices=LABELS, metavar="LABEL",
                     help="run only these variants; the committed table's other rows stay")
+    ap.add_argument("--codes", nargs="+", choices=ALL_CODES,
+                    help="with --variants: run only these codes' cases of them; the committed "
+                    "rows of the other codes stay")
     args = ap.parse_args(argv)
     out = out_path("stability")
     os.makedirs(out, exist_ok=True)
@@ -244,14 +250,18 @@ def main(argv=None) -> int:
         df = read_table(os.path.join(RESULTS, "stability", "runs.csv"))
         refused = pd.read_csv(os.path.join(RESULTS, "stability", "refused.csv")).to_dict("records")
     else:
+        if args.codes and not args.variants:
+            ap.error("--codes needs --variants (the committed rows it keeps are per variant)")
         cs, refused = cases(tuple(args.grains), bonded=not args.no_bonded, labels=args.variants)
+        cs = [c for c in cs if not args.codes or c.code in args.codes]
         for r in refused:
             print(f"stability: {r['grain']} {r['variant']}: refused by the model: {r['reason']}")
         res = sweep.run(cs, jobs=args.jobs, progress=lambda s: print(s, flush=True))
         df = table(cs, res)
         if args.variants:      # beside the committed rows of the other variants
             kept = read_table(os.path.join(RESULTS, "stability", "runs.csv"))
-            kept = kept[~kept.variant.isin(args.variants)]
+            kept = kept[~(kept.variant.isin(args.variants)
+                          & kept.code.isin(args.codes or ALL_CODES))]
             df = pd.concat([kept, df], ignore_index=True)
             order = {v: i for i, v in enumerate(LABELS)}
             df = df.sort_values(["grain", "variant", "code", "dt_over_dtcrit"],

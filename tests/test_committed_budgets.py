@@ -1,0 +1,34 @@
+"""The issue's rule on committed data: every bonded run that a fracture figure or the readings
+study shows as ok has its energy budget closed to energy.ENERGY_TOL (1% of the initial kinetic
+energy) where its code judges one, and the code created no more than that by itself; a run
+whose budget opened must be flagged (status unstable), never drawn as a result."""
+import os
+
+import pandas as pd
+import pytest
+
+from harness.io import RESULTS
+from harness.run.energy import ENERGY_TOL
+
+TABLES = ["fig9/fig9.csv", "fig11/fig11.csv", "fig12/fig12.csv", "figA1/figA1.csv",
+          "readings/readings.csv"]
+
+
+def _judged(d: pd.DataFrame) -> pd.DataFrame:
+    """ok rows whose budget is judged: LAMMPS' bpm/rotational reports no connector energy (its
+    residual is their sum, recorded, not judged: run/energy.budget); YADE has none
+    (energy.NOT_MEASURED); the readings study is the plugin's alone"""
+    ok = d[d.status == "ok"]
+    if "connector" in ok:
+        ok = ok[ok.connector.isin(("plugin", "bond_gran"))]
+    return ok
+
+
+@pytest.mark.parametrize("table", TABLES)
+def test_ok_runs_have_closed_budgets(table):
+    ok = _judged(pd.read_csv(os.path.join(RESULTS, table)))
+    assert len(ok) and ok.energy_residual_over_ke0.notna().all(), "a judged run without budget"
+    assert (ok.energy_residual_over_ke0.abs() <= ENERGY_TOL).all(), \
+        ok.loc[ok.energy_residual_over_ke0.abs() > ENERGY_TOL].iloc[:, :8]
+    if "created_over_ke0" in ok:
+        assert (ok.created_over_ke0.fillna(0.0) <= ENERGY_TOL).all()
