@@ -16,7 +16,11 @@
 # bending springs (one more step's increment with the full-step velocities at every `run`, and
 # the decks run in chunks): measured by the budget as energy created, 1.6% of the kinetic energy
 # of the smoke rods at vbar0 = 0.113 and x62 with elastic connectors; the setup now applies the
-# stored history as the contact models do (shearupdate off at setup).
+# stored history as the contact models do (shearupdate off at setup); slip_midpoint.patch --
+# the incremental shear, twist and bending springs took the step's motion about the chord at the
+# step's end, a false slip for a pair spinning with components along and across its bond:
+# measured as energy created by a free spinning cube (1.9e-2 of its kinetic energy in 500k steps
+# at 3e4 rad/s, runaway at 7.8e4), now taken about the step's midpoint chord (1e-8 to 1e-6).
 # Measured: Debian gcc 12 + libopenmpi-dev, VTK and superquadrics off, 4-9 min at -j2.
 set -euo pipefail
 COMMIT=0fc7c5b048a15d8f20bfd7249bc73c7c5aa3215c

@@ -380,3 +380,17 @@ def test_plugin_with_the_contact_replaced_is_refused_where_it_created_energy():
     for ok in (model(177.131, 1.0, "sum"), model(177.131, 0.3, "replace"),
                model(19.9871, 2.0, "replace")):
         impact.validate_case("lammps", "rod3-bonded", 45.0, ok)
+
+
+def test_liggghts_spinning_cube_creates_no_energy(tmp_path):
+    # a rigid spin deforms no connector: bond_gran's springs may take no energy from nowhere.
+    # One free cube at v0/d_p of the fastest impact (7.8e4 rad/s) about (1, 2, 3), 20,000 steps
+    # at t_e/40: measured 2.2e-7 with liggghts_fork/slip_midpoint.patch (the bonds' centripetal
+    # vibration, 6e-5 of the energy, integrated), 4.5e-3 without it (the end-of-step slip;
+    # 2.4e-2 by 100,000 steps, then runaway: docs/bond-mapping.md section 5, defect 4)
+    from harness.studies.bond_checks import spinning_grain
+    from harness.studies.hand_run_checks import SPIN_STEPS, spin_case
+    m, spin = spin_case()
+    got = spinning_grain(m, spin, SPIN_STEPS, str(tmp_path))
+    assert got["steps"] == SPIN_STEPS and got["bonds_elastic_max_over_ke0"] < 1e-3
+    assert got["gain_max_over_ke0"] < 1e-5

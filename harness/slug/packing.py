@@ -185,8 +185,10 @@ class Packing:
         return list(zip(lo, hi))
 
     # ---------------- LIGGGHTS / LAMMPS read_data --------------------------------------------
-    def write_lammps_data(self, path: str, box, *, style: str, ntypes: int = 1) -> None:
-        """A ``read_data`` file. ``style``:
+    def write_lammps_data(self, path: str, box, *, style: str, ntypes: int = 1,
+                          omega=None) -> None:
+        """A ``read_data`` file (``omega``: the sub-particles' spins, n x 3; default none).
+        ``style``:
 
         * ``granular``                   LIGGGHTS spheres: id type diameter density x y z
         * ``hybrid granular molecular``  LIGGGHTS rigid grains: id type x y z diameter density mol
@@ -227,7 +229,9 @@ class Packing:
             else:
                 raise ValueError(f"unknown data style {style!r}")
         lines += ["", "Velocities", ""]
-        lines += [f"{i + 1} {' '.join(_num(v) for v in self.vel[i])} 0 0 0"
+        spin = (["0 0 0"] * self.n_sub if omega is None else
+                [" ".join(_num(w) for w in row) for row in np.asarray(omega, float)])
+        lines += [f"{i + 1} {' '.join(_num(v) for v in self.vel[i])} {spin[i]}"
                   for i in range(self.n_sub)]
         if bonded and len(self.bonds):
             lines += ["", "Bonds", ""]

@@ -161,6 +161,49 @@ def _liggghts_pair(m, mode, work, out, dt, nsteps, amp) -> None:
               cwd=work, log_path=os.path.join(work, "log")).log
 
 
+# a rigid spin about a generic axis: components along and across every bond (defect 4 of
+# docs/bond-mapping.md section 5 needs both), the grain's own orientation
+SPIN_AXIS = (1.0, 2.0, 3.0)
+
+
+def spinning_grain(m, spin: float, steps: int, work: str, every: int = 1000) -> dict:
+    """LIGGGHTS' bond_gran on one free grain of the model's connectors (never breaking)
+    spinning rigidly at ``spin`` rad/s about SPIN_AXIS (liggghts_decks/in.bond_spin): the
+    energy it gains from nowhere over its kinetic energy, at the end and at most, and the
+    largest elastic energy its bonds take up (a rigid spin loads them only centripetally)"""
+    from ..model.bonds import topology
+    from ..model.grains import body_offsets
+    from ..model.vec import unit
+    from ..slug.packing import Packing
+    off = body_offsets(m.shape, m.d_p)
+    w = spin * unit(np.array(SPIN_AXIS))
+    n = len(off)
+    p = Packing(grain=np.zeros(n, int), pos=off, radius=np.full(n, m.d_p / 2),
+                vel=np.cross(w, off), density=m.rho_p, shape=m.shape, meta={},
+                bonds=np.array([(i, j, 0) for i, j, _ in topology(m.shape)]))
+    data = os.path.join(work, "grain.data")
+    p.write_lammps_data(data, [(-0.01, 0.01)] * 3, style="hybrid granular bond/gran", ntypes=2,
+                        omega=np.tile(w, (n, 1)))
+    out = os.path.join(work, "spin.txt")
+    lv = mapping.liggghts_bond_vars(m)
+    codes.run(codes.LIGGGHTS_FF, ["-in", os.path.join(codes.LIGGGHTS_DECKS, "in.bond_spin"),
+                                  "-echo", "none", "-log", "none"] + codes.var_args({
+                                      "deck_dir": codes.LIGGGHTS_DECKS, "data": data,
+                                      "ghost_cut": 3 * m.d_p, "d_p": m.d_p, "dt": m.dt,
+                                      "nsteps": steps, "every": every, "out": out,
+                                      **{k: v for k, v in lv.items() if k.startswith("b_")},
+                                      **mapping.liggghts_vars(m)}),
+              cwd=work, log_path=os.path.join(work, "log"))
+    return read_spin(out)
+
+
+def read_spin(path: str) -> dict:
+    """in.bond_spin's output (its title line, then step, gain, bonds' energy every K steps)"""
+    d = np.loadtxt(path, skiprows=1, ndmin=2)
+    return {"gain_end_over_ke0": float(d[-1, 1]), "gain_max_over_ke0": float(abs(d[:, 1]).max()),
+            "bonds_elastic_max_over_ke0": float(d[:, 2].max()), "steps": int(d[-1, 0])}
+
+
 def rod_vibration(m, amp: float, steps: int, work: str) -> float:
     """YADE's energy check of its connector law (yade_scripts/bond_rod_vibration.py): a free
     rod of three spheres, the model's connectors, end spheres spun at amp times the bending

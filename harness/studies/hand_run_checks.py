@@ -162,6 +162,33 @@ def _rod_vibration() -> Check:
                  "rod.txt", read)
 
 
+SPIN_STEPS = 20000   # 0.26 ms at the cubes' bonded step: the false slip's gain is 5e-3 by then
+
+
+def spin_case():
+    """the cubes' elastic connectors, and the spin of a grain at the paper's fastest impact
+    (v0/d_p at vbar0 = 0.226: 7.8e4 rad/s)"""
+    from ..model.params import make_model
+    m = make_model(grain="cube8-bonded", vbar0=0.226, options={"bond_failure": "elastic"})
+    return m, m.v0 / m.d_p
+
+
+def _bond_spin() -> Check:
+    """a free cube of elastic connectors spinning rigidly (harness/studies/bond_checks.
+    spinning_grain): the energy LIGGGHTS' bond_gran gains from nowhere"""
+    def run():
+        from .bond_checks import spinning_grain
+        m, spin = spin_case()
+        with tempfile.TemporaryDirectory(prefix="bond-spin-") as work:
+            return spinning_grain(m, spin, SPIN_STEPS, work)
+
+    def read(path):
+        from .bond_checks import read_spin
+        return read_spin(path)
+    return Check("liggghts-ff", "a free cube of elastic connectors spinning at v0/d_p", run,
+                 ("out",), "bond_spin.spin.txt", read)
+
+
 def _slug_build() -> Check:
     """steps (ii) and (iii) of the smoke spheres' slug (seed 1), its first try: the harness'
     own run of liggghts_decks/in.slug_build (harness/slug/build.py)"""
@@ -229,6 +256,8 @@ CHECKS = {
     "liggghts_decks/in.bond_pair": _pair("liggghts-ff", "liggghts_decks/in.bond_pair"),
     "yade_scripts/bond_pair.py": _pair("yade", "yade_scripts/bond_pair.py"),
     "lammps_decks/in.plugin_pair": _pair("lammps", "lammps_decks/in.plugin_pair", plugin=True),
+    # bond_gran's incremental springs under a rigid spin (liggghts_fork/slip_midpoint.patch)
+    "liggghts_decks/in.bond_spin": _bond_spin(),
     # what each code sees of a slug: the smoke rods' packing
     **{f"{d}/in.packing_check": _packing_check(c, f"{d}/in.packing_check")
        for d, c in (("lammps_decks", "lammps"), ("liggghts_decks", "liggghts"))},
