@@ -194,9 +194,6 @@ def test_plastic_connectors_yield_then_fail(tmp_path):
     # elastic connectors at any speed
     ("yade", "rod3-bonded", {}, "measured stable up to vbar0 = 0.226.*--code lammps"),
     ("yade", "cube8-bonded", {"bond_failure": "elastic"}, "elastic.*--code lammps"),
-    ("liggghts", "rod3-bonded", {"bond_failure": "elastic"}, "elastic at vbar0 = 1.131 in "
-     "section 4.1's unit .* is refused for code liggghts in a slug.*allowed for liggghts: "
-     "brittle, vbar0 <= 0.226"),
     # fibres yield in compression: without the contact beside them energy is created
     ("lammps", "rod3-bonded", {"bond_failure": "plastic", "bond_yield": "fibre"},
      "bond_yield = fibre needs bond_contact = sum")])
@@ -248,19 +245,22 @@ def test_yade_refusal_is_for_slugs_and_the_measured_range():
 
 
 def test_liggghts_elastic_refusal_is_the_measured_range():
-    # with liggghts_fork/setup_bond_history.patch every elastic cell of Figs. 9 and 11 (rods,
-    # cubes, vbar0 0.113-0.226, t_e/40) ran ok with its budget closed: those run, beyond is refused
+    # with liggghts_fork/setup_bond_history.patch and slip_midpoint.patch the elastic cells of
+    # Figs. 9 and 11 (rods, cubes, vbar0 0.113-0.226) and the stability map's rods at 100 m/s ran
+    # ok with their budgets closed: those run, faster is refused before launch
     from harness.model.params import measured_unstable
     el = {"bond_failure": "elastic"}
     for g in ("rod3-bonded", "cube8-bonded"):
         for vb in (0.113, 0.17, 0.226):
             assert not measured_unstable("liggghts", make_model(grain=g, vbar0=vb, options=el))
-        assert "vbar0 = 0.25 " in measured_unstable("liggghts",
-                                                     make_model(grain=g, vbar0=0.25, options=el))
-    assert "dt_over_te = 0.05" in measured_unstable("liggghts", make_model(
-        grain="rod3-bonded", vbar0=0.17, dt_over_te=0.05, options=el))
-    assert not measured_unstable("liggghts", make_model(grain="rod3-bonded", options=el),
-                                 slug=False)
+        assert not measured_unstable("liggghts", make_model(grain=g, v0=100.0, options=el))
+        why = measured_unstable("liggghts", make_model(grain=g, v0=150.0, options=el))
+        assert "v0 = 150 m/s is refused for code liggghts" in why and "--code lammps" in why
+    with pytest.raises(ParameterError, match="allowed for liggghts: brittle, v0 <= 100 m/s"):
+        impact.validate_case("liggghts", "rod3-bonded", 45.0,
+                             make_model(grain="rod3-bonded", v0=150.0, alpha=45.0, options=el))
+    assert not measured_unstable("liggghts", make_model(grain="rod3-bonded", v0=150.0,
+                                                        options=el), slug=False)
 
 
 @pytest.mark.parametrize("code", ["yade", "lammps"])

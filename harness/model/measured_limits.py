@@ -25,12 +25,13 @@ YADE_PLASTIC_DT_OVER_TE_STABLE = BONDED_DT_OVER_TE
 # LIGGGHTS' bond_gran with elastic connectors in a slug: before liggghts_fork/
 # setup_bond_history.patch, smoke rods at t_e/40 gained kinetic energy (x5.6 at vbar0 = 0.113; a
 # sphere outran the box at 0.17), traced by the energy budget to the run setups re-advancing
-# bond_gran's springs. With the patch every elastic cell of Figs. 9 and 11 (smoke rods and cubes,
-# vbar0 = 0.113, 0.17, 0.226, t_e/40) ends ok, its budget closed to 5e-4 (results/fig9, fig11;
-# docs/bond-mapping.md section 5). Refused outside that range until measured there (the
-# stability study's 100 m/s rows). Brittle connectors and one grain on its own: stable
-LIGGGHTS_ELASTIC_VBAR0_STABLE = 0.226
-LIGGGHTS_ELASTIC_DT_OVER_TE_STABLE = BONDED_DT_OVER_TE
+# bond_gran's springs; spinning cubes gained energy until slip_midpoint.patch (docs/bond-mapping.md
+# section 5). With both, every elastic cell of Figs. 9 and 11 (smoke rods and cubes, vbar0 =
+# 0.113-0.226, t_e/40) ends ok with its budget closed to 2e-4, and the stability map's rods at
+# v0 = 100 m/s (Kb_bar 10-1000) are ok up to 0.75 dt_crit, budgets closed to 4e-3 (results/
+# stability), unstable from dt_crit on as in LAMMPS (the harness' bound, 0.5 dt_crit, refuses
+# those). Refused only above the fastest impact measured. Brittle connectors: stable
+LIGGGHTS_ELASTIC_V0_STABLE = 100.0
 # The LAMMPS plugin's plastic connectors with the contact replaced (bond_contact = replace): a
 # connector that survives a large plastic deformation no longer holds its spheres apart, they
 # interpenetrate unopposed, and when it fails the contact returns at that overlap with energy
@@ -97,19 +98,11 @@ def _plugin_replace(m: "Model") -> str | None:
 
 
 def _liggghts_elastic(m: "Model") -> str | None:
-    """bond_gran's elastic connectors outside the range measured stable (above)"""
-    vb = m.v0 / m.v_yield        # measured in section 4.1's unit
-    if vb > LIGGGHTS_ELASTIC_VBAR0_STABLE * (1 + 1e-4):
-        what = f"vbar0 = {vb:.4g} in section 4.1's unit (v0 = {m.v0:g} m/s)"
-    elif m.dt_over_te > LIGGGHTS_ELASTIC_DT_OVER_TE_STABLE * (1 + 1e-9):
-        what = f"dt_over_te = {m.dt_over_te:g}"
-    else:
+    """bond_gran's elastic connectors faster than measured stable (above)"""
+    if m.v0 <= LIGGGHTS_ELASTIC_V0_STABLE * (1 + 1e-9):
         return None
-    return (f"bond_failure = elastic at {what} is refused for code liggghts in a slug: "
-            f"bond_gran's elastic connectors were measured stable (energy budget closed) up to "
-            f"vbar0 = {LIGGGHTS_ELASTIC_VBAR0_STABLE} at dt_over_te <= "
-            f"{LIGGGHTS_ELASTIC_DT_OVER_TE_STABLE:g} only (results/fig9, fig11; they gained "
-            f"energy before liggghts_fork/setup_bond_history.patch, docs/bond-mapping.md "
-            f"section 5); allowed for liggghts: brittle, vbar0 <= "
-            f"{LIGGGHTS_ELASTIC_VBAR0_STABLE} at dt_over_te <= "
-            f"{LIGGGHTS_ELASTIC_DT_OVER_TE_STABLE:g}, or " + ALTERNATIVE)
+    return (f"bond_failure = elastic at v0 = {m.v0:g} m/s is refused for code liggghts in a "
+            f"slug: bond_gran's elastic connectors were measured stable (energy budget closed) "
+            f"up to v0 = {LIGGGHTS_ELASTIC_V0_STABLE:g} m/s only (results/stability, fig9, "
+            f"fig11; docs/bond-mapping.md section 5); allowed for liggghts: brittle, v0 <= "
+            f"{LIGGGHTS_ELASTIC_V0_STABLE:g} m/s, or " + ALTERNATIVE)

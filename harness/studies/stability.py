@@ -4,9 +4,10 @@
 
 Stiff and extreme variants of the paper's scene (45 deg target, mu_T = 1, smoke-scale slug)
 run in YADE and LIGGGHTS; bonded rods with stiff elastic connectors (Kb_bar 10 to 1000) in
-YADE, LAMMPS bpm/rotational, LIGGGHTS bond_gran and the LAMMPS beam/plastic plugin, and with Fig. 9's plastic
-connectors in YADE and the plugin; at time steps from a tenth of the critical step to twice it, the
-step set on purpose above the harness' safe bound (the explicit override). Each run ends ok,
+YADE, LAMMPS bpm/rotational, LIGGGHTS bond_gran and the LAMMPS beam/plastic plugin, and
+with Fig. 9's plastic connectors in YADE and the plugin; at time steps from a tenth of the
+critical step to twice it, the step set on purpose above the harness' safe bound (the
+explicit override). Each run ends ok,
 unstable (the run watch of harness/run/watch.py: NaN, kinetic energy gain, overlap above
 0.4 d_p, momentum balance) or failed (a crash); a variant the model refuses before any code
 runs is listed as refused. Writes
@@ -62,8 +63,9 @@ DT_FACTORS = (0.1, 0.25, 0.5, 0.75, 1.0, 1.25, 1.5, 2.0)
 STIFF_FACTORS = (0.25, 0.5, 0.75, 1.0, 1.25, 1.5, 2.0)   # Kn x 1000: 0.1 costs 300k steps
 # bonded rods Phi = 3 (dt_crit is then the grain's stiffest connector mode, harness/model/bonds.py):
 # elastic connectors at v0 = 100 m/s, Kb_bar 10 to 1000, in YADE, LAMMPS bpm/rotational and
-# LIGGGHTS bond_gran, and again through the beam/plastic plugin (the same springs, moments in total form); plastic
-# connectors at Fig. 9's case (vbar0 = 0.226, eps_f = 10%) in the two codes that have them
+# LIGGGHTS bond_gran, and again through the beam/plastic plugin (the same springs, moments in
+# total form); plastic connectors at Fig. 9's case (vbar0 = 0.226, eps_f = 10%) in the two
+# codes that have them
 BONDED_GRAIN = "rod3-bonded"
 ELASTIC = (("bond_failure", "elastic"),)
 PLUGIN_ELASTIC = (("bond_failure", "elastic"), ("lammps_bond", "plugin"))
