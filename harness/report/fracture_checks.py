@@ -100,10 +100,16 @@ def rod_checks(c: Checks, d9) -> None:
           else None, "-15% to -5% at every vbar0")
     brit = [100 * (value(d9, "rod3", vb, "brittle", code) / rigid(d9, "rod3", vb) - 1)
             for vb in VBAR0 for code in ("yade", "lammps")]
+    # LIGGGHTS' bond package has the brittle limit too (its own failure rule): beside them
+    # where it ran, not required for the verdict
+    lig = [100 * (value(d9, "rod3", vb, "brittle", "liggghts") / rigid(d9, "rod3", vb) - 1)
+           for vb in VBAR0]
+    lig = lig if np.isfinite(lig).all() else []
     c.add("(the same, at the brittle limit eps_f -> 0)",
-          ", ".join(f"{d:+.1f}%" for d in brit) + " (YADE, LAMMPS per vbar0)",
-          bool(np.all([-15 <= d <= -5 for d in brit])) if np.isfinite(brit).all() else None,
-          "-15% to -5%")
+          ", ".join(f"{d:+.1f}%" for d in brit) + " (YADE, LAMMPS per vbar0)"
+          + ("; LIGGGHTS " + ", ".join(f"{d:+.1f}%" for d in lig) if lig else ""),
+          bool(np.all([-15 <= d <= -5 for d in brit + lig])) if np.isfinite(brit).all()
+          else None, "-15% to -5%")
     rise = [100 * (value(d9, "rod3", vb, "plastic", eps_f=HI)
                    / value(d9, "rod3", vb, "plastic", eps_f=LO) - 1) for vb in VBAR0]
     c.add("rods: I_T/I0 rises to the rigid value at large eps_f for the lower two vbar0, by "

@@ -46,6 +46,8 @@ def _codes(statement: str) -> str:
         return "LAMMPS plugin"
     if statement.startswith("appendix"):
         return "LAMMPS bpm"
+    if statement.startswith("(the same, at the brittle limit"):
+        return "YADE, LAMMPS bpm, LIGGGHTS bond_gran (where it ran)"
     return "YADE, LAMMPS (plugin; bpm for the brittle limit)"
 
 
