@@ -148,17 +148,24 @@ def _liggghts_pair(m, mode, work, out, dt, nsteps, amp) -> None:
     p = Packing(grain=np.zeros(2, int), pos=np.array([[0.0, 0.0, 0.0], [m.d_p, 0.0, 0.0]]),
                 radius=np.full(2, m.d_p / 2), vel=np.zeros((2, 3)), density=m.rho_p,
                 shape="pair", meta={}, bonds=np.array([[0, 1, 1]]))
-    data = os.path.join(work, "pair.data")
-    p.write_lammps_data(data, [(-0.01, 0.01)] * 3, style="hybrid granular bond/gran", ntypes=2)
+    return _liggghts_bond_deck(m, "in.bond_pair", work, p, "pair.data", dt=dt, nsteps=nsteps,
+                               mode=mode, amp=amp, out=out).log
+
+
+def _liggghts_bond_deck(m, deck: str, work: str, p, data_name: str, omega=None, **values):
+    """one of the connector's LIGGGHTS decks (in.bond_pair, in.bond_spin) on the grain ``p``,
+    written to a data file in ``work``, with the model's bond and contact values"""
+    data = os.path.join(work, data_name)
+    p.write_lammps_data(data, [(-0.01, 0.01)] * 3, style="hybrid granular bond/gran", ntypes=2,
+                        omega=omega)
     lv = mapping.liggghts_bond_vars(m)
-    return codes.run(codes.LIGGGHTS_FF, ["-in", os.path.join(codes.LIGGGHTS_DECKS, "in.bond_pair"),
-                                  "-echo", "none", "-log", "none"] + codes.var_args({
-                                      "deck_dir": codes.LIGGGHTS_DECKS, "data": data,
-                                      "ghost_cut": 3 * m.d_p, "d_p": m.d_p, "dt": dt,
-                                      "nsteps": nsteps, "mode": mode, "amp": amp, "out": out,
-                                      **{k: v for k, v in lv.items() if k.startswith("b_")},
-                                      **mapping.liggghts_vars(m)}),
-              cwd=work, log_path=os.path.join(work, "log")).log
+    return codes.run(codes.LIGGGHTS_FF, ["-in", os.path.join(codes.LIGGGHTS_DECKS, deck),
+                                         "-echo", "none", "-log", "none"] + codes.var_args({
+                                             "deck_dir": codes.LIGGGHTS_DECKS, "data": data,
+                                             "ghost_cut": 3 * m.d_p, "d_p": m.d_p, **values,
+                                             **{k: v for k, v in lv.items() if k.startswith("b_")},
+                                             **mapping.liggghts_vars(m)}),
+                     cwd=work, log_path=os.path.join(work, "log"))
 
 
 # a rigid spin about a generic axis: components along and across every bond (defect 4 of
@@ -181,19 +188,9 @@ def spinning_grain(m, spin: float, steps: int, work: str, every: int = 1000) -> 
     p = Packing(grain=np.zeros(n, int), pos=off, radius=np.full(n, m.d_p / 2),
                 vel=np.cross(w, off), density=m.rho_p, shape=m.shape, meta={},
                 bonds=np.array([(i, j, 0) for i, j, _ in topology(m.shape)]))
-    data = os.path.join(work, "grain.data")
-    p.write_lammps_data(data, [(-0.01, 0.01)] * 3, style="hybrid granular bond/gran", ntypes=2,
-                        omega=np.tile(w, (n, 1)))
     out = os.path.join(work, "spin.txt")
-    lv = mapping.liggghts_bond_vars(m)
-    codes.run(codes.LIGGGHTS_FF, ["-in", os.path.join(codes.LIGGGHTS_DECKS, "in.bond_spin"),
-                                  "-echo", "none", "-log", "none"] + codes.var_args({
-                                      "deck_dir": codes.LIGGGHTS_DECKS, "data": data,
-                                      "ghost_cut": 3 * m.d_p, "d_p": m.d_p, "dt": m.dt,
-                                      "nsteps": steps, "every": every, "out": out,
-                                      **{k: v for k, v in lv.items() if k.startswith("b_")},
-                                      **mapping.liggghts_vars(m)}),
-              cwd=work, log_path=os.path.join(work, "log"))
+    _liggghts_bond_deck(m, "in.bond_spin", work, p, "grain.data", omega=np.tile(w, (n, 1)),
+                        dt=m.dt, nsteps=steps, every=every, out=out)
     return read_spin(out)
 
 

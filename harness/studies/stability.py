@@ -35,10 +35,10 @@ import pandas as pd
 from . import sweep
 from ..io import RESULTS, atomic_write, out_path, read_table, write_table
 from ..model.params import ParameterError, make_model
+from ..run.codes import CODES as ALL_CODES   # every code (sweep.CODES: the two rigid-grain ones)
 
 
 SCALE = "smoke"
-ALL_CODES = ("yade", "liggghts", "lammps")
 ALPHA = 45.0
 # the variants: (label, mu_T, model overrides); Kn x 1000 is the stiffness of a much harder
 # grain, v0 = 1000 m/s is past where a linear law can describe the contact (overlap ~ d_p)
@@ -196,7 +196,7 @@ def plot(df: pd.DataFrame, drift: pd.DataFrame, refused: List[dict], path: str) 
     import matplotlib.pyplot as plt
     colors = {"ok": "tab:green", "unstable": "tab:red", "failed": "black"}
     labels = LABELS
-    codes = [c for c in ("yade", "liggghts", "lammps") if c in set(df.code)]
+    codes = [c for c in ALL_CODES if c in set(df.code)]
     fig, axs = plt.subplots(1, len(codes) + 1, figsize=(5 * len(codes) + 6, 4.8),
                             gridspec_kw={"width_ratios": [1] * len(codes) + [1.2]})
     for ax, code in zip(axs[:-1], codes):
