@@ -55,6 +55,21 @@ def test_liggghts_budget_sums_every_term_and_the_codes_own_sources():
     assert b["closes"] and energy.verdict(b)[0] == "unstable"
 
 
+def test_table_columns_are_nan_where_a_code_measures_nothing():
+    # a figure table's budget columns (studies/fracture.budget_columns): what a code does not
+    # measure is NaN, not 0 (LAMMPS creates nothing it reports, bpm's released energy is unknown)
+    import math
+    from harness.studies.fracture import budget_columns
+    plugin = budget_columns(energy.from_log(_log(_E, _W)))
+    bpm = budget_columns(energy.from_log(_log(_E)))
+    lig = budget_columns(energy.from_liggghts_log("BUDGET " + " ".join(map(str, _L)) + "\n"))
+    assert math.isnan(plugin["created_over_ke0"]) and math.isnan(bpm["created_over_ke0"])
+    assert plugin["released_over_ke0"] == pytest.approx(0.02 / 0.98)
+    assert math.isnan(bpm["released_over_ke0"])
+    assert lig["created_over_ke0"] == pytest.approx(0.005 / 0.98)
+    assert all(math.isnan(v) for v in budget_columns(None).values())
+
+
 @pytest.mark.codes
 def test_liggghts_budget_closes_and_changes_nothing(tmp_path):
     # the hand run's reference (smoke rods, brittle, vbar0 = 0.226) was made with the budget:

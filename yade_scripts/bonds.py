@@ -75,6 +75,12 @@ def cap_moments(bd, ph, Mp, Tp):
     step, the plastic rotations accumulated in bd[6] (theta_p) and bd[7] (phi_p)"""
     Mb, Mt = ph.moment_bending, ph.moment_twist
     mb, mt = Mb.norm(), Mt.norm()
+    if mb > Mp or mt > Tp:
+        _cap(bd, ph, Mb, Mt, mb, mt, Mp, Tp)
+
+
+def _cap(bd, ph, Mb, Mt, mb, mt, Mp, Tp):
+    """cap_moments once the moments are read and one is above its plastic value"""
     excess = Vector3.Zero
     if mb > Mp:
         bd[6] += (mb - Mp) / ph.kr
@@ -84,9 +90,8 @@ def cap_moments(bd, ph, Mp, Tp):
         bd[7] += (mt - Tp) / ph.ktw
         excess = excess + Mt * (1.0 - Tp / mt)
         ph.moment_twist = Mt * (Tp / mt)
-    if excess != Vector3.Zero:
-        O.forces.addT(bd[0], excess)
-        O.forces.addT(bd[1], -excess)
+    O.forces.addT(bd[0], excess)
+    O.forces.addT(bd[1], -excess)
 
 
 class BondWatch:
@@ -95,37 +100,54 @@ class BondWatch:
     def __init__(self, p, rows, body_of):
         self.p = p
         self.mode = p["bondFailure"]
-        self.bonds = []     # [id1, id2, i, j, breakable, interaction, theta_p, phi_p, alive]
+        # [id1, id2, i, j, breakable, interaction, theta_p, phi_p, alive, physics]: the
+        # physics kept, as the interaction is (the law never replaces it), since its lookup is
+        # a third of the watch's cost
+        self.bonds = []
         for i, j, brk in rows:
             a, b = body_of[i], body_of[j]
             inter = connector(a, b, p, p["Ny"] if (self.mode == "plastic" and brk) else HUGE)
-            self.bonds.append([a, b, i, j, brk, inter, 0.0, 0.0, True])
+            self.bonds.append([a, b, i, j, brk, inter, 0.0, 0.0, True, inter.phys])
         self.watched = [bd for bd in self.bonds if bd[4] and self.mode != "elastic"]
+        self.live = list(self.watched)   # the watched connectors not broken yet
         self.n_broken = 0
 
     def engine(self):
         return PyRunner(command="bond_watch.step()", iterPeriod=1, label="bondWatchRunner")
 
     def step(self):
+        # every connector every step, in Python: the loops read each value once (the watch
+        # is most of a plastic run's cost); the arithmetic is cap_moments' and the rules'
+        n_broken = self.n_broken
+        if self.mode == "plastic":
+            self._plastic()
+        else:
+            self._brittle()
+        if self.n_broken != n_broken:
+            self.live = [bd for bd in self.live if bd[8]]
+
+    def _plastic(self):
         p = self.p
-        Mp, Tp, L, d = p["Mp"], p["Tp"], p["Lb"], p["db"]
-        for bd in self.watched:
-            if not bd[8]:
-                continue
-            ph = bd[5].phys
+        Mp, Tp, L, d, eps_f = p["Mp"], p["Tp"], p["Lb"], p["db"], p["epsF"]
+        s3 = math.sqrt(3.0)
+        for bd in self.live:
+            ph = bd[9]
             Mb, Mt = ph.moment_bending, ph.moment_twist
-            if self.mode == "plastic":
-                cap_moments(bd, ph, Mp, Tp)
-                eps = (-ph.unp / L + bd[6] * d / (2 * L)
-                       + bd[7] * d / (2 * math.sqrt(3.0) * L))
-                if eps >= p["epsF"]:
-                    self.breaks(bd)
-            else:   # brittle
-                n = bd[5].geom.normal
-                B = (-ph.normalForce.dot(n) / p["Ny"] + ph.shearForce.norm() / p["Vp"]
-                     + Mb.norm() / Mp + Mt.norm() / Tp)
-                if B >= 1.0:
-                    self.breaks(bd)
+            mb, mt = Mb.norm(), Mt.norm()
+            if mb > Mp or mt > Tp:
+                _cap(bd, ph, Mb, Mt, mb, mt, Mp, Tp)
+            if -ph.unp / L + bd[6] * d / (2 * L) + bd[7] * d / (2 * s3 * L) >= eps_f:
+                self.breaks(bd)
+
+    def _brittle(self):
+        p = self.p
+        Ny, Vp, Mp, Tp = p["Ny"], p["Vp"], p["Mp"], p["Tp"]
+        for bd in self.live:
+            ph = bd[9]
+            n = bd[5].geom.normal
+            if (-ph.normalForce.dot(n) / Ny + ph.shearForce.norm() / Vp
+                    + ph.moment_bending.norm() / Mp + ph.moment_twist.norm() / Tp) >= 1.0:
+                self.breaks(bd)
 
     def breaks(self, bd):
         bd[8] = False
@@ -138,6 +160,6 @@ class BondWatch:
         with open(path, "w") as f:
             w = csv.writer(f)
             w.writerow(["i", "j", "breakable", "intact", "u_p_over_L", "theta_p", "phi_p"])
-            for a, b, i, j, brk, inter, th, phi, alive in self.bonds:
+            for a, b, i, j, brk, inter, th, phi, alive, _ in self.bonds:
                 up = -inter.phys.unp / L if alive and inter.isReal else float("nan")
                 w.writerow((i, j, brk, int(alive), up, th, phi))

@@ -341,8 +341,15 @@ def budget_columns(b: dict | None) -> dict:
              "dashpots": ("dashpot_grain_grain", "dashpot_grain_target"),
              "kinetic_end": ("kinetic_end",), "released": ("released_by_broken",),
              "created": energy.CREATED}
-    return {f"{col}_over_ke0": sum(b.get(f"{k}_over_ke0", 0.0) for k in ks) if b else np.nan
-            for col, ks in terms.items()}
+    # a term none of whose parts the code measures is NaN, not 0 (LAMMPS creates nothing it
+    # could report: "created" is LIGGGHTS' own measurement), and bpm/rotational's released
+    # energy is not measured (its budget's released_measured)
+    out = {f"{col}_over_ke0": sum(b.get(f"{k}_over_ke0", 0.0) for k in ks)
+           if b and any(f"{k}_over_ke0" in b for k in ks) else np.nan
+           for col, ks in terms.items()}
+    if b and not b.get("released_measured", True):
+        out["released_over_ke0"] = np.nan
+    return out
 
 
 def _cases_and_summaries(fig: str, a):
