@@ -199,3 +199,23 @@ def test_conclusion_names_the_readings_that_reproduce_each_psi_statement():
     assert "reproduced under Appendix unit, hinge, sum (smoke" in text
     assert "not yet decided: Appendix unit, hinge, sum; Appendix unit, fibre, sum" in text
     assert "-4.8%" in text       # 0.79 against the rigid 0.83
+
+
+def test_liggghts_limits_join_the_trends_where_they_ran():
+    # fracture_checks.END_CODES_WHERE_RUN: LIGGGHTS' brittle/elastic pairs are judged beside
+    # YADE's and LAMMPS' where both ran; missing, they leave the verdict as it was (no gap)
+    fall = "rods Phi = 3: (I_T^z - I_T^y)/I0 falls with fragmentation"
+    df = _fig9(-0.10, 0.30)
+    c = rf.paper_checks(df, pd.DataFrame(), pd.DataFrame())
+    base = c.set_index("paper").loc[fall]
+    assert base.verdict == "agrees" and "LIGGGHTS" not in base.codes_used
+    lig = []
+    for vb in VBAR0:   # LIGGGHTS' limits the other way round: the trend reversed in its pairs
+        v0 = v0_of("rod3", vb)
+        lig += [{"code": "liggghts", "failure": f, "v0": v0, "eps_f": np.nan, "status": "ok",
+                 "IT_over_I0": 0.80, "IT_z_minus_y_over_I0": zy, "psi": p}
+                for f, zy, p in (("brittle", 0.42, 1.0), ("elastic", 0.30, 0.0))]
+    c = rf.paper_checks(pd.concat([df, pd.DataFrame(lig)], ignore_index=True),
+                        pd.DataFrame(), pd.DataFrame())
+    row = c.set_index("paper").loc[fall]
+    assert "LIGGGHTS" in row.codes_used and row.verdict == "differs"

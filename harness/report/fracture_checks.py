@@ -20,6 +20,10 @@ LO, HI = min(EPS_F), max(EPS_F)
 PSI_LOW_MIN = 0.8                 # "psi near 100% at low eps_f"
 PSI_200 = (0.15, 0.45)            # "psi still ~30% at eps_f = 200%"
 CUBE_FALL_MIN = 0.3               # "psi decreases strongly": points from low to high eps_f
+# the codes whose two ends (most and least fragmented) the trend statements compare: YADE and
+# LAMMPS always (a verdict needs both), LIGGGHTS' limits beside them where they ran
+END_CODES = ("yade", "lammps")
+END_CODES_WHERE_RUN = ("liggghts",)
 
 
 def at_vbar0(df, vb, shape):
@@ -43,25 +47,46 @@ def rigid(df, shape, vb, q="IT_over_I0"):
     return float(np.mean(v)) if v else float("nan")
 
 
+# the connectors each code's ends of a trend are made of
+_END_NAMES = {"yade": "YADE", "lammps": "LAMMPS (plugin; bpm for the brittle limit)",
+              "liggghts": "LIGGGHTS bond_gran (its limits)"}
+
+
+def codes_used(pairs) -> str:
+    return ", ".join(_END_NAMES[c] for c in dict.fromkeys(c for _, c in pairs))
+
+
 class Checks:
     """the rows of the table, and the fragmentation trend between a scene's two ends"""
 
     def __init__(self, spread):
         self.spread, self.rows = spread or {}, []
 
-    def add(self, statement, ours, agrees, criterion):
+    def add(self, statement, ours, agrees, criterion, pairs=None):
+        """pairs: the (vbar0, code) pairs of a trend between the limits (end_pairs), whose
+        codes the conclusion names"""
         self.rows.append({"paper": statement, "here (smoke scale)": ours,
                           "criterion": criterion,
                           "verdict": "not resolved" if agrees is None else
-                          ("agrees" if agrees else "differs")})
+                          ("agrees" if agrees else "differs"),
+                          "codes_used": codes_used(pairs) if pairs else ""})
 
     @staticmethod
     def ends(d, shape, vb, code, q):
         """the most fragmented (brittle limit, eps_f -> 0) and the least (YADE plastic at the
-        largest eps_f, LAMMPS elastic) of one code"""
+        largest eps_f, LAMMPS' and LIGGGHTS' elastic connectors) of one code"""
         least = (value(d, shape, vb, "plastic", eps_f=HI, q=q) if code == "yade"
-                 else value(d, shape, vb, "elastic", "lammps", q=q))
+                 else value(d, shape, vb, "elastic", code, q=q))
         return value(d, shape, vb, "brittle", code, q=q), least
+
+    @staticmethod
+    def end_pairs(d, shape, vbs, qs):
+        """(vbar0, code) of the pairs a trend compares: END_CODES at every vbar0, and
+        END_CODES_WHERE_RUN where both ends of every quantity qs ran"""
+        out = [(vb, c) for vb in vbs for c in END_CODES]
+        out += [(vb, c) for vb in vbs for c in END_CODES_WHERE_RUN
+                if np.isfinite([Checks.ends(d, shape, vb, c, q) for q in qs]).all()]
+        return out
 
     def noise(self, shape, q):
         sd = self.spread.get((shape, "yade", q))
@@ -69,8 +94,8 @@ class Checks:
 
     def trend(self, d, shape, q, sign, text, criterion_extra=""):
         """sign: +1 if q should rise as eps_f grows (less fragmentation), -1 if it falls"""
-        deltas = [(vb, code, self.ends(d, shape, vb, code, q)) for vb in VBAR0
-                  for code in ("yade", "lammps")]
+        deltas = [(vb, code, self.ends(d, shape, vb, code, q))
+                  for vb, code in self.end_pairs(d, shape, VBAR0, (q,))]
         deltas = [(vb, c, lst - most) for vb, c, (most, lst) in deltas]
         nz = self.noise(shape, q)
         vals = np.array([x for *_, x in deltas])
@@ -84,7 +109,8 @@ class Checks:
         self.add(text, ", ".join(f"{x:+.4f} ({c} {vb})" for vb, c, x in deltas)
                  + " I0, least minus most fragmented",
                  verdict, f"the sign where beyond the noise {nz:.4f} I0, in at least half the "
-                          f"pairs (else not resolved){criterion_extra}")
+                          f"pairs (else not resolved){criterion_extra}",
+                 pairs=[(vb, c) for vb, c, _ in deltas])
 
 
 def rod_checks(c: Checks, d9) -> None:
@@ -121,10 +147,13 @@ def rod_checks(c: Checks, d9) -> None:
     p0 = [value(d9, "rod3", vb, "plastic", eps_f=LO, q="psi") for vb in VBAR0]
     pb = [value(d9, "rod3", vb, "brittle", code, q="psi") for vb in VBAR0
           for code in ("yade", "lammps")]
+    pl = [value(d9, "rod3", vb, "brittle", "liggghts", q="psi") for vb in VBAR0]
+    pl = pl if np.isfinite(pl).all() else []
     c.add("rods: psi near 100% at low eps_f",
           ", ".join(f"{100 * p:.0f}% at {vb}" for p, vb in zip(p0, VBAR0))
           + f" (eps_f = {100 * LO:g}%); brittle limit "
-          + ", ".join(f"{100 * p:.0f}%" for p in pb) + " (YADE, LAMMPS per vbar0)",
+          + ", ".join(f"{100 * p:.0f}%" for p in pb) + " (YADE, LAMMPS per vbar0)"
+          + ("; LIGGGHTS " + ", ".join(f"{100 * p:.0f}%" for p in pl) if pl else ""),
           bool(np.all(np.array(p0) >= PSI_LOW_MIN)) if np.isfinite(p0).all() else None,
           f">= {100 * PSI_LOW_MIN:.0f}%")
     p1 = [value(d9, "rod3", vb, "plastic", eps_f=1.0, q="psi") for vb in VBAR0[:2]]
@@ -140,29 +169,30 @@ def rod_checks(c: Checks, d9) -> None:
 def cube_checks(c: Checks, d11) -> None:
     """Fig. 11: the cubes' I_T/I0 and psi against eps_f"""
     c.trend(d11, "cube8", "IT_over_I0", -1, "cubes: I_T/I0 decreases slightly as eps_f grows")
-    ps = [(code, *c.ends(d11, "cube8", VBAR0[-1], code, "psi")) for code in ("yade", "lammps")]
+    ps = [(code, *c.ends(d11, "cube8", vb, code, "psi"))
+          for vb, code in c.end_pairs(d11, "cube8", VBAR0[-1:], ("psi",))]
     c.add("cubes: psi decreases strongly as eps_f grows",
           ", ".join(f"{100 * a:.0f}% -> {100 * b:.0f}% ({code})" for code, a, b in ps)
           + f" at vbar0 = {VBAR0[-1]}, brittle limit -> largest eps_f",
           bool(all(a - b >= CUBE_FALL_MIN for _, a, b in ps))
           if np.isfinite([x for _, *ab in ps for x in ab]).all() else None,
-          "a fall of at least 30 points at the paper's vbar0")
+          "a fall of at least 30 points at the paper's vbar0",
+          pairs=[(VBAR0[-1], code) for code, *_ in ps])
 
 
 def zy_checks(c: Checks, shape, d) -> None:
     """Fig. 12: (I_T^z - I_T^y)/I0 against fragmentation, rods or cubes"""
-    ratios = []
-    for vb in VBAR0:
-        for code in ("yade", "lammps"):
-            zy = c.ends(d, shape, vb, code, "IT_z_minus_y_over_I0")
-            it = c.ends(d, shape, vb, code, "IT_over_I0")
-            ratios.append(abs(zy[1] / zy[0] - 1) / max(abs(it[1] / it[0] - 1), 1e-12))
+    ratios, qs = [], ("IT_z_minus_y_over_I0", "IT_over_I0")
+    pairs = c.end_pairs(d, shape, VBAR0, qs)
+    for vb, code in pairs:
+        zy, it = (c.ends(d, shape, vb, code, q) for q in qs)
+        ratios.append(abs(zy[1] / zy[0] - 1) / max(abs(it[1] / it[0] - 1), 1e-12))
     c.add(f"{SHAPES[shape][1]}: (I_T^z - I_T^y)/I0 responds to fragmentation more strongly "
           "than I_T/I0 (Fig. 12)",
           "relative change from the most to the least fragmented, (I_T^z - I_T^y) over I_T: "
-          + ", ".join(f"{r:.1f}x" for r in ratios) + " (YADE, LAMMPS per vbar0)",
+          + ", ".join(f"{r:.1f}x ({code} {vb})" for r, (vb, code) in zip(ratios, pairs)),
           bool(np.all(np.array(ratios) > 1)) if np.isfinite(ratios).all() else None,
-          "more than 1x in every pair")
+          "more than 1x in every pair", pairs=pairs)
     want = "falls" if shape == "rod3" else "rises"
     c.trend(d, shape, "IT_z_minus_y_over_I0", +1 if shape == "rod3" else -1,
             f"{SHAPES[shape][1]}: (I_T^z - I_T^y)/I0 {want} with fragmentation")

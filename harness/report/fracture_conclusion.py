@@ -56,7 +56,10 @@ def table(checks: pd.DataFrame, rt) -> pd.DataFrame:
     those that do not (finished cases only) or have not run, the bound at 200% per unit"""
     rows = []
     for c in checks.itertuples():
-        row = {"paper": c.paper, FIGURES: c.verdict, "codes": _codes(c.paper)}
+        # a trend between the limits names the codes whose pairs it compared (codes_used)
+        used = getattr(c, "codes_used", None)
+        row = {"paper": c.paper, FIGURES: c.verdict,
+               "codes": used if isinstance(used, str) and used else _codes(c.paper)}
         key = PSI_STATEMENTS.get(c.paper)
         if key is None or rt is None or not len(rt):
             row.update({"readings that reproduce it (LAMMPS plugin)": "-",
