@@ -307,7 +307,8 @@ def write() -> str:
         two_lammps=_md(two), two_lammps_why=two_lammps_summary(two),
         two_lammps_figures=_range(two[two.figure != "stability"]["I_T/I0 plugin - bpm"])
         if len(two) else "(not run yet)",
-        checks=_md(checks.drop(columns="codes_used", errors="ignore")), cumulative=_md(exp) if len(exp) else "",
+        checks=_md(checks.drop(columns="codes_used", errors="ignore")),   # the conclusion's
+        cumulative=_md(exp) if len(exp) else "",
         max_dpsi=float((exp["psi (cumulative axial)"] - exp["psi (Fig. 9)"]).abs().max())
         if len(exp) else float("nan"),
         bounds=_md(energy_bounds()), budget=budget_md(budget),

@@ -62,14 +62,15 @@ class Checks:
     def __init__(self, spread):
         self.spread, self.rows = spread or {}, []
 
-    def add(self, statement, ours, agrees, criterion, pairs=None):
-        """pairs: the (vbar0, code) pairs of a trend between the limits (end_pairs), whose
-        codes the conclusion names"""
+    def add(self, statement, ours, agrees, criterion, pairs=None, codes=""):
+        """the codes the conclusion names for the statement: those of ``pairs``, the (vbar0,
+        code) pairs of a trend between the limits (end_pairs), or ``codes`` ('' for its
+        default, fracture_conclusion._codes)"""
         self.rows.append({"paper": statement, "here (smoke scale)": ours,
                           "criterion": criterion,
                           "verdict": "not resolved" if agrees is None else
                           ("agrees" if agrees else "differs"),
-                          "codes_used": codes_used(pairs) if pairs else ""})
+                          "codes_used": codes_used(pairs) if pairs else codes})
 
     @staticmethod
     def ends(d, shape, vb, code, q):
@@ -135,7 +136,8 @@ def rod_checks(c: Checks, d9) -> None:
           ", ".join(f"{d:+.1f}%" for d in brit) + " (YADE, LAMMPS per vbar0)"
           + ("; LIGGGHTS " + ", ".join(f"{d:+.1f}%" for d in lig) if lig else ""),
           bool(np.all([-15 <= d <= -5 for d in brit + lig])) if np.isfinite(brit).all()
-          else None, "-15% to -5%")
+          else None, "-15% to -5%",
+          codes="YADE, LAMMPS bpm, LIGGGHTS bond_gran (where it ran)")
     rise = [100 * (value(d9, "rod3", vb, "plastic", eps_f=HI)
                    / value(d9, "rod3", vb, "plastic", eps_f=LO) - 1) for vb in VBAR0]
     c.add("rods: I_T/I0 rises to the rigid value at large eps_f for the lower two vbar0, by "

@@ -46,8 +46,6 @@ def _codes(statement: str) -> str:
         return "LAMMPS plugin"
     if statement.startswith("appendix"):
         return "LAMMPS bpm"
-    if statement.startswith("(the same, at the brittle limit"):
-        return "YADE, LAMMPS bpm, LIGGGHTS bond_gran (where it ran)"
     return "YADE, LAMMPS (plugin; bpm for the brittle limit)"
 
 
@@ -56,10 +54,9 @@ def table(checks: pd.DataFrame, rt) -> pd.DataFrame:
     those that do not (finished cases only) or have not run, the bound at 200% per unit"""
     rows = []
     for c in checks.itertuples():
-        # a trend between the limits names the codes whose pairs it compared (codes_used)
-        used = getattr(c, "codes_used", None)
+        # a statement that names its codes (fracture_checks.Checks.add) keeps them
         row = {"paper": c.paper, FIGURES: c.verdict,
-               "codes": used if isinstance(used, str) and used else _codes(c.paper)}
+               "codes": getattr(c, "codes_used", "") or _codes(c.paper)}
         key = PSI_STATEMENTS.get(c.paper)
         if key is None or rt is None or not len(rt):
             row.update({"readings that reproduce it (LAMMPS plugin)": "-",
