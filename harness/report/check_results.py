@@ -110,11 +110,11 @@ def _bench():
 
 
 # committed files that are data, not made by a target above (runs, packings, the tables the
-# studies write from their runs, the machine the bench was timed on)
+# studies write from their runs, under any reading too, the machine the bench was timed on)
 INPUTS = re.compile(r"^(runs/|packings/(smoke|study|paper)/|bench/runs/|bench/machine\.txt$|"
                     r"bench/watch_cut.*\.csv$|experiments/\w+/[^/]+/|experiments/vbar0_contact/README\.md$|"
                     r"experiments/cumulative_axial/cumulative_axial\.csv$|"
-                    r"fig(9|11|12|A1)/(study/|paper/)?fig\w+\.csv$|readings/readings\.csv$|"
+                    r"fig(9|11|12|A1)/((smoke|study|paper)/)?(\w+/)?fig\w+\.csv$|readings/readings\.csv$|"
                     r"stability/(runs|refused)\.csv$|"
                     r"error_vs_runtime/(runs|logging)\.csv$|verification/\w+\.json$)")
 # the line that says when a report was made
