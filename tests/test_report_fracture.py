@@ -219,3 +219,46 @@ def test_liggghts_limits_join_the_trends_where_they_ran():
                         pd.DataFrame(), pd.DataFrame())
     row = c.set_index("paper").loc[fall]
     assert "LIGGGHTS" in row.codes_used and row.verdict == "differs"
+
+
+def test_study_scale_section_pairs_the_slugs_and_judges_the_study_runs():
+    """fracture_scale: the plugin's plastic runs at vbar0 = 0.226 (seed 1) are judged by the
+    readings study's criteria, set beside the same reading's smoke run at each eps_f, with the
+    band over seeds; other codes, vbar0 and connectors are not mixed in, and the conclusion says
+    what the study slug gives at 200% instead of leaving the question open"""
+    from harness.report import fracture_conclusion as fc
+    from harness.report import fracture_scale as fs
+    v0 = 177.13
+    smoke = pd.DataFrame([{"grain": "rod3-bonded", "vbar0_unit": "contact", "bond_yield": "hinge",
+                           "bond_contact": "sum", "v0": v0, "eps_f": e, "status": "ok",
+                           "psi": 0.22 if e == max(EPS_F) else 1.0, "IT_over_I0": 0.79,
+                           "plastic_work_over_ke0": 0.05} for e in EPS_F])
+    rows = []
+    for seed, vb, code, conn in ((1, 0.226, "lammps", "plugin"), (2, 0.226, "lammps", "plugin"),
+                                 (1, 0.113, "lammps", "plugin"), (1, 0.226, "yade", "yade")):
+        for e in EPS_F:
+            hi = e == max(EPS_F)
+            rows.append({"code": code, "connector": conn, "failure": "plastic", "seed": seed,
+                         "grain": "rod3-bonded", "vbar0": vb, "v0": v0 * vb / 0.226, "eps_f": e,
+                         "vbar0_unit": "contact", "bond_yield": "hinge", "bond_contact": "sum",
+                         "status": "refused" if code == "yade" else "ok",
+                         "psi": (0.30 if seed == 1 else 0.26) if hi else 1.0,
+                         "IT_over_I0": 0.776 + 0.001 * seed, "plastic_work_over_ke0": 0.1,
+                         "energy_residual_over_ke0": 4e-4, "figure": "fig9",
+                         "reading": "contact_sum"})
+    rows.append({"code": "liggghts", "connector": "", "failure": "rigid", "seed": 1,
+                 "grain": "rod3", "vbar0": np.nan, "v0": v0, "eps_f": np.nan, "status": "ok",
+                 "IT_over_I0": 0.8135, "figure": "fig9", "reading": "contact_sum"})
+    d = pd.DataFrame(rows)
+    t = fs.checks(d)
+    at200 = t.set_index("statement").loc["psi ~30% at eps_f = 200%"]
+    assert at200.verdict == "agrees" and at200.here == "30.0%"
+    x = fs.against_smoke(d, smoke).set_index("eps_f (%)")
+    assert len(x) == len(EPS_F)                       # seed 1 at 0.226 only, once per eps_f
+    assert x.loc["200", "psi smoke (%)"] == "22.0" and x.loc["200", "psi study (%)"] == "30.0"
+    assert x.loc["200", "psi seeds 1-3 (%)"] == "26.0-30.0 (2)"
+    it, rig, codes, _ = fs.rigid_drop(d)["rod3"]
+    assert abs(it - 0.777) < 1e-12 and rig == 0.8135 and codes == "liggghts"
+    label = "Appendix unit, hinge, sum"
+    assert fc._at_study(t, [label]) == f"; at the study scale (1,750 grains) 30.0% under {label} (agrees)"
+    assert "tells whether" in fc._at_study(t.iloc[:0], [label])

@@ -23,6 +23,7 @@ from ..studies.fracture import A1_V_OVER_KN, EPS_F, RIGID_REF_V0, VBAR0, table_p
 from .fracture_checks import NOISE_K, SHAPES, at_vbar0, paper_checks
 from .tables import md as _md
 from .fracture_conclusion import markdown as conclusion_md
+from . import fracture_scale
 from .fracture_energy import (budget_md, budget_note, energy_bounds, measured_budget,
                               measured_budget_limits, readings, readings_table)
 from ..io import REPO, RESULTS, atomic_write, out_path
@@ -263,6 +264,7 @@ def write() -> str:
     spread = seed_spread()
     r_cases, r_checks = readings_table()
     readings_md = readings(r_cases, r_checks)
+    study = fracture_scale.section(r_cases)
     budget = measured_budget(tables)
     two = two_lammps(tables)
     m = make_model(grain="rod3-bonded")
@@ -313,8 +315,9 @@ def write() -> str:
         if len(exp) else float("nan"),
         bounds=_md(energy_bounds()), budget=budget_md(budget),
         budget_liggghts=budget_md(measured_budget_limits(tables), "LIGGGHTS"),
-        readings=readings_md[0], readings_note=readings_md[1],
-        conclusion=conclusion_md(checks, r_cases, r_checks, _rigid_at(d9, RIGID_REF_V0)),
+        readings=readings_md[0], readings_note=readings_md[1], study=study,
+        conclusion=conclusion_md(checks, r_cases, r_checks, _rigid_at(d9, RIGID_REF_V0),
+                                study["frame"]),
         budget_note=budget_note(budget),
         not_measured=energy.NOT_MEASURED,
         n_agree=int((checks.verdict == "agrees").sum()) if len(checks) else 0,

@@ -81,9 +81,23 @@ def _low_eps_it(r: pd.DataFrame, reading: str, shape: str = "rod3") -> float:
     return float(d.IT_over_I0.mean()) if len(d) else float("nan")
 
 
-def summary(t: pd.DataFrame, r, rt, rigid_100) -> list:
+def _at_study(study: pd.DataFrame | None, readings: list) -> str:
+    """what the study slug (1,750 grains) gives at eps_f = 200% under these readings"""
+    d = pd.DataFrame() if study is None or not len(study) else study[
+        (study.grain == "rod3") & (study.statement == "psi ~30% at eps_f = 200%")]
+    got = {_reading(q): q for _, q in d.iterrows()
+           if _reading(q) in readings and q.verdict != "not run yet"}
+    if not got:
+        return ": the study scale (1,750 grains) tells whether that gap is the smoke slug's"
+    return "; at the study scale (1,750 grains) " + " and ".join(
+        f"{q.here} under {k} ({'agrees' if q.verdict == 'agrees' else 'still below'})"
+        for k, q in got.items())
+
+
+def summary(t: pd.DataFrame, r, rt, rigid_100, study: pd.DataFrame | None = None) -> list:
     """the conclusion's sentences, from the verdicts; r: the readings study's cases, rt: its
-    statements judged, rigid_100: the rigid rods' I_T/I0 at 100 m/s (Fig. 9's reference)"""
+    statements judged, rigid_100: the rigid rods' I_T/I0 at 100 m/s (Fig. 9's reference);
+    study: the same statements judged on the study slug (fracture_scale.checks)"""
     fig = t[FIGURES]
     out = [f"The figures (section 4.1's velocity unit, a plastic hinge per mode, the contact "
            f"replaced by the connector; YADE and the LAMMPS plugin agree) reproduce "
@@ -110,8 +124,7 @@ def summary(t: pd.DataFrame, r, rt, rigid_100) -> list:
                    + " (smoke scale, LAMMPS plugin, budgets closed): the paper's rod curve "
                    "is what the Appendix's velocity unit gives, with the contact beside the "
                    "connector. At eps_f = 200% they leave " + " and ".join(at200.values())
-                   + " against the paper's ~30%: the study scale (1,750 grains) tells whether "
-                   "that gap is the smoke slug's.")
+                   + " against the paper's ~30%" + _at_study(study, full) + ".")
     for _, c in t[t.paper.str.startswith("cubes: psi")].iterrows():
         pending = "; ".join(_verdicts(rt, PSI_STATEMENTS[c.paper])[2])
         out.append(f"Cubes, '{c.paper.split(': ', 1)[1]}': the figures "
@@ -138,6 +151,8 @@ def summary(t: pd.DataFrame, r, rt, rigid_100) -> list:
     return out
 
 
-def markdown(checks: pd.DataFrame, r, rt, rigid_100: float) -> str:
+def markdown(checks: pd.DataFrame, r, rt, rigid_100: float,
+             study: pd.DataFrame | None = None) -> str:
     t = table(checks, rt)
-    return _md(t) + "\n\n" + "\n".join(f"- {s}" for s in summary(t, r, rt, rigid_100))
+    return _md(t) + "\n\n" + "\n".join(f"- {s}" for s in summary(t, r, rt, rigid_100,
+                                                                   study))
