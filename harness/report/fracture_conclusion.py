@@ -81,17 +81,29 @@ def _low_eps_it(r: pd.DataFrame, reading: str, shape: str = "rod3") -> float:
     return float(d.IT_over_I0.mean()) if len(d) else float("nan")
 
 
-def _at_study(study: pd.DataFrame | None, readings: list) -> str:
-    """what the study slug (1,750 grains) gives at eps_f = 200% under these readings"""
+def _at_study(study: pd.DataFrame | None, readings: list, smoke: dict | None = None) -> str:
+    """what the study slug (1,750 grains) gives at eps_f = 200% under these readings;
+    smoke: {reading: the smoke slug's psi there, e.g. '22.0%'}"""
     d = pd.DataFrame() if study is None or not len(study) else study[
         (study.grain == "rod3") & (study.statement == "psi ~30% at eps_f = 200%")]
     got = {_reading(q): q for _, q in d.iterrows()
            if _reading(q) in readings and q.verdict != "not run yet"}
     if not got:
         return ": the study scale (1,750 grains) tells whether that gap is the smoke slug's"
-    return "; at the study scale (1,750 grains) " + " and ".join(
-        f"{q.here} under {k} ({'agrees' if q.verdict == 'agrees' else 'still below'})"
-        for k, q in got.items())
+    text = "; at the study scale (1,750 grains) " + " and ".join(
+        f"{q.here} under {k} ({'within' if q.verdict == 'agrees' else 'outside'} the "
+        f"criterion)" for k, q in got.items())
+    if smoke and all(_num(q.here) <= _num(smoke.get(k, "nan")) for k, q in got.items()):
+        text += (": the larger slug fragments no more, so the gap to ~30% is not the smoke "
+                 "slug's size")
+    return text
+
+
+def _num(pct: str) -> float:
+    try:
+        return float(pct.rstrip("%"))
+    except ValueError:
+        return float("nan")
 
 
 def summary(t: pd.DataFrame, r, rt, rigid_100, study: pd.DataFrame | None = None) -> list:
@@ -124,7 +136,7 @@ def summary(t: pd.DataFrame, r, rt, rigid_100, study: pd.DataFrame | None = None
                    + " (smoke scale, LAMMPS plugin, budgets closed): the paper's rod curve "
                    "is what the Appendix's velocity unit gives, with the contact beside the "
                    "connector. At eps_f = 200% they leave " + " and ".join(at200.values())
-                   + " against the paper's ~30%" + _at_study(study, full) + ".")
+                   + " against the paper's ~30%" + _at_study(study, full, at200) + ".")
     for _, c in t[t.paper.str.startswith("cubes: psi")].iterrows():
         pending = "; ".join(_verdicts(rt, PSI_STATEMENTS[c.paper])[2])
         out.append(f"Cubes, '{c.paper.split(': ', 1)[1]}': the figures "
