@@ -264,3 +264,27 @@ def test_study_scale_section_pairs_the_slugs_and_judges_the_study_runs():
     assert text == f"; at the study scale (1,750 grains) 30.0% under {label} (within the criterion)"
     assert "not the smoke slug's size" in fc._at_study(t, [label], {label: "31.0%"})
     assert "tells whether" in fc._at_study(t.iloc[:0], [label])
+
+
+def test_figure_checks_under_another_unit_judge_the_plugin_where_yade_is_refused():
+    """a reading's table (Appendix unit: other v0, YADE's rows refused, the plugin's plastic
+    rows) is judged statement by statement like the figures' own: the v0 mapped back to the
+    figures' vbar0 and the plugin as the plastic code, so a run like the paper's agrees there
+    too; left with YADE as the plastic code, the same table decides nothing"""
+    from harness.report import fracture_scale as fs
+    d = _fig9(-0.10, 0.30)
+    d = d[d.code != "yade"].copy()
+    lam = _fig9(-0.10, 0.30)
+    lam = lam[(lam.code == "yade") & (lam.failure == "plastic")].assign(code="lammps")
+    d = pd.concat([d, lam], ignore_index=True)
+    for vb in VBAR0:           # the same rows, at the Appendix unit's v0
+        d.loc[np.isclose(d.v0, v0_of("rod3", vb)), "v0"] = v0_of(
+            "rod3", vb, {"vbar0_unit": "contact"})
+    d = d.assign(figure="fig9", reading="contact_sum", vbar0_unit="contact", connector="plugin")
+    c = fs.figure_checks(d, {}).set_index("paper")
+    assert c.loc["rods: I_T/I0 about 10% below the rigid value for eps_f < 10%"].verdict == "agrees"
+    assert c.loc["rods: psi still ~30% at eps_f = 200% for vbar0 = 0.226"].verdict == "agrees"
+    assert set(c.reading) == {"Appendix unit, hinge, sum"}
+    raw = rf.paper_checks(fs.in_default_unit(d, "rod3", "contact"), pd.DataFrame(),
+                          pd.DataFrame())
+    assert set(raw.verdict) == {"not resolved"}   # YADE's plastic rows: none

@@ -264,7 +264,7 @@ def write() -> str:
     spread = seed_spread()
     r_cases, r_checks = readings_table()
     readings_md = readings(r_cases, r_checks)
-    study = fracture_scale.section(r_cases)
+    study = fracture_scale.section(r_cases, spread)
     budget = measured_budget(tables)
     two = two_lammps(tables)
     m = make_model(grain="rod3-bonded")
@@ -317,7 +317,7 @@ def write() -> str:
         budget_liggghts=budget_md(measured_budget_limits(tables), "LIGGGHTS"),
         readings=readings_md[0], readings_note=readings_md[1], study=study,
         conclusion=conclusion_md(checks, r_cases, r_checks, _rigid_at(d9, RIGID_REF_V0),
-                                study["frame"]),
+                                study["frame"], study["conclusion"]),
         budget_note=budget_note(budget),
         not_measured=energy.NOT_MEASURED,
         n_agree=int((checks.verdict == "agrees").sum()) if len(checks) else 0,

@@ -52,15 +52,23 @@ _END_NAMES = {"yade": "YADE", "lammps": "LAMMPS (plugin; bpm for the brittle lim
               "liggghts": "LIGGGHTS bond_gran (its limits)"}
 
 
+def _names(codes, lammps_limit="") -> str:
+    return ", ".join({"yade": "YADE", "lammps": "LAMMPS" + lammps_limit}.get(c, c)
+                     for c in codes)
+
+
 def codes_used(pairs) -> str:
     return ", ".join(_END_NAMES[c] for c in dict.fromkeys(c for _, c in pairs))
 
 
 class Checks:
-    """the rows of the table, and the fragmentation trend between a scene's two ends"""
+    """the rows of the table, and the fragmentation trend between a scene's two ends;
+    plastic: the code whose plastic connectors the figures' curves are (YADE; the LAMMPS
+    plugin under a reading YADE cannot run), end_codes: the codes a verdict needs"""
 
-    def __init__(self, spread):
+    def __init__(self, spread, plastic="yade", end_codes=END_CODES):
         self.spread, self.rows = spread or {}, []
+        self.plastic, self.end_codes = plastic, tuple(end_codes)
 
     def add(self, statement, ours, agrees, criterion, pairs=None, codes=""):
         """the codes the conclusion names for the statement: those of ``pairs``, the (vbar0,
@@ -80,11 +88,10 @@ class Checks:
                  else value(d, shape, vb, "elastic", code, q=q))
         return value(d, shape, vb, "brittle", code, q=q), least
 
-    @staticmethod
-    def end_pairs(d, shape, vbs, qs):
-        """(vbar0, code) of the pairs a trend compares: END_CODES at every vbar0, and
+    def end_pairs(self, d, shape, vbs, qs):
+        """(vbar0, code) of the pairs a trend compares: end_codes at every vbar0, and
         END_CODES_WHERE_RUN where both ends of every quantity qs ran"""
-        out = [(vb, c) for vb in vbs for c in END_CODES]
+        out = [(vb, c) for vb in vbs for c in self.end_codes]
         out += [(vb, c) for vb in vbs for c in END_CODES_WHERE_RUN
                 if np.isfinite([Checks.ends(d, shape, vb, c, q) for q in qs]).all()]
         return out
@@ -118,7 +125,7 @@ def rod_checks(c: Checks, d9) -> None:
     """Fig. 9: I_T/I0 and psi of the rods against eps_f"""
     deficits = []
     for vb in VBAR0:
-        low = [value(d9, "rod3", vb, "plastic", eps_f=e) for e in EPS_F if e <= 0.1]
+        low = [value(d9, "rod3", vb, "plastic", c.plastic, eps_f=e) for e in EPS_F if e <= 0.1]
         low = np.nanmean(low) if np.isfinite(low).any() else float("nan")
         deficits.append(100 * (low / rigid(d9, "rod3", vb) - 1))
     c.add("rods: I_T/I0 about 10% below the rigid value for eps_f < 10%",
@@ -126,43 +133,43 @@ def rod_checks(c: Checks, d9) -> None:
           bool(np.all([-15 <= d <= -5 for d in deficits])) if np.isfinite(deficits).all()
           else None, "-15% to -5% at every vbar0")
     brit = [100 * (value(d9, "rod3", vb, "brittle", code) / rigid(d9, "rod3", vb) - 1)
-            for vb in VBAR0 for code in ("yade", "lammps")]
+            for vb in VBAR0 for code in c.end_codes]
     # LIGGGHTS' bond package has the brittle limit too (its own failure rule): beside them
     # where it ran, not required for the verdict
     lig = [100 * (value(d9, "rod3", vb, "brittle", "liggghts") / rigid(d9, "rod3", vb) - 1)
            for vb in VBAR0]
     lig = lig if np.isfinite(lig).all() else []
     c.add("(the same, at the brittle limit eps_f -> 0)",
-          ", ".join(f"{d:+.1f}%" for d in brit) + " (YADE, LAMMPS per vbar0)"
+          ", ".join(f"{d:+.1f}%" for d in brit) + f" ({_names(c.end_codes)} per vbar0)"
           + ("; LIGGGHTS " + ", ".join(f"{d:+.1f}%" for d in lig) if lig else ""),
           bool(np.all([-15 <= d <= -5 for d in brit + lig])) if np.isfinite(brit).all()
           else None, "-15% to -5%",
-          codes="YADE, LAMMPS bpm, LIGGGHTS bond_gran (where it ran)")
-    rise = [100 * (value(d9, "rod3", vb, "plastic", eps_f=HI)
-                   / value(d9, "rod3", vb, "plastic", eps_f=LO) - 1) for vb in VBAR0]
+          codes=_names(c.end_codes, " bpm") + ", LIGGGHTS bond_gran (where it ran)")
+    rise = [100 * (value(d9, "rod3", vb, "plastic", c.plastic, eps_f=HI)
+                   / value(d9, "rod3", vb, "plastic", c.plastic, eps_f=LO) - 1) for vb in VBAR0]
     c.add("rods: I_T/I0 rises to the rigid value at large eps_f for the lower two vbar0, by "
           "only ~1.5% at 0.226",
           ", ".join(f"{d:+.1f}% at {vb}" for d, vb in zip(rise, VBAR0))
           + f" (eps_f {100 * LO:g}% -> {100 * HI:g}%)",
           bool(abs(rise[-1] - 1.5) <= 1.0) if np.isfinite(rise[-1]) else None,
           "the 0.226 rise within 1 point of 1.5%")
-    p0 = [value(d9, "rod3", vb, "plastic", eps_f=LO, q="psi") for vb in VBAR0]
+    p0 = [value(d9, "rod3", vb, "plastic", c.plastic, eps_f=LO, q="psi") for vb in VBAR0]
     pb = [value(d9, "rod3", vb, "brittle", code, q="psi") for vb in VBAR0
-          for code in ("yade", "lammps")]
+          for code in c.end_codes]
     pl = [value(d9, "rod3", vb, "brittle", "liggghts", q="psi") for vb in VBAR0]
     pl = pl if np.isfinite(pl).all() else []
     c.add("rods: psi near 100% at low eps_f",
           ", ".join(f"{100 * p:.0f}% at {vb}" for p, vb in zip(p0, VBAR0))
           + f" (eps_f = {100 * LO:g}%); brittle limit "
-          + ", ".join(f"{100 * p:.0f}%" for p in pb) + " (YADE, LAMMPS per vbar0)"
+          + ", ".join(f"{100 * p:.0f}%" for p in pb) + f" ({_names(c.end_codes)} per vbar0)"
           + ("; LIGGGHTS " + ", ".join(f"{100 * p:.0f}%" for p in pl) if pl else ""),
           bool(np.all(np.array(p0) >= PSI_LOW_MIN)) if np.isfinite(p0).all() else None,
           f">= {100 * PSI_LOW_MIN:.0f}%")
-    p1 = [value(d9, "rod3", vb, "plastic", eps_f=1.0, q="psi") for vb in VBAR0[:2]]
+    p1 = [value(d9, "rod3", vb, "plastic", c.plastic, eps_f=1.0, q="psi") for vb in VBAR0[:2]]
     c.add("rods: psi near 0 above eps_f = 100% for the lower two vbar0",
           ", ".join(f"{100 * p:.1f}%" for p in p1),
           bool(np.all(np.array(p1) <= 0.05)) if np.isfinite(p1).all() else None, "<= 5%")
-    p2 = value(d9, "rod3", VBAR0[-1], "plastic", eps_f=2.0, q="psi")
+    p2 = value(d9, "rod3", VBAR0[-1], "plastic", c.plastic, eps_f=2.0, q="psi")
     c.add("rods: psi still ~30% at eps_f = 200% for vbar0 = 0.226",
           f"{100 * p2:.1f}%", bool(PSI_200[0] <= p2 <= PSI_200[1]) if math.isfinite(p2)
           else None, f"{100 * PSI_200[0]:.0f}% to {100 * PSI_200[1]:.0f}%")
@@ -235,11 +242,12 @@ def a1_checks(c: Checks, dA1, series="lammps") -> None:
           "(within it: not resolved)")
 
 
-def paper_checks(d9, d11, dA1, spread=None, dA1_plugin=None) -> pd.DataFrame:
+def paper_checks(d9, d11, dA1, spread=None, dA1_plugin=None, plastic="yade",
+                 end_codes=END_CODES) -> pd.DataFrame:
     """each statement of section 4.2 / the appendix: ours, with the criterion of 'agrees';
     a trend smaller than the seed-spread noise everywhere gets no verdict; dA1_plugin: Fig.
-    A1 with the plugin's rows, checked again in that series"""
-    c = Checks(spread)
+    A1 with the plugin's rows, checked again in that series; plastic, end_codes: Checks'"""
+    c = Checks(spread, plastic, end_codes)
     if len(d9):
         rod_checks(c, d9)
     if len(d11):

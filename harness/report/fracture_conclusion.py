@@ -164,7 +164,8 @@ def summary(t: pd.DataFrame, r, rt, rigid_100, study: pd.DataFrame | None = None
 
 
 def markdown(checks: pd.DataFrame, r, rt, rigid_100: float,
-             study: pd.DataFrame | None = None) -> str:
+             study: pd.DataFrame | None = None, more: list = ()) -> str:
+    """more: sentences added at the end (the study scale's: fracture_scale.verdict_line)"""
     t = table(checks, rt)
-    return _md(t) + "\n\n" + "\n".join(f"- {s}" for s in summary(t, r, rt, rigid_100,
-                                                                   study))
+    return _md(t) + "\n\n" + "\n".join(f"- {s}" for s in summary(t, r, rt, rigid_100, study)
+                                        + list(more))

@@ -128,18 +128,82 @@ def summary(d: pd.DataFrame, t: pd.DataFrame, x: pd.DataFrame) -> list:
     return out
 
 
-def section(r: pd.DataFrame | None) -> dict:
-    """the template's values: 'table', 'checks', 'notes' (sentences), 'counts'; 'frame': the
-    statements judged (for the conclusion)"""
+def _name(tag: str) -> str:
+    """a reading folder's label as the report writes it (fracture_conclusion._label)"""
+    from ..model.specs import READING_DEFAULTS
+    from ..studies.fracture import reading_from_tag
+    rd = {**READING_DEFAULTS, **dict(reading_from_tag(tag))}
+    return _label(rd["vbar0_unit"], rd["bond_yield"], rd["bond_contact"])
+
+
+def verdict_line(f: pd.DataFrame) -> list:
+    """the conclusion's sentence per reading: how many of the figures' statements the study
+    slug reproduces under it, which not"""
+    out = []
+    for name, g in f.groupby("reading", sort=False):
+        res = g[g.verdict != "not resolved"]
+        no = res[res.verdict == "differs"].paper
+        out.append(f"The figures' statements on the study slug (1,750 grains) under {name}, "
+                   f"every vbar0 (the LAMMPS plugin, its limits in LAMMPS bpm and LIGGGHTS "
+                   f"bond_gran): {int((res.verdict == 'agrees').sum())} of {len(res)} resolved "
+                   f"agree"
+                   + (("; not: " + "; ".join(f"'{p}' ({h})" for p, h in
+                                             zip(no, g.set_index('paper').loc[no, 'here'])))
+                      if len(no) else "") + ".")
+    return out
+
+
+def section(r: pd.DataFrame | None, spread: dict | None = None) -> dict:
+    """the template's values: 'table', 'checks', 'figures', 'notes' (sentences), 'counts';
+    'frame': the psi statements judged, 'conclusion': sentences (for the conclusion)"""
     d = tables()
     if not len(d):
         return {"table": "(no study-scale sweep under another reading yet)", "checks": "",
-                "notes": [], "counts": "", "frame": pd.DataFrame()}
+                "figures": "", "notes": [], "counts": "", "frame": pd.DataFrame(),
+                "conclusion": []}
     t, x = checks(d), against_smoke(d, r)
+    f = figure_checks(d, spread or {})
     counts = "; ".join(f"{fig} {tag}: {int((g.status == 'ok').sum())} of {len(g)} cases ok "
                        f"(refused {int((g.status == 'refused').sum())}, not run "
                        f"{int((g.status == 'not run').sum())})"
                        for (fig, tag), g in d.groupby(["figure", "reading"], sort=False))
     return {"table": _md(x) if len(x) else "(no plastic run at vbar0 = 0.226 yet)",
             "checks": _md(t.drop(columns="scale")) if len(t) else "", "notes": summary(d, t, x),
-            "counts": counts, "frame": t}
+            "figures": _md(f.drop(columns="codes_used")) if len(f) else "",
+            "counts": counts, "frame": t, "conclusion": verdict_line(f) if len(f) else []}
+
+
+def in_default_unit(d: pd.DataFrame, shape: str, unit: str) -> pd.DataFrame:
+    """d's rows at a figure vbar0's v0 under `unit` moved to that vbar0's v0 in section 4.1's
+    unit, so that the figures' checks (fracture_checks, which find a vbar0 by its v0) read a
+    table made under another velocity unit; the rigid rows at 100 m/s stay where they are"""
+    from ..studies.fracture import VBAR0, v0_of
+    d = d.copy()
+    for vb in VBAR0:
+        at = np.isclose(d.v0, v0_of(shape, vb, {"vbar0_unit": unit}))
+        d.loc[at, "v0"] = v0_of(shape, vb)
+    return d
+
+
+def figure_checks(d: pd.DataFrame, spread: dict) -> pd.DataFrame:
+    """the figures' statements (fracture_checks.paper_checks) on each reading's study-scale
+    tables, the reading in each row, judged in the plastic codes that ran (the LAMMPS plugin
+    alone where YADE is refused); the noise is the smoke scale's seed spread (spread)"""
+    from .fracture import without_plugin_elastic
+    from .fracture_checks import paper_checks
+    out = []
+    for tag, g in d.groupby("reading", sort=False):
+        parts = {}
+        for fig, shape in FIGS.items():
+            f = g[g.figure == fig]
+            unit = f.vbar0_unit.dropna()
+            unit = next((u for u in unit if u), "yield")
+            parts[fig] = without_plugin_elastic(in_default_unit(f, shape, unit)) if len(f) \
+                else pd.DataFrame()
+        ok = g[(g.status == "ok") & (g.failure == "plastic")]
+        codes = [c for c in ("yade", "lammps") if (ok.code == c).any()]   # YADE: refused
+        c = paper_checks(parts["fig9"], parts["fig11"], pd.DataFrame(), spread,
+                         plastic=codes[0] if codes else "yade",
+                         end_codes=codes or ("yade", "lammps"))
+        out.append(c.rename(columns={"here (smoke scale)": "here"}).assign(reading=_name(tag)))
+    return pd.concat(out, ignore_index=True) if out else pd.DataFrame()
