@@ -32,6 +32,14 @@ def reading_of(df: pd.DataFrame) -> dict:
     return out
 
 
+PLASTIC_NAME = {"yade": "YADE", "lammps": "LAMMPS plugin"}   # the plastic connectors' codes
+
+
+def _rigid_codes(r: pd.DataFrame) -> str:
+    """the codes a rigid line is the mean of (those that ran)"""
+    return ", ".join({"yade": "YADE", "liggghts": "LIGGGHTS"}.get(c, c) for c in sorted(set(r.code)))
+
+
 def plot_eps_f(df: pd.DataFrame, shape: str, quantity: str, path: str, title: str) -> None:
     """I_T/I0 and psi (or (I_T^z - I_T^y)/I0) against eps_f as the paper draws them: eps_f in %
     on a log axis, psi in %, one colour per vbar0, the brittle and elastic limits at the ends,
@@ -59,7 +67,7 @@ def plot_eps_f(df: pd.DataFrame, shape: str, quantity: str, path: str, title: st
                 pl = at[(at.failure == "plastic") & (at.code == code)].sort_values("eps_f")
                 if len(pl):
                     ax.plot(pct * pl.eps_f, f * pl[q], mk + ls, color=col, ms=5,
-                            label=f"vbar0 = {vb:g} ({v0:.1f} m/s), {code} plastic")
+                            label=f"vbar0 = {vb:g} ({v0:.1f} m/s), {PLASTIC_NAME[code]} plastic")
             for code, mk in (("yade", "s"), ("lammps", "^"), ("lammps plugin", "<"),
                              ("liggghts", "v")):
                 for fail, x in (("brittle", lo), ("elastic", hi)):
@@ -75,12 +83,12 @@ def plot_eps_f(df: pd.DataFrame, shape: str, quantity: str, path: str, title: st
             r = at[at.failure == "rigid"]
             if q != "psi" and len(r):
                 ax.axhline(r[q].mean(), color=col, ls=":", lw=1,
-                           label=f"rigid grains at {v0:.1f} m/s (YADE, LIGGGHTS)")
+                           label=f"rigid grains at {v0:.1f} m/s ({_rigid_codes(r)})")
         r = ok[(ok.failure == "rigid") & np.isclose(ok.v0, RIGID_REF_V0)]
         if q != "psi" and len(r):   # the paper's own rigid line
             ax.axhline(r[q].mean(), color="k", ls="-.", lw=1,
                        label=f"rigid grains at {RIGID_REF_V0:g} m/s, the paper's reference "
-                             "(YADE, LIGGGHTS)")
+                             f"({_rigid_codes(r)})")
         for sh, qq, vb, e, v, what in paper.FRACTURE_MARKS:
             if sh == shape and qq == q:
                 ax.plot(pct * e, f * v, "*", color=colours.get(vb, "k"), mec="k", ms=14,
