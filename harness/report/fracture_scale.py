@@ -22,12 +22,16 @@ FIGS = {"fig9": "rod3", "fig11": "cube8"}
 
 
 def tables() -> pd.DataFrame:
-    """every reading's table at the study scale, one frame ('figure' and 'reading' added)"""
+    """every reading's table at the study scale, the default's (results/<fig>/study/) first,
+    one frame ('figure' and 'reading', the folder's tag, '' for the default, added)"""
     out = []
     for fig in FIGS:
-        for path in sorted(glob.glob(os.path.join(RESULTS, fig, SCALE, "*", fig + ".csv"))):
+        own = os.path.join(RESULTS, fig, SCALE, fig + ".csv")
+        for path in [own] * os.path.exists(own) + sorted(
+                glob.glob(os.path.join(RESULTS, fig, SCALE, "*", fig + ".csv"))):
             d = pd.read_csv(path)
-            out.append(d.assign(figure=fig, reading=os.path.basename(os.path.dirname(path))))
+            tag = "" if path == own else os.path.basename(os.path.dirname(path))
+            out.append(d.assign(figure=fig, reading=tag))
     return pd.concat(out, ignore_index=True) if out else pd.DataFrame()
 
 
@@ -163,8 +167,8 @@ def section(r: pd.DataFrame | None, spread: dict | None = None) -> dict:
                 "conclusion": []}
     t, x = checks(d), against_smoke(d, r)
     f = figure_checks(d, spread or {})
-    counts = "; ".join(f"{fig} {tag}: {int((g.status == 'ok').sum())} of {len(g)} cases ok "
-                       f"(refused {int((g.status == 'refused').sum())}, not run "
+    counts = "; ".join(f"{fig} under {_name(tag)}: {int((g.status == 'ok').sum())} of {len(g)} "
+                       f"cases ok (refused {int((g.status == 'refused').sum())}, not run "
                        f"{int((g.status == 'not run').sum())})"
                        for (fig, tag), g in d.groupby(["figure", "reading"], sort=False))
     return {"table": _md(x) if len(x) else "(no plastic run at vbar0 = 0.226 yet)",
