@@ -136,3 +136,34 @@ def test_vbar0_unit_reading():
     assert measured_unstable("yade", y) is None and "refused" in measured_unstable("yade", c)
     with pytest.raises(ParameterError, match="vbar0_unit"):
         make_model(grain="rod3-bonded", options={"vbar0_unit": "sound"})
+
+
+def test_intact_overlap_bounds_every_committed_run():
+    """bonds.intact_overlap (all of a grain's momentum into one sub-particle's spring,
+    undamped, no rotation) is an upper bound: no committed run's deepest target overlap
+    exceeds it; and it is linear in v0 and goes as sqrt(m_grain) / d_p (the closed form)"""
+    import glob
+    import json
+    import os
+    from conftest import REPO
+    from harness.model.bonds import intact_overlap
+    from harness.model.params import make_model
+    checked = 0
+    for f in glob.glob(os.path.join(REPO, "results", "runs", "*", "*", "summary.json")):
+        s = json.load(open(f))
+        p = s.get("parameters", {})
+        x = s.get("max_target_overlap_over_dp")
+        if not p or x is None or not math.isfinite(x):
+            continue
+        v, dv = p["values"], p["derived"]
+        bound = v["v0"] * math.sqrt(dv["m_grain"] / v["Kn"]) / dv["d_p"]
+        assert x <= bound, (f, x, bound)
+        checked += 1
+    assert checked >= 50
+    a = make_model(grain="cube8-bonded", v0=100.0)
+    assert intact_overlap(make_model(grain="cube8-bonded", v0=200.0)) == \
+        pytest.approx(2 * intact_overlap(a), rel=1e-12)
+    # a cube of 8 spheres of D/2 has the mass of one sphere of D: the same depth in metres,
+    # twice as many of its own d_p
+    assert intact_overlap(a) == pytest.approx(
+        2 * intact_overlap(make_model(grain="sphere", v0=100.0)), rel=1e-12)

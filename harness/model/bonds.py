@@ -289,6 +289,13 @@ def energy_bound(m) -> dict:
     return {"ke_grain_J": ke, "work_to_fragment_J": w, "psi_max": min(1.0, ke / w)}
 
 
+def intact_overlap(m) -> float:
+    """the deepest target overlap (in d_p) an intact grain can reach: all of its momentum into
+    one sub-particle's linear spring, undamped, no rotation, v0 sqrt(m_grain / K_n) (an upper
+    bound: the dashpot and the grain's turning make it shallower; linear in v0)"""
+    return m.v0 * math.sqrt(m.m_grain / m.Kn) / m.d_p
+
+
 def fragment_counts(p, intact_mask) -> np.ndarray:
     """pieces each grain is in, given which of p.bonds are intact"""
     intact = p.bonds[np.asarray(intact_mask, bool)]

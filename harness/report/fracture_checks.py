@@ -283,7 +283,8 @@ def readings_checks(r: pd.DataFrame, bound) -> pd.DataFrame:
         lo, hi = psi.get(LO, float("nan")), psi.get(HI, float("nan"))
 
         def pct(x, e, unstable=unstable):   # a flagged run is no result, not a gap
-            return ("unstable (energy budget open)" if not math.isfinite(x) and e in unstable
+            return ("unstable (flagged: its summary says why)"
+                    if not math.isfinite(x) and e in unstable
                     else _pct(x))
         v0 = float(d.v0.iloc[0])
         if shape == "rod3":   # (statement, agrees, the values it needs, ours)

@@ -113,6 +113,41 @@ def rigid_drop(d: pd.DataFrame) -> dict:
     return out
 
 
+def overlap_notes(d: pd.DataFrame) -> list:
+    """the runs flagged for a target overlap beyond the linear law's range, with the closed
+    form's bound for an intact grain at that v0 (bonds.intact_overlap) and the ok runs'
+    deepest overlap at the same v0"""
+    from ..model.bonds import intact_overlap
+    from ..run.watch import OVERLAP_TOL
+    if "max_target_overlap_over_dp" not in d:
+        return []
+    out = []
+    deep = d[(d.status == "unstable") & (d.max_target_overlap_over_dp > 0.75 * OVERLAP_TOL)]
+    for (fig, tag, v0), g in deep.groupby(["figure", "reading", "v0"], sort=False):
+        shape = FIGS[fig]
+        ok = d[(d.figure == fig) & (d.reading == tag) & np.isclose(d.v0, v0)
+               & (d.status == "ok")]
+        what = "; ".join(f"{_what(q)} {q.max_target_overlap_over_dp:.2f} d_p"
+                         for _, q in g.iterrows())
+        bound = intact_overlap(make_model(grain=shape + "-bonded", v0=float(v0)))
+        out.append(f"{shape} at {v0:.1f} m/s ({_name(tag)}): flagged unstable for the depth "
+                   f"a sub-particle went into the target ({what}; the linear law means nothing "
+                   f"beyond {OVERLAP_TOL:g} d_p): an intact grain there can reach {bound:.2f} d_p "
+                   f"(v0 sqrt(m_grain/K_n), one sub-particle first, undamped), the fragmented "
+                   f"ones' runs {ok.max_target_overlap_over_dp.max():.2f} d_p at most. The "
+                   f"paper's contact law cannot carry intact {shape} grains at this speed: the "
+                   f"large-eps_f end of this curve has no result at this v0.")
+    return out
+
+
+def _what(q) -> str:
+    if q.failure == "rigid":
+        return f"rigid ({q.code})"
+    name = {"plugin": "LAMMPS plugin", "bpm": "LAMMPS bpm", "bond_gran": "LIGGGHTS"}.get(
+        q.connector, q.code)
+    return f"{q.failure}{f' eps_f = {100 * q.eps_f:g}%' if q.failure == 'plastic' else ''} ({name})"
+
+
 def summary(d: pd.DataFrame, t: pd.DataFrame, x: pd.DataFrame) -> list:
     """the section's sentences (and the conclusion's): what the study slug changes"""
     out = []
@@ -125,6 +160,7 @@ def summary(d: pd.DataFrame, t: pd.DataFrame, x: pd.DataFrame) -> list:
                    f"{q.here} at the study scale"
                    + (f" (smoke {smoke}%)" if smoke != "-" else "")
                    + f": {q.verdict}.")
+    out += overlap_notes(d)
     for shape, (it, rig, codes, v0) in rigid_drop(d).items():
         out.append(f"{shape}: I_T/I0 {it:.3f} below eps_f = 10% against {rig:.3f} for rigid "
                    f"grains at the same v0 ({v0:.0f} m/s, {codes}): {100 * (it / rig - 1):+.1f}% "

@@ -325,7 +325,10 @@ def table(cases: List[sweep.Case], summaries: List[dict]) -> pd.DataFrame:
             "IT_z_minus_y_over_I0": s.get("IT_z_over_I0", np.nan) - s.get("IT_y_over_I0", np.nan),
             "psi": s.get("psi", np.nan), "n_bonds_broken": s.get("n_bonds_broken", np.nan),
             "n_bonds_initial": s.get("n_bonds_initial", np.nan),
-            "n_grains": s.get("n_grains"), "wall_s": s.get("wall_s", np.nan),
+            "n_grains": s.get("n_grains"),
+            # the deepest sub-particle overlap with the target: what an unstable run hit
+            "max_target_overlap_over_dp": s.get("max_target_overlap_over_dp", np.nan),
+            "wall_s": s.get("wall_s", np.nan),
             "cpu_s": s.get("cpu_s", np.nan), "code_version": s.get("code_version", ""),
             "same_run_as": os.path.basename(s.get("same_run_as", "")),
             **budget_columns(s.get("energy_budget")),
