@@ -132,7 +132,8 @@ def overlap_notes(d: pd.DataFrame) -> list:
         bound = intact_overlap(make_model(grain=shape + "-bonded", v0=float(v0)))
         out.append(f"{shape} at {v0:.1f} m/s ({_name(tag)}): flagged unstable for the depth "
                    f"a sub-particle went into the target ({what}; the linear law means nothing "
-                   f"beyond {OVERLAP_TOL:g} d_p): an intact grain there can reach {bound:.2f} d_p "
+                   f"beyond {OVERLAP_TOL:g} d_p, and a sampled overlap is flagged below that by "
+                   f"what the samples can miss, run.watch.overlap_tol): an intact grain there can reach {bound:.2f} d_p "
                    f"(v0 sqrt(m_grain/K_n), one sub-particle first, undamped), the fragmented "
                    f"ones' runs {ok.max_target_overlap_over_dp.max():.2f} d_p at most. The "
                    f"paper's contact law cannot carry intact {shape} grains at this speed: the "
