@@ -37,7 +37,8 @@ PLASTIC_NAME = {"yade": "YADE", "lammps": "LAMMPS plugin"}   # the plastic conne
 
 def _rigid_codes(r: pd.DataFrame) -> str:
     """the codes a rigid line is the mean of (those that ran)"""
-    return ", ".join({"yade": "YADE", "liggghts": "LIGGGHTS"}.get(c, c) for c in sorted(set(r.code)))
+    return ", ".join({"yade": "YADE", "liggghts": "LIGGGHTS"}.get(c, c)
+                     for c in sorted(set(r.code)))
 
 
 def plot_eps_f(df: pd.DataFrame, shape: str, quantity: str, path: str, title: str) -> None:

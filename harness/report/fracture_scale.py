@@ -12,6 +12,7 @@ import pandas as pd
 
 from ..io import RESULTS
 from ..model.params import make_model
+from . import fracture_checks
 from .fracture_checks import HI, LO, readings_checks
 from .fracture_conclusion import _label
 from .tables import md as _md
@@ -88,7 +89,7 @@ def against_smoke(d: pd.DataFrame, r: pd.DataFrame | None) -> pd.DataFrame:
 
 
 def _pct(x) -> str:
-    return f"{100 * float(x):.1f}"
+    return fracture_checks._pct(float(x)).rstrip("%")
 
 
 def _band(x: pd.Series, fmt: str = "{:.1f}") -> str:
@@ -133,7 +134,8 @@ def overlap_notes(d: pd.DataFrame) -> list:
         out.append(f"{shape} at {v0:.1f} m/s ({_name(tag)}): flagged unstable for the depth "
                    f"a sub-particle went into the target ({what}; the linear law means nothing "
                    f"beyond {OVERLAP_TOL:g} d_p, and a sampled overlap is flagged below that by "
-                   f"what the samples can miss, run.watch.overlap_tol): an intact grain there can reach {bound:.2f} d_p "
+                   f"what the samples can miss, run.watch.overlap_tol): an intact grain there "
+                   f"can reach {bound:.2f} d_p "
                    f"(v0 sqrt(m_grain/K_n), one sub-particle first, undamped), the fragmented "
                    f"ones' runs {ok.max_target_overlap_over_dp.max():.2f} d_p at most. The "
                    f"paper's contact law cannot carry intact {shape} grains at this speed: the "
@@ -157,7 +159,8 @@ def summary(d: pd.DataFrame, t: pd.DataFrame, x: pd.DataFrame) -> list:
                                                             q.contact))]
         at = sm[sm["eps_f (%)"] == f"{100 * (HI if '200' in q.statement else LO):g}"]
         smoke = at["psi smoke (%)"].iloc[0] if len(at) else "-"
-        out.append(f"{q.grain}, '{q.statement}' under {_label(q['vbar0 unit'], q['yield'], q.contact)}: "
+        name = _label(q["vbar0 unit"], q["yield"], q.contact)
+        out.append(f"{q.grain}, '{q.statement}' under {name}: "
                    f"{q.here} at the study scale"
                    + (f" (smoke {smoke}%)" if smoke != "-" else "")
                    + f": {q.verdict}.")
