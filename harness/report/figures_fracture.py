@@ -9,6 +9,7 @@ import pandas as pd
 from ..studies.fracture import A1_KB_BAR, EPS_F, RIGID_REF_V0, VBAR0, v0_of
 from ..model.params import BONDED_DT_OVER_TE
 from ..model.specs import READING_DEFAULTS
+from ..run.codes import CONNECTOR_NAMES, NAMES
 
 
 def who(df: pd.DataFrame) -> pd.Series:
@@ -32,13 +33,12 @@ def reading_of(df: pd.DataFrame) -> dict:
     return out
 
 
-PLASTIC_NAME = {"yade": "YADE", "lammps": "LAMMPS plugin"}   # the plastic connectors' codes
+PLASTIC_NAME = {"yade": CONNECTOR_NAMES["yade"], "lammps": CONNECTOR_NAMES["plugin"]}   # plastic
 
 
 def _rigid_codes(r: pd.DataFrame) -> str:
     """the codes a rigid line is the mean of (those that ran)"""
-    return ", ".join({"yade": "YADE", "liggghts": "LIGGGHTS"}.get(c, c)
-                     for c in sorted(set(r.code)))
+    return ", ".join(NAMES.get(c, c) for c in sorted(set(r.code)))
 
 
 def plot_eps_f(df: pd.DataFrame, shape: str, quantity: str, path: str, title: str) -> None:

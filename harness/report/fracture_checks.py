@@ -10,6 +10,7 @@ import pandas as pd
 
 from ..model import paper
 from ..model.specs import with_reading_columns
+from ..run.codes import NAMES
 from .figures_fracture import who
 from ..studies.fracture import EPS_F, VBAR0
 
@@ -48,13 +49,12 @@ def rigid(df, shape, vb, q="IT_over_I0"):
 
 
 # the connectors each code's ends of a trend are made of
-_END_NAMES = {"yade": "YADE", "lammps": "LAMMPS (plugin; bpm for the brittle limit)",
+_END_NAMES = {"yade": NAMES["yade"], "lammps": "LAMMPS (plugin; bpm for the brittle limit)",
               "liggghts": "LIGGGHTS bond_gran (its limits)"}
 
 
 def _names(codes, lammps_limit="") -> str:
-    return ", ".join({"yade": "YADE", "lammps": "LAMMPS" + lammps_limit}.get(c, c)
-                     for c in codes)
+    return ", ".join(NAMES.get(c, c) + (lammps_limit if c == "lammps" else "") for c in codes)
 
 
 def codes_used(pairs) -> str:

@@ -8,6 +8,7 @@ import math
 import pandas as pd
 
 from ..studies.readings import READINGS
+from ..run.codes import CONNECTOR_NAMES
 from .tables import md as _md
 
 # the figures' psi statements and the readings study's name for each
@@ -43,9 +44,9 @@ def _verdicts(rt: pd.DataFrame, key) -> tuple:
 
 def _codes(statement: str) -> str:
     if "[lammps plugin]" in statement:
-        return "LAMMPS plugin"
+        return CONNECTOR_NAMES["plugin"]
     if statement.startswith("appendix"):
-        return "LAMMPS bpm"
+        return CONNECTOR_NAMES["bpm"]
     return "YADE, LAMMPS (plugin; bpm for the brittle limit)"
 
 

@@ -12,6 +12,7 @@ import pandas as pd
 
 from ..io import RESULTS
 from ..model.params import make_model
+from ..run.codes import CONNECTOR_NAMES
 from . import fracture_checks
 from .fracture_checks import HI, LO, readings_checks
 from .fracture_conclusion import _label
@@ -146,8 +147,7 @@ def overlap_notes(d: pd.DataFrame) -> list:
 def _what(q) -> str:
     if q.failure == "rigid":
         return f"rigid ({q.code})"
-    name = {"plugin": "LAMMPS plugin", "bpm": "LAMMPS bpm", "bond_gran": "LIGGGHTS"}.get(
-        q.connector, q.code)
+    name = CONNECTOR_NAMES.get(q.connector, q.code)
     return f"{q.failure}{f' eps_f = {100 * q.eps_f:g}%' if q.failure == 'plastic' else ''} ({name})"
 
 

@@ -22,6 +22,10 @@ YADE_SCRIPTS = os.path.join(REPO, "yade_scripts")
 LIGGGHTS_DECKS = os.path.join(REPO, "liggghts_decks")
 LAMMPS_DECKS = os.path.join(REPO, "lammps_decks")
 CODES = ("yade", "liggghts", "lammps")
+# how reports and figures name the codes, and the bonded runs' connector implementations
+NAMES = {"yade": "YADE", "liggghts": "LIGGGHTS", "lammps": "LAMMPS"}
+CONNECTOR_NAMES = {"yade": "YADE", "plugin": "LAMMPS plugin", "bpm": "LAMMPS bpm",
+                   "bond_gran": "LIGGGHTS"}
 LOG_TAIL_LINES = 25
 # MPI launchers: Debian's LIGGGHTS is built on Debian's Open MPI, the PyPI lmp on the MPICH
 # of its wheel (next to this interpreter); each needs its own mpirun
