@@ -5,6 +5,7 @@ import numpy as np
 import pandas as pd
 
 from harness.report import fracture as rf
+from harness.report.fracture_checks import PSI_200_COL
 from harness.studies.fracture import EPS_F, VBAR0, v0_of
 
 
@@ -260,9 +261,9 @@ def test_study_scale_section_pairs_the_slugs_and_judges_the_study_runs():
     it, rig, codes, _ = fs.rigid_drop(d)["rod3"]
     assert abs(it - 0.777) < 1e-12 and rig == 0.8135 and codes == "liggghts"
     label = "Appendix unit, hinge, sum"
-    text = fc._at_study(t, [label], {label: "22.0%"})
+    text = fc._at_study(t, [label], {label: {PSI_200_COL: 22.0}})
     assert text == f"; at the study scale (1,750 grains) 30.0% under {label} (within the criterion)"
-    assert "not the smoke slug's size" in fc._at_study(t, [label], {label: "31.0%"})
+    assert "not the smoke slug's size" in fc._at_study(t, [label], {label: {PSI_200_COL: 31.0}})
     assert "tells whether" in fc._at_study(t.iloc[:0], [label])
 
 

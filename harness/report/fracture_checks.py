@@ -266,6 +266,9 @@ def _pct(x: float) -> str:
     return f"{100 * x:.1f}%" if math.isfinite(x) else "not run yet"
 
 
+PSI_200_COL = "psi at 200% (%)"   # the number behind 'here', for comparisons
+
+
 def readings_checks(r: pd.DataFrame, bound) -> pd.DataFrame:
     """the psi statements at vbar0 = 0.226 under each reading of the readings study
     (results/readings/readings.csv: LAMMPS plugin), with the energy bound of the reading's
@@ -299,7 +302,7 @@ def readings_checks(r: pd.DataFrame, bound) -> pd.DataFrame:
         for what, agrees, needs, ours in stated:
             rows.append({"grain": shape, "vbar0 unit": unit, "yield": yld, "contact": cont,
                          "v0 (m/s)": v0,
-                         "statement": what, "here": ours,
+                         "statement": what, "here": ours, PSI_200_COL: 100 * hi,
                          "bound at 200% (%)": 100 * bound(shape, v0, HI),
                          "plastic work at 200% (%)":
                          100 * float(at_hi.plastic_work_over_ke0.iloc[0]) if len(at_hi)

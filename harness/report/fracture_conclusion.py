@@ -9,6 +9,7 @@ import pandas as pd
 
 from ..studies.readings import READINGS
 from ..run.codes import CONNECTOR_NAMES
+from .fracture_checks import PSI_200_COL
 from .tables import md as _md
 
 # the figures' psi statements and the readings study's name for each
@@ -84,7 +85,7 @@ def _low_eps_it(r: pd.DataFrame, reading: str, shape: str = "rod3") -> float:
 
 def _at_study(study: pd.DataFrame | None, readings: list, smoke: dict | None = None) -> str:
     """what the study slug (1,750 grains) gives at eps_f = 200% under these readings;
-    smoke: {reading: the smoke slug's psi there, e.g. '22.0%'}"""
+    smoke: {reading: the smoke slug's row of that statement (fracture_checks.readings_checks)}"""
     d = pd.DataFrame() if study is None or not len(study) else study[
         (study.grain == "rod3") & (study.statement == "psi ~30% at eps_f = 200%")]
     got = {_reading(q): q for _, q in d.iterrows()
@@ -94,17 +95,11 @@ def _at_study(study: pd.DataFrame | None, readings: list, smoke: dict | None = N
     text = "; at the study scale (1,750 grains) " + " and ".join(
         f"{q.here} under {k} ({'within' if q.verdict == 'agrees' else 'outside'} the "
         f"criterion)" for k, q in got.items())
-    if smoke and all(_num(q.here) <= _num(smoke.get(k, "nan")) for k, q in got.items()):
+    if smoke and all(k in smoke and q[PSI_200_COL] <= smoke[k][PSI_200_COL]
+                     for k, q in got.items()):
         text += (": the larger slug fragments no more, so the gap to ~30% is not the smoke "
                  "slug's size")
     return text
-
-
-def _num(pct: str) -> float:
-    try:
-        return float(pct.rstrip("%"))
-    except ValueError:
-        return float("nan")
 
 
 def summary(t: pd.DataFrame, r, rt, rigid_100, study: pd.DataFrame | None = None) -> list:
@@ -132,11 +127,11 @@ def summary(t: pd.DataFrame, r, rt, rigid_100, study: pd.DataFrame | None = None
     full = [k for k, v in verdicts.items() if all(x == "agrees" for x in v)]
     if full:
         at200 = rods[rods.statement == "psi ~30% at eps_f = 200%"]
-        at200 = {_reading(q): q.here for _, q in at200.iterrows() if _reading(q) in full}
+        at200 = {_reading(q): q for _, q in at200.iterrows() if _reading(q) in full}
         out.append("Every rod psi statement is reproduced under " + " and under ".join(full)
                    + " (smoke scale, LAMMPS plugin, budgets closed): the paper's rod curve "
                    "is what the Appendix's velocity unit gives, with the contact beside the "
-                   "connector. At eps_f = 200% they leave " + " and ".join(at200.values())
+                   "connector. At eps_f = 200% they leave " + " and ".join(q.here for q in at200.values())
                    + " against the paper's ~30%" + _at_study(study, full, at200) + ".")
     for _, c in t[t.paper.str.startswith("cubes: psi")].iterrows():
         pending = "; ".join(_verdicts(rt, PSI_STATEMENTS[c.paper])[2])

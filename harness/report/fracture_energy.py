@@ -10,7 +10,7 @@ import pandas as pd
 
 from ..model.params import make_model
 from ..studies.fracture import EPS_F, VBAR0
-from .fracture_checks import SHAPES
+from .fracture_checks import PSI_200_COL, SHAPES
 from .tables import md as _md
 
 
@@ -123,4 +123,4 @@ def readings(r, t) -> tuple:
             "statements are "
             "reproduced by: " + ". ".join(parts) + ". Where the bound at 200% is below the "
             "paper's ~30%, no energy-conserving model under that reading can reach it.")
-    return _md(t), note
+    return _md(t.drop(columns=PSI_200_COL)), note

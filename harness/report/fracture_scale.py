@@ -14,7 +14,7 @@ from ..io import RESULTS
 from ..model.params import make_model
 from ..run.codes import CONNECTOR_NAMES
 from . import fracture_checks
-from .fracture_checks import HI, LO, readings_checks
+from .fracture_checks import HI, LO, PSI_200_COL, readings_checks
 from .fracture_conclusion import _label
 from .tables import md as _md
 
@@ -212,7 +212,7 @@ def section(r: pd.DataFrame | None, spread: dict | None = None) -> dict:
                        f"{int((g.status == 'not run').sum())})"
                        for (fig, tag), g in d.groupby(["figure", "reading"], sort=False))
     return {"table": _md(x) if len(x) else "(no plastic run at vbar0 = 0.226 yet)",
-            "checks": _md(t.drop(columns="scale")) if len(t) else "", "notes": summary(d, t, x),
+            "checks": _md(t.drop(columns=["scale", PSI_200_COL])) if len(t) else "", "notes": summary(d, t, x),
             "figures": _md(f.drop(columns="codes_used")) if len(f) else "",
             "counts": counts, "frame": t, "conclusion": verdict_line(f) if len(f) else []}
 
