@@ -57,6 +57,11 @@ def test_a_missing_case_gives_no_verdict():
     df = df[~((df.failure == "plastic") & np.isclose(df.eps_f, 2.0))]
     v = _verdicts(df)
     assert v["rods: psi still ~30% at eps_f = 200% for vbar0 = 0.226"] == "not resolved"
+    # and says so in words: a missing case is never printed as 'nan'
+    c = rf.paper_checks(df, pd.DataFrame(), pd.DataFrame())
+    row = c[c.paper == "rods: psi still ~30% at eps_f = 200% for vbar0 = 0.226"].iloc[0]
+    assert row["here (smoke scale)"] == "no result"
+    assert not c.apply(lambda r: "nan" in " ".join(map(str, r.values)), axis=1).any()
 
 
 def test_plastic_cases_after_one_with_no_failure_are_the_same_run(tmp_path, monkeypatch):

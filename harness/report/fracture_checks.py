@@ -53,6 +53,14 @@ _END_NAMES = {"yade": NAMES["yade"], "lammps": "LAMMPS (plugin; bpm for the brit
               "liggghts": "LIGGGHTS bond_gran (its limits)"}
 
 
+NO_RESULT = "no result"
+
+
+def _f(x: float, spec: str, unit: str = "") -> str:
+    """x formatted, or NO_RESULT where a case has no ok run (nan): never 'nan' in a report"""
+    return f"{x:{spec}}{unit}" if math.isfinite(x) else NO_RESULT
+
+
 def _names(codes, lammps_limit="") -> str:
     return ", ".join(NAMES.get(c, c) + (lammps_limit if c == "lammps" else "") for c in codes)
 
@@ -114,7 +122,7 @@ class Checks:
             # a verdict needs at least half the pairs beyond the noise
             verdict = (bool(np.all(np.sign(vals[resolved]) == sign))
                        if resolved.sum() * 2 >= len(vals) else None)
-        self.add(text, ", ".join(f"{x:+.4f} ({c} {vb})" for vb, c, x in deltas)
+        self.add(text, ", ".join(f"{_f(x, '+.4f')} ({c} {vb})" for vb, c, x in deltas)
                  + " I0, least minus most fragmented",
                  verdict, f"the sign where beyond the noise {nz:.4f} I0, in at least half the "
                           f"pairs (else not resolved){criterion_extra}",
@@ -129,7 +137,7 @@ def rod_checks(c: Checks, d9) -> None:
         low = np.nanmean(low) if np.isfinite(low).any() else float("nan")
         deficits.append(100 * (low / rigid(d9, "rod3", vb) - 1))
     c.add("rods: I_T/I0 about 10% below the rigid value for eps_f < 10%",
-          ", ".join(f"{d:+.1f}% at {vb}" for d, vb in zip(deficits, VBAR0)),
+          ", ".join(f"{_f(d, '+.1f', '%')} at {vb}" for d, vb in zip(deficits, VBAR0)),
           bool(np.all([-15 <= d <= -5 for d in deficits])) if np.isfinite(deficits).all()
           else None, "-15% to -5% at every vbar0")
     brit = [100 * (value(d9, "rod3", vb, "brittle", code) / rigid(d9, "rod3", vb) - 1)
@@ -140,7 +148,7 @@ def rod_checks(c: Checks, d9) -> None:
            for vb in VBAR0]
     lig = lig if np.isfinite(lig).all() else []
     c.add("(the same, at the brittle limit eps_f -> 0)",
-          ", ".join(f"{d:+.1f}%" for d in brit) + f" ({_names(c.end_codes)} per vbar0)"
+          ", ".join(_f(d, "+.1f", "%") for d in brit) + f" ({_names(c.end_codes)} per vbar0)"
           + ("; LIGGGHTS " + ", ".join(f"{d:+.1f}%" for d in lig) if lig else ""),
           bool(np.all([-15 <= d <= -5 for d in brit + lig])) if np.isfinite(brit).all()
           else None, "-15% to -5%",
@@ -149,7 +157,7 @@ def rod_checks(c: Checks, d9) -> None:
                    / value(d9, "rod3", vb, "plastic", c.plastic, eps_f=LO) - 1) for vb in VBAR0]
     c.add("rods: I_T/I0 rises to the rigid value at large eps_f for the lower two vbar0, by "
           "only ~1.5% at 0.226",
-          ", ".join(f"{d:+.1f}% at {vb}" for d, vb in zip(rise, VBAR0))
+          ", ".join(f"{_f(d, '+.1f', '%')} at {vb}" for d, vb in zip(rise, VBAR0))
           + f" (eps_f {100 * LO:g}% -> {100 * HI:g}%)",
           bool(abs(rise[-1] - 1.5) <= 1.0) if np.isfinite(rise[-1]) else None,
           "the 0.226 rise within 1 point of 1.5%")
@@ -159,19 +167,19 @@ def rod_checks(c: Checks, d9) -> None:
     pl = [value(d9, "rod3", vb, "brittle", "liggghts", q="psi") for vb in VBAR0]
     pl = pl if np.isfinite(pl).all() else []
     c.add("rods: psi near 100% at low eps_f",
-          ", ".join(f"{100 * p:.0f}% at {vb}" for p, vb in zip(p0, VBAR0))
+          ", ".join(f"{_f(100 * p, '.0f', '%')} at {vb}" for p, vb in zip(p0, VBAR0))
           + f" (eps_f = {100 * LO:g}%); brittle limit "
-          + ", ".join(f"{100 * p:.0f}%" for p in pb) + f" ({_names(c.end_codes)} per vbar0)"
+          + ", ".join(_f(100 * p, ".0f", "%") for p in pb) + f" ({_names(c.end_codes)} per vbar0)"
           + ("; LIGGGHTS " + ", ".join(f"{100 * p:.0f}%" for p in pl) if pl else ""),
           bool(np.all(np.array(p0) >= PSI_LOW_MIN)) if np.isfinite(p0).all() else None,
           f">= {100 * PSI_LOW_MIN:.0f}%")
     p1 = [value(d9, "rod3", vb, "plastic", c.plastic, eps_f=1.0, q="psi") for vb in VBAR0[:2]]
     c.add("rods: psi near 0 above eps_f = 100% for the lower two vbar0",
-          ", ".join(f"{100 * p:.1f}%" for p in p1),
+          ", ".join(_f(100 * p, ".1f", "%") for p in p1),
           bool(np.all(np.array(p1) <= 0.05)) if np.isfinite(p1).all() else None, "<= 5%")
     p2 = value(d9, "rod3", VBAR0[-1], "plastic", c.plastic, eps_f=2.0, q="psi")
     c.add("rods: psi still ~30% at eps_f = 200% for vbar0 = 0.226",
-          f"{100 * p2:.1f}%", bool(PSI_200[0] <= p2 <= PSI_200[1]) if math.isfinite(p2)
+          _f(100 * p2, ".1f", "%"), bool(PSI_200[0] <= p2 <= PSI_200[1]) if math.isfinite(p2)
           else None, f"{100 * PSI_200[0]:.0f}% to {100 * PSI_200[1]:.0f}%")
 
 
@@ -181,7 +189,8 @@ def cube_checks(c: Checks, d11) -> None:
     ps = [(code, *c.ends(d11, "cube8", vb, code, "psi"))
           for vb, code in c.end_pairs(d11, "cube8", VBAR0[-1:], ("psi",))]
     c.add("cubes: psi decreases strongly as eps_f grows",
-          ", ".join(f"{100 * a:.0f}% -> {100 * b:.0f}% ({code})" for code, a, b in ps)
+          ", ".join(f"{_f(100 * a, '.0f', '%')} -> {_f(100 * b, '.0f', '%')} ({code})"
+                    for code, a, b in ps)
           + f" at vbar0 = {VBAR0[-1]}, brittle limit -> largest eps_f",
           bool(all(a - b >= CUBE_FALL_MIN for _, a, b in ps))
           if np.isfinite([x for _, *ab in ps for x in ab]).all() else None,
@@ -199,7 +208,7 @@ def zy_checks(c: Checks, shape, d) -> None:
     c.add(f"{SHAPES[shape][1]}: (I_T^z - I_T^y)/I0 responds to fragmentation more strongly "
           "than I_T/I0 (Fig. 12)",
           "relative change from the most to the least fragmented, (I_T^z - I_T^y) over I_T: "
-          + ", ".join(f"{r:.1f}x ({code} {vb})" for r, (vb, code) in zip(ratios, pairs)),
+          + ", ".join(f"{_f(r, '.1f', 'x')} ({code} {vb})" for r, (vb, code) in zip(ratios, pairs)),
           bool(np.all(np.array(ratios) > 1)) if np.isfinite(ratios).all() else None,
           "more than 1x in every pair", pairs=pairs)
     want = "falls" if shape == "rod3" else "rises"
