@@ -263,8 +263,14 @@ def test_study_scale_section_pairs_the_slugs_and_judges_the_study_runs():
     assert len(x) == len(EPS_F)                       # seed 1 at 0.226 only, once per eps_f
     assert x.loc["200", "psi smoke (%)"] == "22.0" and x.loc["200", "psi study (%)"] == "30.0"
     assert x.loc["200", "psi seeds 1-3 (%)"] == "26.0-30.0 (2)"
-    it, rig, codes, _ = fs.rigid_drop(d)["rod3"]
+    it, rig, codes, _ = fs.rigid_drop(d)["rod3", "contact_sum"]
     assert abs(it - 0.777) < 1e-12 and rig == 0.8135 and codes == "liggghts"
+    # another reading's plastic runs beside them are not mixed in: no rigid run at its v0
+    other = d[d.reading == "contact_sum"].assign(reading="default", v0=d.v0 / 8.86,
+                                                 IT_over_I0=0.70)
+    other = other[other.failure != "rigid"]
+    drops = fs.rigid_drop(pd.concat([d, other]))
+    assert list(drops) == [("rod3", "contact_sum")] and drops["rod3", "contact_sum"][0] == it
     label = "Appendix unit, hinge, sum"
     text = fc._at_study(t, [label], {label: {PSI_200_COL: 22.0}})
     assert text == f"; at the study scale (1,750 grains) 30.0% under {label} (within the criterion)"

@@ -98,11 +98,11 @@ def _band(x: pd.Series, fmt: str = "{:.1f}") -> str:
 
 
 def rigid_drop(d: pd.DataFrame) -> dict:
-    """{shape: (mean I_T/I0 of the plugin's plastic runs below eps_f = 10% at vbar0 = 0.226,
-    the rigid grains' I_T/I0 at the same v0, its code)} at the study scale"""
+    """{(shape, reading): (mean I_T/I0 of the plugin's plastic runs below eps_f = 10% at
+    vbar0 = 0.226, the rigid grains' I_T/I0 at the same v0, their codes, v0)} at the study
+    scale, one entry per reading whose rigid grains ran at that v0 (readings not mixed)"""
     out = {}
-    for fig, shape in FIGS.items():
-        f = d[(d.figure == fig) & (d.status == "ok")]
+    for (fig, tag), f in d[d.status == "ok"].groupby(["figure", "reading"], sort=False):
         p = plastic(f)
         p = p[p.eps_f < 0.1]
         if not len(p):
@@ -110,8 +110,8 @@ def rigid_drop(d: pd.DataFrame) -> dict:
         v0 = float(p.v0.iloc[0])
         rig = f[(f.failure == "rigid") & np.isclose(f.v0, v0)]
         if len(rig):
-            out[shape] = (float(p.IT_over_I0.mean()), float(rig.IT_over_I0.mean()),
-                          ", ".join(sorted(rig.code.unique())), v0)
+            out[FIGS[fig], tag] = (float(p.IT_over_I0.mean()), float(rig.IT_over_I0.mean()),
+                                   ", ".join(sorted(rig.code.unique())), v0)
     return out
 
 
@@ -165,10 +165,10 @@ def summary(d: pd.DataFrame, t: pd.DataFrame, x: pd.DataFrame) -> list:
                    + (f" (smoke {smoke}%)" if smoke != "-" else "")
                    + f": {q.verdict}.")
     out += overlap_notes(d)
-    for shape, (it, rig, codes, v0) in rigid_drop(d).items():
-        out.append(f"{shape}: I_T/I0 {it:.3f} below eps_f = 10% against {rig:.3f} for rigid "
-                   f"grains at the same v0 ({v0:.0f} m/s, {codes}): {100 * (it / rig - 1):+.1f}% "
-                   f"(the paper about -10%).")
+    for (shape, tag), (it, rig, codes, v0) in rigid_drop(d).items():
+        out.append(f"{shape}, {_name(tag)}: I_T/I0 {it:.3f} below eps_f = 10% against "
+                   f"{rig:.3f} for rigid grains at the same v0 ({v0:.0f} m/s, {codes}): "
+                   f"{100 * (it / rig - 1):+.1f}% (the paper about -10%).")
     return out
 
 
@@ -212,7 +212,8 @@ def section(r: pd.DataFrame | None, spread: dict | None = None) -> dict:
                        f"{int((g.status == 'not run').sum())})"
                        for (fig, tag), g in d.groupby(["figure", "reading"], sort=False))
     return {"table": _md(x) if len(x) else "(no plastic run at vbar0 = 0.226 yet)",
-            "checks": _md(t.drop(columns=["scale", PSI_200_COL])) if len(t) else "", "notes": summary(d, t, x),
+            "checks": _md(t.drop(columns=["scale", PSI_200_COL])) if len(t) else "",
+            "notes": summary(d, t, x),
             "figures": _md(f.drop(columns="codes_used")) if len(f) else "",
             "counts": counts, "frame": t, "conclusion": verdict_line(f) if len(f) else []}
 
