@@ -124,6 +124,18 @@ def test_one_seed_case_borrows_the_mu1_spread():
     assert row.noise == pytest.approx(math.sqrt(2) * 0.01, rel=1e-9)
 
 
+def test_two_seeds_are_no_spread_to_judge_by():
+    """two packings that happen to agree (sd 0.0001) would make a 0.005 difference '50 noise';
+    with two seeds the verdict waits for the third"""
+    vals = [("yade", "sphere", 1.0, 1, 1.0)]
+    vals += [("liggghts", "sphere", 1.0, s, 1.005 + 0.0001 * s) for s in (1, 2)]
+    row = lambda r: r[r.quantity == "I_T/I0"].iloc[0]  # noqa: E731
+    assert row(report_impact.compare(_agg(vals))).verdict == "no spread measured"
+    vals += [("liggghts", "sphere", 1.0, 3, 1.02)]
+    r = row(report_impact.compare(_agg(vals)))
+    assert r.noise_from == "liggghts spread for both" and r.verdict == "agree within noise"
+
+
 def test_key_reads_commands_not_comments_or_hand_run_defaults(tmp_path, monkeypatch):
     deck = tmp_path / "in.x"
     base = "variable deck_dir index d\ninclude ${deck_dir}/defaults/x.in\nfix a all nve  # why\n"

@@ -7,7 +7,10 @@ seed spread (so a difference is judged against sampling noise), and the paper's 
 Noise: for a case run on several seeds in both codes, the standard error of the difference
 of the means, sqrt(s_Y^2/n_Y + s_L^2/n_L). Where a case has one seed only, the spread of the
 same grain, target and quantity at mu_T = 1 (where the seeds are run) stands in for it,
-and the table says so. Codes "agree within noise" when |difference| <= 2 noise.
+and the table says so. Codes "agree within noise" when |difference| <= 2 noise. A spread
+counts from MIN_SPREAD_SEEDS packings on: two give a standard deviation of one degree of
+freedom, below a sixth of the true one one time in eight (P(chi^2_1 < 1/36) = 0.13), three
+one time in 37 (P(chi^2_2 < 2/36) = 0.027).
 """
 from __future__ import annotations
 
@@ -31,6 +34,7 @@ from ..slug.build import SCALE_NAMES
 
 QUANT = {"IT_over_I0": "I_T/I0", "IT_z_over_I0": "I_T^z/I0", "IT_y_over_I0": "I_T^y/I0",
          "JT_y_over_I0": "J_T^y/I0", "IT_z_minus_y_over_I0": "(I_T^z-I_T^y)/I0"}
+MIN_SPREAD_SEEDS = 3
 FIG_QUANT = {90.0: ["IT_over_I0", "JT_y_over_I0"],
              45.0: ["IT_over_I0", "IT_z_over_I0", "IT_y_over_I0", "IT_z_minus_y_over_I0"]}
 
@@ -51,26 +55,31 @@ def _sd(agg, code, grain, alpha, mu, q):
     return r[q], r.get(q + "_std", np.nan), int(r.n_seeds)
 
 
+def _spread(n: int) -> bool:
+    """whether n packings' standard deviation is one to judge by (MIN_SPREAD_SEEDS)"""
+    return n >= MIN_SPREAD_SEEDS
+
+
 def compare(agg: pd.DataFrame) -> pd.DataFrame:
     rows = []
     for (grain, alpha, mu), _ in agg.groupby(["grain", "alpha", "mu_T"]):
         for q in FIG_QUANT[alpha]:
             (y, sy, ny), (li, sl, nl) = (_sd(agg, c, grain, alpha, mu, q) for c in sweep.CODES)
-            if ny > 1 and nl > 1:
+            if _spread(ny) and _spread(nl):
                 noise, how = math.sqrt(sy**2 / ny + sl**2 / nl), f"seeds {ny}+{nl}"
             else:  # the mu_T = 1 spread of this grain and target stands in
                 _, sy1, ny1 = _sd(agg, "yade", grain, alpha, 1.0, q)
                 _, sl1, nl1 = _sd(agg, "liggghts", grain, alpha, 1.0, q)
-                if ny1 > 1 and nl1 > 1:
+                if _spread(ny1) and _spread(nl1):
                     noise = math.sqrt(sy1**2 / max(ny, 1) + sl1**2 / max(nl, 1))
                     how = "spread at mu_T = 1"
-                elif max(ny1, nl1) > 1:
+                elif _spread(max(ny1, nl1)):
                     # one code ran packings 2 and 3: the spread is the scene's (same packings,
                     # same law), so it stands in for the other's too (at the study scale,
                     # where both ran them, the two codes' spreads agree: rms ratio 1.19)
-                    s1 = sy1 if ny1 > 1 else sl1
+                    s1 = sy1 if _spread(ny1) else sl1
                     noise = s1 * math.sqrt(1 / max(ny, 1) + 1 / max(nl, 1))
-                    how = f"{'yade' if ny1 > 1 else 'liggghts'} spread for both"
+                    how = f"{'yade' if _spread(ny1) else 'liggghts'} spread for both"
                 else:
                     noise, how = np.nan, "no spread measured"
             diff = li - y
@@ -101,7 +110,8 @@ def multisphere(agg: pd.DataFrame, df: pd.DataFrame) -> pd.DataFrame:
         for q in FIG_QUANT[alpha]:
             r, sr, nr = _sd(agg, "liggghts", grain, alpha, 1.0, q)
             m, sm, nm = _sd(agg, sweep.MULTISPHERE, grain, alpha, 1.0, q)
-            noise = math.sqrt(sr**2 / nr + sm**2 / nm) if nr > 1 and nm > 1 else np.nan
+            noise = (math.sqrt(sr**2 / nr + sm**2 / nm) if _spread(nr) and _spread(nm)
+                     else np.nan)
             d = m - r
             verdict = ("no spread measured" if not np.isfinite(noise) else
                        "agree within noise" if abs(d) <= 2 * noise else
