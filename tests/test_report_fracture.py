@@ -81,7 +81,7 @@ def test_plastic_cases_after_one_with_no_failure_are_the_same_run(tmp_path, monk
                 broken = 0 if dict(c.options).get("bond_failure") != "plastic" or e >= 0.03 \
                     else 5
                 s = {"status": "ok", "case_key": c.key(), "n_bonds_broken": broken,
-                     "IT_over_I0": 0.8 + e}
+                     "IT_over_I0": 0.8 + e, "energy_bound": {"psi_max": -1.0}}
                 import json, os
                 os.makedirs(c.out_dir, exist_ok=True)
                 with open(os.path.join(c.out_dir, "summary.json"), "w") as f:
@@ -97,6 +97,12 @@ def test_plastic_cases_after_one_with_no_failure_are_the_same_run(tmp_path, monk
     assert run_eps[:4] == [0.001, 0.003, 0.01, 0.03] and max(run_eps) <= 0.1
     taken = [s for c, s in zip(cases, res) if s.get("same_run_as")]
     assert taken and all(s["IT_over_I0"] == 0.8 + 0.03 for s in taken)
+    # what depends on eps_f is the case's own: its parameters and its energy bound
+    from harness.model.bonds import energy_bound
+    for c, s in zip(cases, res):
+        if s.get("same_run_as"):
+            assert s["parameters"]["values"]["eps_f"] == fracture._eps_f(c)
+            assert s["energy_bound"] == energy_bound(c.model)
     assert all(s["case_key"] == c.key() for c, s in zip(cases, res))
     assert len(res) == len(cases)
 

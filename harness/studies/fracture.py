@@ -225,7 +225,11 @@ def same_run(case: sweep.Case, source: sweep.Case, s: dict, out_dir=None, source
     of its own; extra: more fields (an experiment's key)."""
     from ..io import write_json
     out_dir = out_dir or case.out_dir
-    out = dict(s, case_key=case.key(), parameters=case.model.record(), wall_s=0.0, cpu_s=0.0,
+    if "energy_bound" in s:   # the bound is the case's own eps_f's, not the source's
+        from ..model.bonds import energy_bound
+        extra = {"energy_bound": energy_bound(case.model), **extra}
+    out = dict(s, case_key=case.key(), parameters=case.model.record(case.code), wall_s=0.0,
+               cpu_s=0.0,
                same_run_as=os.path.relpath(source_dir or source.out_dir, REPO), **extra,
                same_run_reason=f"no connector failed at eps_f = {_eps_f(source):g}: the run "
                                f"at eps_f = {_eps_f(case):g} is the same step by step")
