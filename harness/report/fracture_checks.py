@@ -56,9 +56,9 @@ _END_NAMES = {"yade": NAMES["yade"], "lammps": "LAMMPS (plugin; bpm for the brit
 NO_RESULT = "no result"
 
 
-def _f(x: float, spec: str, unit: str = "") -> str:
-    """x formatted, or NO_RESULT where a case has no ok run (nan): never 'nan' in a report"""
-    return f"{x:{spec}}{unit}" if math.isfinite(x) else NO_RESULT
+def _f(x: float, spec: str, unit: str = "", missing: str = NO_RESULT) -> str:
+    """x formatted, or ``missing`` where a case has no ok run (nan): never 'nan' in a report"""
+    return f"{x:{spec}}{unit}" if math.isfinite(x) else missing
 
 
 def _names(codes, lammps_limit="") -> str:
@@ -272,7 +272,7 @@ def paper_checks(d9, d11, dA1, spread=None, dA1_plugin=None, plastic="yade",
 
 
 def _pct(x: float) -> str:
-    return f"{100 * x:.1f}%" if math.isfinite(x) else "not run yet"
+    return _f(100 * x, ".1f", "%", missing="not run yet")
 
 
 PSI_200_COL = "psi at 200% (%)"   # the number behind 'here', for comparisons

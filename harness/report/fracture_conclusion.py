@@ -131,7 +131,8 @@ def summary(t: pd.DataFrame, r, rt, rigid_100, study: pd.DataFrame | None = None
         out.append("Every rod psi statement is reproduced under " + " and under ".join(full)
                    + " (smoke scale, LAMMPS plugin, budgets closed): the paper's rod curve "
                    "is what the Appendix's velocity unit gives, with the contact beside the "
-                   "connector. At eps_f = 200% they leave " + " and ".join(q.here for q in at200.values())
+                   "connector. At eps_f = 200% they leave "
+                   + " and ".join(q.here for q in at200.values())
                    + " against the paper's ~30%" + _at_study(study, full, at200) + ".")
     for _, c in t[t.paper.str.startswith("cubes: psi")].iterrows():
         pending = "; ".join(_verdicts(rt, PSI_STATEMENTS[c.paper])[2])
