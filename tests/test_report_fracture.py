@@ -52,6 +52,17 @@ def test_a_run_unlike_the_paper_differs():
     assert v["rods: psi still ~30% at eps_f = 200% for vbar0 = 0.226"] == "differs"
 
 
+def test_the_rigid_deficit_is_taken_below_eps_f_10_percent_not_at_it():
+    """the paper's "for eps_f < 10%": the eps_f = 10% run is not in the mean (the report's
+    study section, fracture_scale.rigid_drop, takes the same); a run at the rigid value +20%
+    there would pull the mean of the five runs up to eps_f = 10% from -10% to -4% (differs)"""
+    df = _fig9(-0.10, 0.30)
+    at_10 = (df.failure == "plastic") & np.isclose(df.eps_f, 0.1)
+    df.loc[at_10, "IT_over_I0"] = 0.80 * 1.20
+    v = _verdicts(df)
+    assert v["rods: I_T/I0 about 10% below the rigid value for eps_f < 10%"] == "agrees"
+
+
 def test_a_missing_case_gives_no_verdict():
     df = _fig9(-0.10, 0.30)
     df = df[~((df.failure == "plastic") & np.isclose(df.eps_f, 2.0))]

@@ -133,7 +133,7 @@ def rod_checks(c: Checks, d9) -> None:
     """Fig. 9: I_T/I0 and psi of the rods against eps_f"""
     deficits = []
     for vb in VBAR0:
-        low = [value(d9, "rod3", vb, "plastic", c.plastic, eps_f=e) for e in EPS_F if e <= 0.1]
+        low = [value(d9, "rod3", vb, "plastic", c.plastic, eps_f=e) for e in EPS_F if e < 0.1]
         low = np.nanmean(low) if np.isfinite(low).any() else float("nan")
         deficits.append(100 * (low / rigid(d9, "rod3", vb) - 1))
     c.add("rods: I_T/I0 about 10% below the rigid value for eps_f < 10%",
