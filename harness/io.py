@@ -43,6 +43,36 @@ def write_gz(path: str, text: str) -> None:
     os.replace(tmp, path)
 
 
+def save_figure(fig, path: str, dpi: int, palette: bool = True) -> None:
+    """a matplotlib figure as a PNG, atomically. palette: indexed colour, 256 colours
+    (Pillow's max-coverage palette, no dithering), a third of matplotlib's RGBA file, so that
+    results/ holds the paper-scale packings within its size limit; line plots and categorical
+    colours lose nothing visible. A continuous colour map (Figs. 5, 7) would show bands:
+    palette=False keeps matplotlib's own file. The same figure gives the same bytes (the
+    check of committed figures compares bytes; Pillow is pinned in pyproject.toml)."""
+    import io
+    from PIL import Image
+    d = os.path.dirname(os.path.abspath(path))
+    os.makedirs(d, exist_ok=True)
+    tmp = os.path.join(d, f".tmp-{os.getpid()}-{os.path.basename(path)}")
+    try:
+        if palette:
+            buf = io.BytesIO()
+            fig.savefig(buf, format="png", dpi=dpi)
+            buf.seek(0)
+            Image.open(buf).convert("RGB").quantize(
+                colors=256, method=Image.Quantize.MAXCOVERAGE,
+                dither=Image.Dither.NONE).save(tmp, format="PNG", optimize=True)
+        else:
+            fig.savefig(tmp, format="png", dpi=dpi)
+        os.chmod(tmp, 0o644)
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
+
+
 def write_json(path: str, obj) -> None:
     atomic_write(path, json.dumps(obj, indent=2, sort_keys=False, default=_default) + "\n")
 

@@ -10,6 +10,7 @@ from ..studies.fracture import A1_KB_BAR, EPS_F, RIGID_REF_V0, VBAR0, v0_of
 from ..model.params import BONDED_DT_OVER_TE
 from ..model.specs import READING_DEFAULTS
 from ..run.codes import CONNECTOR_NAMES, NAMES
+from ..io import save_figure
 
 
 def who(df: pd.DataFrame) -> pd.Series:
@@ -123,7 +124,7 @@ def plot_eps_f(df: pd.DataFrame, shape: str, quantity: str, path: str, title: st
                  f"{int(n.iloc[0]) if len(n) else 0} grains, 45 deg, mu_T = 1, dt = t_e/"
                  f"{1 / BONDED_DT_OVER_TE:.0f}; the paper's statements below)", fontsize=9)
     fig.tight_layout(rect=(0, (legend_h + 0.35) / (4.6 + legend_h), 1, 1))
-    fig.savefig(path, dpi=130)
+    save_figure(fig, path, dpi=130)
     plt.close(fig)
 
 
@@ -156,5 +157,5 @@ def plot_a1(df: pd.DataFrame, path: str) -> None:
                  f"({ok.scale.iloc[0] if len(ok) else ''} scale, "
                  f"{int(n.iloc[0]) if len(n) else 0} grains, 45 deg, mu_T = 1)", fontsize=9)
     fig.tight_layout()
-    fig.savefig(path, dpi=130)
+    save_figure(fig, path, dpi=130)
     plt.close(fig)

@@ -19,7 +19,7 @@ import pandas as pd
 
 from ..model import paper
 from ..studies import sweep
-from ..io import atomic_write, out_path
+from ..io import atomic_write, out_path, save_figure
 from ..slug.build import SCALE_NAMES
 
 STYLE = {"yade": dict(marker="o", ls="-", mfc=None, cube="D"),
@@ -122,7 +122,7 @@ def _finish(fig, name: str, scale: str, title: str) -> str:
     fig.suptitle(title, fontsize=9)
     fig.tight_layout()
     out = os.path.join(out_dir(name, scale), f"{name}.png")
-    fig.savefig(out, dpi=130)
+    save_figure(fig, out, dpi=130)
     plt.close(fig)
     return out
 
@@ -267,7 +267,7 @@ def flow(fig: str, scale: str) -> str:
                   f"{scale} scale ({s0['n_grains']} grains), alpha = {rows[0][0].alpha:g} deg",
                   fontsize=9)
     out = os.path.join(d, f"{fig}.png")
-    fig_.savefig(out, dpi=110)
+    save_figure(fig_, out, dpi=110, palette=False)   # |v|/v0 as a continuous colour map
     plt.close(fig_)
     atomic_write(os.path.join(d, "snapshots.csv"), pd.DataFrame(index).to_csv(index=False))
     return out

@@ -10,7 +10,7 @@ import numpy as np
 
 from ..slug import build as slug
 from ..model.grains import quat_to_matrix
-from ..io import out_path, write_json
+from ..io import out_path, save_figure, write_json
 from ..slug.packing import Packing
 from ..model.params import GRAIN_SHAPES
 from ..slug.build import SCALE_NAMES
@@ -69,7 +69,7 @@ def main(scale: str = "paper") -> int:
     axes[0][0].set_ylabel("z (mm)")
     fig.suptitle(f"Sections y = 0 through the {scale}-scale slugs (colour: grain)", fontsize=9)
     fig.tight_layout()
-    fig.savefig(out_path("packings", f"sections_{scale}.png"), dpi=150)
+    save_figure(fig, out_path("packings", f"sections_{scale}.png"), dpi=150)
     plt.close(fig)
     rods = [(g, p) for g, p in found if g.startswith("rod")]
     if rods:
@@ -84,7 +84,7 @@ def main(scale: str = "paper") -> int:
         ax.set_ylabel("probability density")
         ax.legend(fontsize=7)
         fig.tight_layout()
-        fig.savefig(out_path("packings", f"rod_orientations_{scale}.png"), dpi=150)
+        save_figure(fig, out_path("packings", f"rod_orientations_{scale}.png"), dpi=150)
         plt.close(fig)
     write_json(out_path("packings", f"summary_{scale}.json"), summary)
     write_table()

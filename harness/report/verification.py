@@ -18,7 +18,7 @@ import pandas as pd
 
 from ..model import contact_law as cl, mapping, params
 from ..studies import verification
-from ..io import REPO, atomic_write, write_json
+from ..io import REPO, atomic_write, save_figure, write_json
 
 TEMPLATES = os.path.join(REPO, "templates")
 
@@ -155,7 +155,5 @@ def _plot(tests: pd.DataFrame, path: str) -> None:
         ax.legend(fontsize=5.5)
     axes[0].set_ylabel("largest relative error vs analytic")
     fig.tight_layout()
-    tmp = path + ".part.png"
-    fig.savefig(tmp, dpi=130)
+    save_figure(fig, path, dpi=130)
     plt.close(fig)
-    os.replace(tmp, path)

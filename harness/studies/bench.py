@@ -59,7 +59,7 @@ from ..report.bench_tables import (GROUP, engine_times, local_scaling,  # noqa: 
                            profile_table, scaling, study_seed_spread)
 from ..report.bench_tables import medians as _medians
 from ..run import impact
-from ..io import RESULTS, atomic_write, out_path
+from ..io import RESULTS, atomic_write, out_path, save_figure
 from ..slug.build import SCALE_NAMES
 
 OUT = os.path.join(RESULTS, "bench")
@@ -369,7 +369,7 @@ def plot(med: pd.DataFrame, path: str, machine: str) -> None:
     axs[1].legend(fontsize=7)
     fig.suptitle(f"Cost of one case, one core, medians (machine: {machine})", fontsize=8)
     fig.tight_layout()
-    fig.savefig(path, dpi=120)
+    save_figure(fig, path, dpi=120)
     plt.close(fig)
 
 

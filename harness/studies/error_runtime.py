@@ -33,7 +33,7 @@ import numpy as np
 import pandas as pd
 
 from . import sweep
-from ..io import atomic_write, out_path, read_table, write_table
+from ..io import atomic_write, out_path, read_table, save_figure, write_table
 from ..model.params import BONDED_DT_OVER_TE as BONDED_DT, PAPER_DT_OVER_TE
 from ..slug.build import SCALE_NAMES
 from ..io import RESULTS
@@ -230,7 +230,7 @@ def plot(err: pd.DataFrame, q: str, path: str) -> None:
                  "figures' step (t_e/10 rigid, t_e/40 bonded; below it refinement buys nothing)",
                  fontsize=9)
     fig.tight_layout()
-    fig.savefig(path, dpi=120)
+    save_figure(fig, path, dpi=120)
     plt.close(fig)
 
 

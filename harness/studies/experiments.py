@@ -27,7 +27,7 @@ import pandas as pd
 from ..run import codes
 from . import fracture, sweep
 from ..run import impact
-from ..io import RESULTS, out_path, read_table, write_table
+from ..io import RESULTS, out_path, read_table, save_figure, write_table
 
 OUT = os.path.join(RESULTS, "experiments")
 WRAPPER = "cumulative_axial.py"
@@ -131,7 +131,7 @@ def _plot(df, path):
     fig.suptitle("YADE, rods Phi = 3, vbar0 = 0.226, smoke scale: two readings of the "
                  "connector's axial plasticity", fontsize=9)
     fig.tight_layout()
-    fig.savefig(path, dpi=120)
+    save_figure(fig, path, dpi=120)
     plt.close(fig)
 
 

@@ -29,7 +29,7 @@ import pandas as pd
 
 from . import fracture, sweep
 from ..model.specs import READING_DEFAULTS, with_reading_columns
-from ..io import RESULTS, atomic_write, out_path, read_table
+from ..io import RESULTS, atomic_write, out_path, read_table, save_figure
 
 TABLE = os.path.join(RESULTS, "readings", "readings.csv")   # what the report reads
 # the figures' own (yield, hinge, replace) and its control with the contact beside the hinge;
@@ -107,7 +107,7 @@ def plot(df: pd.DataFrame, path: str) -> None:
                      "45 deg, mu_T = 1", fontsize=9)
         ax.legend(fontsize=7, loc="upper right")
     fig.tight_layout()
-    fig.savefig(path, dpi=130)
+    save_figure(fig, path, dpi=130)
     plt.close(fig)
 
 

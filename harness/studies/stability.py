@@ -33,7 +33,7 @@ import numpy as np
 import pandas as pd
 
 from . import sweep
-from ..io import RESULTS, atomic_write, out_path, read_table, write_table
+from ..io import RESULTS, atomic_write, out_path, read_table, save_figure, write_table
 from ..model.params import ParameterError, make_model
 from ..run.codes import CODES as ALL_CODES   # every code (sweep.CODES: the two rigid-grain ones)
 
@@ -229,7 +229,7 @@ def plot(df: pd.DataFrame, drift: pd.DataFrame, refused: List[dict], path: str) 
                  "'plugin'; plastic at vbar0 = 0.226); "
                  "status by the run watch of harness/run/watch.py", fontsize=9)
     fig.tight_layout()
-    fig.savefig(path, dpi=120)
+    save_figure(fig, path, dpi=120)
     plt.close(fig)
 
 
