@@ -317,3 +317,26 @@ def test_figure_checks_under_another_unit_judge_the_plugin_where_yade_is_refused
     raw = rf.paper_checks(fs.in_default_unit(d, "rod3", "contact"), pd.DataFrame(),
                           pd.DataFrame())
     assert set(raw.verdict) == {"not resolved"}   # YADE's plastic rows: none
+
+
+def test_a_code_part_way_through_its_cases_leaves_the_other_codes_verdicts():
+    """on the study slug each plastic code is judged on its own runs: a first YADE run beside
+    the plugin's full curve gives YADE no verdict and leaves the plugin's as they were (the
+    plugin's rows alone judged the same); before, the first code that ran was the only one
+    judged, and one YADE run made every statement 'not resolved'"""
+    from harness.report import fracture_scale as fs
+    d = _fig9(-0.10, 0.30)
+    lam = d[(d.code == "yade") & (d.failure == "plastic")].assign(code="lammps")
+    one = d[(d.code == "yade") & (d.failure == "plastic") & np.isclose(d.eps_f, 0.001)
+            & np.isclose(d.v0, v0_of("rod3", VBAR0[-1]))]
+    base = d[d.code != "yade"]
+    both = pd.concat([base, lam, one], ignore_index=True).assign(
+        figure="fig9", reading="", vbar0_unit="yield", connector="plugin")
+    alone = pd.concat([base, lam], ignore_index=True).assign(
+        figure="fig9", reading="", vbar0_unit="yield", connector="plugin")
+    got = fs.figure_checks(both, {})
+    want = fs.figure_checks(alone, {})
+    mine = got[got.plastic == "lammps"].reset_index(drop=True)
+    assert mine[["paper", "here", "verdict"]].equals(want[["paper", "here", "verdict"]])
+    assert (mine.verdict != "not resolved").any()
+    assert set(got[got.plastic == "yade"].verdict) == {"not resolved"}

@@ -180,17 +180,25 @@ def _name(tag: str) -> str:
     return _label(rd["vbar0_unit"], rd["bond_yield"], rd["bond_contact"])
 
 
+PLASTIC_NAMES = {"lammps": ("the LAMMPS plugin", "its limits in LAMMPS bpm and LIGGGHTS "
+                                                  "bond_gran"),
+                 "yade": ("YADE", "its limits in YADE")}
+
+
 def verdict_line(f: pd.DataFrame) -> list:
-    """the conclusion's sentence per reading: how many of the figures' statements the study
-    slug reproduces under it, which not"""
+    """the conclusion's sentence per reading and plastic code: how many of the figures'
+    statements the study slug reproduces under it, which not"""
     out = []
-    for name, g in f.groupby("reading", sort=False):
+    for (name, code), g in f.groupby(["reading", "plastic"], sort=False):
+        who, limits = PLASTIC_NAMES[code]
         res = g[g.verdict != "not resolved"]
+        head = (f"The figures' statements on the study slug (1,750 grains) under {name}, "
+                f"every vbar0, in {who} ({limits}): ")
+        if not len(res):
+            out.append(head + "none resolved yet (too few of its cases run).")
+            continue
         no = res[res.verdict == "differs"].paper
-        out.append(f"The figures' statements on the study slug (1,750 grains) under {name}, "
-                   f"every vbar0 (the LAMMPS plugin, its limits in LAMMPS bpm and LIGGGHTS "
-                   f"bond_gran): {int((res.verdict == 'agrees').sum())} of {len(res)} resolved "
-                   f"agree"
+        out.append(head + f"{int((res.verdict == 'agrees').sum())} of {len(res)} resolved agree"
                    + (("; not: " + "; ".join(f"'{p}' ({h})" for p, h in
                                              zip(no, g.set_index('paper').loc[no, 'here'])))
                       if len(no) else "") + ".")
@@ -214,7 +222,9 @@ def section(r: pd.DataFrame | None, spread: dict | None = None) -> dict:
     return {"table": _md(x) if len(x) else "(no plastic run at vbar0 = 0.226 yet)",
             "checks": _md(t.drop(columns=["scale", PSI_200_COL])) if len(t) else "",
             "notes": summary(d, t, x),
-            "figures": _md(f.drop(columns="codes_used")) if len(f) else "",
+            "figures": _md(f.drop(columns="codes_used").assign(
+                plastic=[PLASTIC_NAMES[c][0].removeprefix("the ") for c in f.plastic]))
+            if len(f) else "",
             "counts": counts, "frame": t, "conclusion": verdict_line(f) if len(f) else []}
 
 
@@ -232,8 +242,10 @@ def in_default_unit(d: pd.DataFrame, shape: str, unit: str) -> pd.DataFrame:
 
 def figure_checks(d: pd.DataFrame, spread: dict) -> pd.DataFrame:
     """the figures' statements (fracture_checks.paper_checks) on each reading's study-scale
-    tables, the reading in each row, judged in the plastic codes that ran (the LAMMPS plugin
-    alone where YADE is refused); the noise is the smoke scale's seed spread (spread)"""
+    tables, the reading in each row, judged in each plastic code that ran on its own rows
+    (column plastic: the LAMMPS plugin first, the most complete, then YADE where it is not
+    refused) with that code's limits: a code part-way through its cases gives no result where
+    it lacks them, not another code's; the noise is the smoke scale's seed spread (spread)"""
     from .fracture import without_plugin_elastic
     from .fracture_checks import paper_checks
     out = []
@@ -246,9 +258,9 @@ def figure_checks(d: pd.DataFrame, spread: dict) -> pd.DataFrame:
             parts[fig] = without_plugin_elastic(in_default_unit(f, shape, unit)) if len(f) \
                 else pd.DataFrame()
         ok = g[(g.status == "ok") & (g.failure == "plastic")]
-        codes = [c for c in ("yade", "lammps") if (ok.code == c).any()]   # YADE: refused
-        c = paper_checks(parts["fig9"], parts["fig11"], pd.DataFrame(), spread,
-                         plastic=codes[0] if codes else "yade",
-                         end_codes=codes or ("yade", "lammps"))
-        out.append(c.rename(columns={"here (smoke scale)": "here"}).assign(reading=_name(tag)))
+        for code in [c for c in ("lammps", "yade") if (ok.code == c).any()]:
+            c = paper_checks(parts["fig9"], parts["fig11"], pd.DataFrame(), spread,
+                             plastic=code, end_codes=(code,))
+            out.append(c.rename(columns={"here (smoke scale)": "here"})
+                       .assign(reading=_name(tag), plastic=code))
     return pd.concat(out, ignore_index=True) if out else pd.DataFrame()
