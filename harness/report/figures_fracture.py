@@ -97,6 +97,8 @@ def plot_eps_f(df: pd.DataFrame, shape: str, quantity: str, path: str, title: st
                         label=what)
         ax.set_xscale("log")
         ax.set_xlim(lo / 1.5, hi * 1.5)
+        if q == "psi":   # the paper's 0-100% (a curve all at 0 is then read as 0, not noise)
+            ax.set_ylim(-4, 104)
         ax.set_xlabel("eps_f (%)   (brittle limit left, elastic right)")
         ax.set_ylabel({"IT_over_I0": "I_T / I_0", "psi": "psi (%)",
                        "IT_z_minus_y_over_I0": "(I_T^z - I_T^y) / I_0"}[q])
