@@ -16,13 +16,14 @@ def out_path(*parts: str) -> str:
     return os.path.join(os.environ.get(OUT_ENV) or RESULTS, *parts)
 
 
-def atomic_write(path: str, text: str) -> None:
+def _atomically(path: str, write) -> None:
+    """write(tmp) fills a temporary file beside path, which is then renamed to it"""
     d = os.path.dirname(os.path.abspath(path))
     os.makedirs(d, exist_ok=True)
     fd, tmp = tempfile.mkstemp(dir=d, prefix=".tmp-", suffix=os.path.basename(path))
+    os.close(fd)
     try:
-        with os.fdopen(fd, "w") as f:
-            f.write(text)
+        write(tmp)
         os.chmod(tmp, 0o644)
         os.replace(tmp, path)
     except BaseException:
@@ -31,16 +32,22 @@ def atomic_write(path: str, text: str) -> None:
         raise
 
 
+def atomic_write(path: str, text: str) -> None:
+    def write(tmp):
+        with open(tmp, "w") as f:
+            f.write(text)
+    _atomically(path, write)
+
+
 def write_gz(path: str, text: str) -> None:
     """text gzip-compressed, atomically, the same bytes for the same text (no time stamp)"""
     import gzip
-    d = os.path.dirname(os.path.abspath(path))
-    os.makedirs(d, exist_ok=True)
-    tmp = os.path.join(d, f".tmp-{os.getpid()}-{os.path.basename(path)}")
-    with open(tmp, "wb") as f:
-        f.write(gzip.compress(text.encode(), compresslevel=9, mtime=0))
-    os.chmod(tmp, 0o644)
-    os.replace(tmp, path)
+    data = gzip.compress(text.encode(), compresslevel=9, mtime=0)
+
+    def write(tmp):
+        with open(tmp, "wb") as f:
+            f.write(data)
+    _atomically(path, write)
 
 
 def save_figure(fig, path: str, dpi: int, palette: bool = True) -> None:
@@ -50,27 +57,19 @@ def save_figure(fig, path: str, dpi: int, palette: bool = True) -> None:
     colours lose nothing visible. A continuous colour map (Figs. 5, 7) would show bands:
     palette=False keeps matplotlib's own file. The same figure gives the same bytes (the
     check of committed figures compares bytes; Pillow is pinned in pyproject.toml)."""
-    import io
-    from PIL import Image
-    d = os.path.dirname(os.path.abspath(path))
-    os.makedirs(d, exist_ok=True)
-    tmp = os.path.join(d, f".tmp-{os.getpid()}-{os.path.basename(path)}")
-    try:
-        if palette:
-            buf = io.BytesIO()
-            fig.savefig(buf, format="png", dpi=dpi)
-            buf.seek(0)
-            Image.open(buf).convert("RGB").quantize(
-                colors=256, method=Image.Quantize.MAXCOVERAGE,
-                dither=Image.Dither.NONE).save(tmp, format="PNG", optimize=True)
-        else:
+    def write(tmp):
+        if not palette:
             fig.savefig(tmp, format="png", dpi=dpi)
-        os.chmod(tmp, 0o644)
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
+            return
+        import io
+        from PIL import Image
+        buf = io.BytesIO()
+        fig.savefig(buf, format="png", dpi=dpi)
+        buf.seek(0)
+        Image.open(buf).convert("RGB").quantize(
+            colors=256, method=Image.Quantize.MAXCOVERAGE,
+            dither=Image.Dither.NONE).save(tmp, format="PNG", optimize=True)
+    _atomically(path, write)
 
 
 def write_json(path: str, obj) -> None:
