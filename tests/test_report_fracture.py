@@ -340,3 +340,21 @@ def test_a_code_part_way_through_its_cases_leaves_the_other_codes_verdicts():
     assert mine[["paper", "here", "verdict"]].equals(want[["paper", "here", "verdict"]])
     assert (mine.verdict != "not resolved").any()
     assert set(got[got.plastic == "yade"].verdict) == {"not resolved"}
+
+
+def test_study_cross_codes_pair_the_two_plastic_codes_case_by_case():
+    """the study slug's cross-code table: one row per quantity for each eps_f both plastic
+    codes ran, the difference the plugin's minus YADE's; a case one code lacks has no row"""
+    from harness.report import fracture_scale as fs
+    d = _fig9(-0.10, 0.30)
+    lam = d[(d.code == "yade") & (d.failure == "plastic")].assign(code="lammps")
+    lam.loc[np.isclose(lam.eps_f, 0.001), "psi"] = 0.9
+    lam = lam[~np.isclose(lam.eps_f, 2.0)]
+    d = pd.concat([d, lam], ignore_index=True).assign(figure="fig9", reading="",
+                                                       connector="plugin")
+    c = fs.cross_codes(d, {("bonded", "yade", "psi"): 0.01, ("bonded", "lammps", "psi"): 0.01})
+    pl = c[c.grains.str.startswith("plastic") & (c.vbar0 == VBAR0[-1]) & (c.quantity == "psi")]
+    assert len(pl) == len(EPS_F) - 1                      # not at 200%: one code only
+    row = pl[pl.grains == "plastic 0.1%"].iloc[0]
+    assert row.codes == "lammps - yade" and np.isclose(row.difference, -0.1)
+    assert row.verdict == "outside noise"                 # 0.1 > 2 sqrt(2) 0.01

@@ -211,7 +211,7 @@ def section(r: pd.DataFrame | None, spread: dict | None = None) -> dict:
     d = tables()
     if not len(d):
         return {"table": "(no study-scale sweep under another reading yet)", "checks": "",
-                "figures": "", "notes": [], "counts": "", "frame": pd.DataFrame(),
+                "figures": "", "notes": [], "counts": "", "frame": pd.DataFrame(), "cross": "",
                 "conclusion": []}
     t, x = checks(d), against_smoke(d, r)
     f = figure_checks(d, spread or {})
@@ -219,13 +219,27 @@ def section(r: pd.DataFrame | None, spread: dict | None = None) -> dict:
                        f"cases ok (refused {int((g.status == 'refused').sum())}, not run "
                        f"{int((g.status == 'not run').sum())})"
                        for (fig, tag), g in d.groupby(["figure", "reading"], sort=False))
+    cross = cross_codes(d, spread or {})
     return {"table": _md(x) if len(x) else "(no plastic run at vbar0 = 0.226 yet)",
+            "cross": _md(cross) if len(cross) else "(no case run in both plastic codes yet)",
             "checks": _md(t.drop(columns=["scale", PSI_200_COL])) if len(t) else "",
             "notes": summary(d, t, x),
             "figures": _md(f.drop(columns="codes_used").assign(
                 plastic=[PLASTIC_NAMES[c][0].removeprefix("the ") for c in f.plastic]))
             if len(f) else "",
             "counts": counts, "frame": t, "conclusion": verdict_line(f) if len(f) else []}
+
+
+def cross_codes(d: pd.DataFrame, spread: dict) -> pd.DataFrame:
+    """YADE against the LAMMPS plugin (and the limits' pairs) on the study slug under the
+    figures' own reading, case by case where both ran (fracture.cross_code; the noise is the
+    smoke slug's seed spread, as the figures' checks take it)"""
+    from .fracture import cross_code, without_plugin_elastic
+    out = [cross_code(without_plugin_elastic(d[(d.figure == fig) & (d.reading == "")]),
+                      shape, spread).assign(grain=shape)
+           for fig, shape in FIGS.items() if ((d.figure == fig) & (d.reading == "")).any()]
+    out = [o for o in out if len(o)]
+    return pd.concat(out, ignore_index=True) if out else pd.DataFrame()
 
 
 def in_default_unit(d: pd.DataFrame, shape: str, unit: str) -> pd.DataFrame:
