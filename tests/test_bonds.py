@@ -138,10 +138,12 @@ def test_vbar0_unit_reading():
         make_model(grain="rod3-bonded", options={"vbar0_unit": "sound"})
 
 
-def test_intact_overlap_bounds_every_committed_run():
-    """bonds.intact_overlap (all of a grain's momentum into one sub-particle's spring,
-    undamped, no rotation) is an upper bound: no committed run's deepest target overlap
-    exceeds it; and it is linear in v0 and goes as sqrt(m_grain) / d_p (the closed form)"""
+def test_intact_overlap_closed_form_and_the_watch_on_committed_runs():
+    """bonds.intact_overlap is one grain's energy in one sub-particle's spring (undamped, no
+    rotation): linear in v0, as sqrt(m_grain) / d_p. It is not a bound in a slug (the grains
+    behind can push one deeper: a YADE plastic rod run at 15 m/s went 1.14 times as deep);
+    what guards a run is the run watch: no committed run is 'ok' with an overlap past the
+    tolerance its summary records"""
     import glob
     import json
     import os
@@ -151,13 +153,11 @@ def test_intact_overlap_bounds_every_committed_run():
     checked = 0
     for f in glob.glob(os.path.join(REPO, "results", "runs", "*", "*", "summary.json")):
         s = json.load(open(f))
-        p = s.get("parameters", {})
         x = s.get("max_target_overlap_over_dp")
-        if not p or x is None or not math.isfinite(x):
+        tol = (s.get("watch") or {}).get("overlap_tol_over_dp")
+        if x is None or tol is None or not math.isfinite(x):
             continue
-        v, dv = p["values"], p["derived"]
-        bound = v["v0"] * math.sqrt(dv["m_grain"] / v["Kn"]) / dv["d_p"]
-        assert x <= bound, (f, x, bound)
+        assert x <= tol or s.get("status") != "ok", (f, x, tol)
         checked += 1
     assert checked >= 50
     a = make_model(grain="cube8-bonded", v0=100.0)

@@ -290,9 +290,10 @@ def energy_bound(m) -> dict:
 
 
 def intact_overlap(m) -> float:
-    """the deepest target overlap (in d_p) an intact grain can reach: all of its momentum into
-    one sub-particle's linear spring, undamped, no rotation, v0 sqrt(m_grain / K_n) (an upper
-    bound: the dashpot and the grain's turning make it shallower; linear in v0)"""
+    """the target overlap (in d_p) an intact grain reaches alone: all of its energy into one
+    sub-particle's linear spring, undamped, no rotation, v0 sqrt(m_grain / K_n) (linear in
+    v0). For a lone grain a bound (the dashpot and the grain's turning make it shallower); in
+    a slug the grains behind can push one deeper (tests/test_bonds.py)"""
     return m.v0 * math.sqrt(m.m_grain / m.Kn) / m.d_p
 
 

@@ -117,8 +117,8 @@ def rigid_drop(d: pd.DataFrame) -> dict:
 
 def overlap_notes(d: pd.DataFrame) -> list:
     """the runs flagged for a target overlap beyond the linear law's range, with the closed
-    form's bound for an intact grain at that v0 (bonds.intact_overlap) and the ok runs'
-    deepest overlap at the same v0"""
+    form for a lone intact grain at that v0 (bonds.intact_overlap) and the ok runs' deepest
+    overlap at the same v0"""
     from ..model.bonds import intact_overlap
     from ..run.watch import OVERLAP_TOL
     if "max_target_overlap_over_dp" not in d:
