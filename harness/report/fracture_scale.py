@@ -15,6 +15,7 @@ from ..model.params import make_model
 from ..run.codes import CONNECTOR_NAMES
 from . import fracture_checks
 from .fracture_checks import HI, LO, PSI_200_COL, readings_checks
+from .figures_fracture import PLASTIC_NAME
 from .fracture_conclusion import _label
 from .tables import md as _md
 
@@ -180,9 +181,10 @@ def _name(tag: str) -> str:
     return _label(rd["vbar0_unit"], rd["bond_yield"], rd["bond_contact"])
 
 
-PLASTIC_NAMES = {"lammps": ("the LAMMPS plugin", "its limits in LAMMPS bpm and LIGGGHTS "
-                                                  "bond_gran"),
-                 "yade": ("YADE", "its limits in YADE")}
+# the conclusion's words for a plastic code and the limits judged beside it (the tables name
+# the code as the figures' legends do: figures_fracture.PLASTIC_NAME)
+PLASTIC_IN = {"lammps": "the LAMMPS plugin (its limits in LAMMPS bpm and LIGGGHTS bond_gran)",
+              "yade": "YADE (its limits in YADE)"}
 
 
 def verdict_line(f: pd.DataFrame) -> list:
@@ -190,10 +192,9 @@ def verdict_line(f: pd.DataFrame) -> list:
     statements the study slug reproduces under it, which not"""
     out = []
     for (name, code), g in f.groupby(["reading", "plastic"], sort=False):
-        who, limits = PLASTIC_NAMES[code]
         res = g[g.verdict != "not resolved"]
         head = (f"The figures' statements on the study slug (1,750 grains) under {name}, "
-                f"every vbar0, in {who} ({limits}): ")
+                f"every vbar0, in {PLASTIC_IN[code]}: ")
         if not len(res):
             out.append(head + "none resolved yet (too few of its cases run).")
             continue
@@ -225,8 +226,7 @@ def section(r: pd.DataFrame | None, spread: dict | None = None) -> dict:
             "checks": _md(t.drop(columns=["scale", PSI_200_COL])) if len(t) else "",
             "notes": summary(d, t, x),
             "figures": _md(f.drop(columns="codes_used").assign(
-                plastic=[PLASTIC_NAMES[c][0].removeprefix("the ") for c in f.plastic]))
-            if len(f) else "",
+                plastic=f.plastic.map(PLASTIC_NAME))) if len(f) else "",
             "counts": counts, "frame": t, "conclusion": verdict_line(f) if len(f) else []}
 
 

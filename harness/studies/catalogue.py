@@ -93,7 +93,7 @@ def estimate(case, index: Dict[tuple, List[float]]):
 
 def rows(study: str, scale: str, seeds=(1,), reading=()) -> List[dict]:
     cs = list(dict.fromkeys(studies(seeds, reading)[study](scale)))
-    index: Dict[str, dict] = {}
+    index: Dict[str, Dict[tuple, List[float]]] = {}   # scale -> cost_index(scale)
     out = []
     for c in cs:
         st = state(c)
