@@ -16,7 +16,7 @@ SWEEP = $(HARNESS) sweep --scale $(SCALE) --seeds $(SEEDS) --jobs $(JOBS) --keep
 FIGS = $(HARNESS) figures --scale $(SCALE) --seeds $(SEEDS)
 
 .PHONY: install test test-all check-results verify packings packing-figures fig5 fig6 fig7 fig8 report \
-        scale-check fig9 fig11 fig12 figA1 readings fracture-report exp-cumulative-axial bond-checks stability error-vs-runtime bench clean
+        scale-check fig9 fig11 fig12 figA1 readings fracture-report exp-cumulative-axial exp-step-gap bond-checks stability error-vs-runtime bench clean
 
 # fracture figures: FSCALE=smoke (default, committed: a bonded slug at vbar0 = 0.113 lasts
 # 4x longer than a rigid one at 100 m/s, at half the step, with YADE's connector watch in Python);
@@ -118,6 +118,12 @@ fracture-report: install
 ## the connector and a cumulative axial plastic strain -> results/experiments/cumulative_axial/
 exp-cumulative-axial: install
 	$(HARNESS) experiment cumulative-axial --jobs $(JOBS)
+
+## experiment: why YADE breaks more connectors than the LAMMPS plugin on the same slug: study
+## rods (vbar0 0.226, eps_f 3%) at t_e/40 and t_e/80 in both, each failure's step recorded
+## -> results/experiments/step_gap/ (about an hour of one core)
+exp-step-gap: install
+	$(HARNESS) experiment step-gap
 
 ## the connector's four springs read back from a vibrating bonded pair, YADE and LAMMPS
 bond-checks: install

@@ -41,7 +41,7 @@ def test_hand_run_reproduces_its_reference(deck, tmp_path):
 
 def test_every_deck_and_scene_has_a_hand_run():
     """every standalone input (an `in.*` deck, a YADE script that reads a parameter table) is
-    in the registry; the wrappers (cumulative_axial, timed, tuned) run a scene given to them"""
+    in the registry; the wrappers (cumulative_axial, break_times, timed, tuned) run a scene given to them"""
     import glob
     from harness.run import codes
     decks = {os.path.relpath(p, codes.REPO) for d in (codes.LAMMPS_DECKS, codes.LIGGGHTS_DECKS)

@@ -103,6 +103,12 @@ def _experiment():
     experiments.main(["cumulative-axial", "--from-table"])
 
 
+@_target("step-gap experiment figure (from its runs' failure steps)")
+def _experiment_step_gap():
+    from ..studies import experiments
+    experiments.main(["step-gap", "--from-table"])
+
+
 @_target("bench tables and cost figure (from results/bench/runs)")
 def _bench():
     from ..studies import bench
@@ -113,7 +119,7 @@ def _bench():
 # studies write from their runs, under any reading too, the machine the bench was timed on)
 INPUTS = re.compile(r"^(runs/|packings/(smoke|study|paper)/|bench/runs/|bench/machine\.txt$|"
                     r"bench/watch_cut.*\.csv$|experiments/\w+/[^/]+/|experiments/vbar0_contact/README\.md$|"
-                    r"experiments/cumulative_axial/cumulative_axial\.csv$|"
+                    r"experiments/cumulative_axial/cumulative_axial\.csv$|experiments/step_gap/step_gap\.csv$|"
                     r"fig(9|11|12|A1)/((smoke|study|paper)/)?(\w+/)?fig\w+\.csv$|readings/readings\.csv$|"
                     r"stability/(runs|refused)\.csv$|"
                     r"error_vs_runtime/(runs|logging)\.csv$|verification/\w+\.json$)")

@@ -7,6 +7,7 @@ from __future__ import annotations
 import math
 import os
 import re
+import shutil
 import tempfile
 import time
 
@@ -110,13 +111,15 @@ def fracture_summary(p, bond_state: pd.DataFrame) -> dict:
 
 def run_case(code: str, grain: str, alpha: float, scale: str, model, out_dir: str,
              max_time_over_L: float = 4.0, snap_tbar=(), extra=None, packing=None,
-             np=None, tuning=None, yade_wrapper=None) -> dict:
+             np=None, tuning=None, yade_wrapper=None, keep=()) -> dict:
     """run one impact; write out_dir/summary.json and out_dir/forces.csv (and, for each
     normalised time in snap_tbar, out_dir/snap_<tbar>.csv); return the summary. A code that
     crashes gives a summary with status 'failed', the reason and the tail of its log.
     np: MPI ranks (LIGGGHTS, LAMMPS) or threads (YADE); default $DEM_NP or 1.
     yade_wrapper: experiments only (harness/studies/experiments.py): a script in yade_scripts/ that
-    changes the scene for this run and then runs it (recorded in the summary)."""
+    changes the scene for this run and then runs it (recorded in the summary).
+    keep: experiments only: names of the code's own files in its work folder (a YADE case's
+    case.bonds.csv, a LAMMPS deck's bonds.dump) copied into out_dir."""
     np_ = codes.ranks(np)     # refused before anything runs
     tune = tuning_values(tuning)
     if tuning:
@@ -127,7 +130,7 @@ def run_case(code: str, grain: str, alpha: float, scale: str, model, out_dir: st
         extra = {**(extra or {}), "yade_wrapper": yade_wrapper}
     try:
         return _run_case(code, grain, alpha, scale, model, out_dir, max_time_over_L,
-                         snap_tbar, extra, packing, np_, tune, yade_wrapper)
+                         snap_tbar, extra, packing, np_, tune, yade_wrapper, keep)
     except codes.CodeError as exc:
         status, reason = "failed", str(exc).splitlines()[0]
         if code in ("lammps", "liggghts") and re.search(r"Bond atoms \d+ \d+ missing",
@@ -185,7 +188,7 @@ def balance_error(code: str, r: Run, dt: float) -> float:
 
 
 def _run_case(code, grain, alpha, scale, model, out_dir, max_time_over_L, snap_tbar, extra,
-              packing=None, np_=1, tune=None, yade_wrapper=None):
+              packing=None, np_=1, tune=None, yade_wrapper=None, keep=()):
     tune = tune or tuning_values()
     t_case = time.perf_counter()
     m = model
@@ -198,6 +201,10 @@ def _run_case(code, grain, alpha, scale, model, out_dir, max_time_over_L, snap_t
         wall = time.perf_counter() - t0
         snaps = read_snapshots(code, work) if s.snap_every else {}
         log_tail = "\n".join(r.res.log.strip().splitlines()[-15:])
+        if keep:
+            os.makedirs(out_dir, exist_ok=True)
+            for name in keep:
+                shutil.copyfile(os.path.join(work, name), os.path.join(out_dir, name))
     dt, f = m.dt, r.forces
     balance = balance_error(code, r, dt)
     watch = watch_run(code, f, m.d_p, r.watch)

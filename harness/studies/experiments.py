@@ -11,6 +11,17 @@ accumulates every excursion in both directions. The same YADE cases as Fig. 9's 
 yade_scripts/cumulative_axial.py: compressive yield at N_y, the contact alongside the
 connector (the paper's sum), and the axial plastic strain summed over every step. Each run is
 kept under its case key and the wrapper's text, and never rerun.
+
+    python -m harness experiment step-gap
+
+step-gap: why does YADE break more connectors than the LAMMPS plugin on the same slug (study
+rods, vbar0 = 0.226, eps_f = 3%: 106 against 18), when a single grain breaks the same ones in
+both? Hypothesis: YADE's moment law gains energy at small rotations at the bonded step t_e/40
+(docs/bond-mapping.md section 3: a free rod bent 2e-3 rad gains 3% over 40,000 steps there,
+nothing at t_e/80), and a connector carries no damping, so YADE's grains keep straining their
+connectors after the impact. Test: the same case at t_e/40 and t_e/80 in both codes, each
+connector's failure step recorded (yade_scripts/break_times.py; the plugin's own log). The t_e/40
+runs are the figures' runs again (checked: the same I_T/I0 and broken count as the cached run).
 """
 from __future__ import annotations
 
@@ -19,6 +30,7 @@ import hashlib
 import json
 import os
 import sys
+import time
 from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
@@ -27,7 +39,7 @@ import pandas as pd
 from ..run import codes
 from . import fracture, sweep
 from ..run import impact
-from ..io import RESULTS, out_path, read_table, save_figure, write_table
+from ..io import RESULTS, out_path, read_table, save_figure, write_gz, write_table
 
 OUT = os.path.join(RESULTS, "experiments")
 WRAPPER = "cumulative_axial.py"
@@ -135,13 +147,162 @@ def _plot(df, path):
     plt.close(fig)
 
 
+# step-gap ---------------------------------------------------------------------------------
+STEP_GAP = "step_gap"
+STEP_WRAPPER = "break_times.py"
+STEP_EPS_F = 0.03
+STEP_DT = (0.025, 0.0125)          # the bonded default t_e/40, and half of it
+BREAK_FILE = {"yade": "case.bonds.csv", "lammps": "bonds.dump"}
+
+
+def step_cases():
+    v0 = fracture.v0_of("rod3", VBAR0)
+    return [fracture.bonded_case(code, "rod3", "study", v0, "plastic", eps_f=STEP_EPS_F,
+                                 **({} if dt == fracture_dt() else {"dt_over_te": dt}))
+            for code in ("yade", "lammps") for dt in STEP_DT]
+
+
+def fracture_dt() -> float:
+    from ..model.params import BONDED_DT_OVER_TE
+    return BONDED_DT_OVER_TE
+
+
+def _step_key(case) -> str:
+    text = ""
+    if case.code == "yade":
+        with open(os.path.join(codes.YADE_SCRIPTS, STEP_WRAPPER)) as f:
+            text = f.read()
+    return hashlib.sha1((case.key() + text).encode()).hexdigest()[:16]
+
+
+def _step_out(case) -> str:
+    return os.path.join(OUT, STEP_GAP, case.name)
+
+
+def _step_kept(case):
+    path = os.path.join(_step_out(case), "summary.json")
+    if os.path.exists(path):
+        with open(path) as f:
+            s = json.load(f)
+        if s.get("experiment_key") == _step_key(case):
+            return s
+    return None
+
+
+def slug_length(case) -> float:
+    from ..slug.build import SCALES
+    return SCALES[case.scale][1]
+
+
+def break_steps(code: str, path: str) -> pd.DataFrame:
+    """the broken connectors of a run and the step each broke at: YADE's final bond state
+    with break_times.py's column, or the plugin's log (id1 id2 step ...; atom ids from 1)"""
+    if code == "yade":
+        b = pd.read_csv(path)
+        b = b[b.break_step >= 0]
+        return pd.DataFrame({"i": b.i, "j": b.j, "step": b.break_step}).reset_index(drop=True)
+    rows = [(int(r[0]) - 1, int(r[1]) - 1, int(float(r[2]))) for r in codes.dump_local_rows(path)]
+    return pd.DataFrame(rows, columns=["i", "j", "step"])
+
+
+def run_step_gap(progress=print) -> pd.DataFrame:
+    cs = step_cases()
+    todo = [c for c in cs if _step_kept(c) is None]
+    progress(f"step-gap: {len(cs)} cases, {len(cs) - len(todo)} kept, {len(todo)} to run")
+    for k, c in enumerate(todo):
+        out = _step_out(c)
+        t0 = time.time()
+        progress(f"step-gap: {k + 1}/{len(todo)} {c.name} ...")
+        s = impact.run_case(c.code, c.grain, c.alpha, c.scale, c.model, out,
+                            extra={"experiment_key": _step_key(c), "case_key": c.key()},
+                            yade_wrapper=STEP_WRAPPER if c.code == "yade" else None,
+                            keep=(BREAK_FILE[c.code],))
+        raw = os.path.join(out, BREAK_FILE[c.code])
+        b = break_steps(c.code, raw)
+        write_gz(os.path.join(out, "breaks.csv.gz"), b.to_csv(index=False))
+        os.remove(raw)
+        progress(f"step-gap: {c.name}: {s['status']}, {s.get('n_bonds_broken')} broken, "
+                 f"I_T/I0 {s.get('IT_over_I0', float('nan')):.4f} ({time.time() - t0:.0f} s)")
+    return step_gap_table(cs)
+
+
+def step_gap_table(cs=None) -> pd.DataFrame:
+    """per run: broken connectors, psi, I_T/I0, when the connectors broke (t v0 / L from the
+    run's start: quartiles and the share after t v0/L = 1, when the slug's tail has arrived),
+    and for the t_e/40 runs whether they are the figures' run again"""
+    rows = []
+    for c in cs or step_cases():
+        s = _step_kept(c)
+        if s is None:
+            continue
+        m = c.model
+        b = read_table(os.path.join(_step_out(c), "breaks.csv.gz"))
+        L = slug_length(c)
+        tbar = np.sort(b.step.to_numpy() * m.dt * m.v0 / L)
+        fig = sweep.cached(c) if m.dt_over_te == fracture_dt() else None
+        q = (np.quantile(tbar, (0.25, 0.5, 0.75, 1.0)) if len(tbar) else [np.nan] * 4)
+        rows.append({
+            "code": c.code, "connector": fracture.connector(c), "dt_over_te": m.dt_over_te,
+            "eps_f": dict(c.overrides)["eps_f"], "v0": m.v0, "status": s["status"],
+            "n_bonds_broken": s["n_bonds_broken"], "psi": s["psi"],
+            "IT_over_I0": s["IT_over_I0"], "tbar_end": s["steps"] * m.dt * m.v0 / L,
+            "tbar_break_q25": q[0], "tbar_break_q50": q[1], "tbar_break_q75": q[2],
+            "tbar_break_last": q[3],
+            "broken_after_tbar1": int((tbar > 1.0).sum()),
+            "same_as_figure_run": (np.nan if fig is None else
+                                   bool(fig["IT_over_I0"] == s["IT_over_I0"]
+                                        and fig["n_bonds_broken"] == s["n_bonds_broken"])),
+            "cpu_s": s["cpu_s"]})
+    df = pd.DataFrame(rows)
+    out = os.path.join(OUT, STEP_GAP)
+    os.makedirs(out, exist_ok=True)
+    df = write_table(os.path.join(out, "step_gap.csv"), df, "%.6g")
+    _plot_step_gap(cs or step_cases(), os.path.join(out, "step_gap.png"))
+    return df
+
+
+def _plot_step_gap(cs, path):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(6.5, 4))
+    colour = {"yade": "tab:blue", "lammps": "tab:orange"}
+    name = {"yade": "YADE", "lammps": "LAMMPS plugin"}
+    for c in cs:
+        f = os.path.join(_step_out(c), "breaks.csv.gz")
+        if not os.path.exists(f):
+            continue
+        m = c.model
+        tb = np.sort(read_table(f).step.to_numpy() * m.dt * m.v0 / slug_length(c))
+        den = round(1 / m.dt_over_te)
+        ax.step(np.r_[0.0, tb], np.arange(len(tb) + 1), where="post", color=colour[c.code],
+                ls="-" if m.dt_over_te == fracture_dt() else "--",
+                label=f"{name[c.code]}, t_e/{den}: {len(tb)}")
+    ax.set_xlabel("t v0 / L (from the run's start)")
+    ax.set_ylabel("connectors broken")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8, loc="upper left")
+    ax.set_title(f"rods Phi = 3, study scale (1,750 grains), vbar0 = {VBAR0}, eps_f = "
+                 f"{100 * STEP_EPS_F:g}%", fontsize=9)
+    fig.tight_layout()
+    save_figure(fig, path, dpi=120)
+    plt.close(fig)
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("experiment", choices=("cumulative-axial",))
+    ap.add_argument("experiment", choices=("cumulative-axial", "step-gap"))
     ap.add_argument("--jobs", type=int, default=1)
     ap.add_argument("--from-table", action="store_true", help="the figure from the committed "
                     "table alone: nothing run, no summary read")
     a = ap.parse_args(argv)
+    if a.experiment == "step-gap":
+        if a.from_table:
+            os.makedirs(out_path("experiments", STEP_GAP), exist_ok=True)
+            _plot_step_gap(step_cases(), out_path("experiments", STEP_GAP, "step_gap.png"))
+            return 0
+        print(run_step_gap(progress=lambda s: print(s, flush=True)).to_string(index=False))
+        return 0
     if a.from_table:
         df = read_table(os.path.join(OUT, "cumulative_axial", "cumulative_axial.csv"))
         os.makedirs(out_path("experiments", "cumulative_axial"), exist_ok=True)

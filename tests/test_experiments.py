@@ -1,0 +1,50 @@
+"""The experiments' own instruments (harness/studies/experiments.py): a wrapper that records
+must leave the run as it is, and the failure steps read from each code mean the same thing."""
+import os
+
+import pytest
+
+from harness.model.params import make_model
+from harness.run import impact
+from harness.slug.packing import single_grain
+from harness.studies.experiments import BREAK_FILE, STEP_WRAPPER, break_steps
+from test_bonded import ORIENT
+
+
+def _rod(code, out, **kw):
+    m = make_model(grain="rod3-bonded", v0=100.0, alpha=45.0,
+                   options={"bond_failure": "plastic"}, eps_f=1e-3)
+    p = single_grain(m.shape, m.d_p, m.rho_p, [0, 0, 0], ORIENT[m.shape], [0, 0, -100.0])
+    s = impact.run_case(code, "rod3-bonded", 45.0, "single", m, str(out), packing=p,
+                        max_time_over_L=40, **kw)
+    assert s["status"] == "ok", s.get("reason")
+    return s
+
+
+def test_break_times_wrapper_records_without_changing_the_run(tmp_path):
+    # yade_scripts/break_times.py only notes O.iter when a connector breaks: the run must be
+    # the scene's own, bit for bit (a single thread is deterministic)
+    plain = _rod("yade", tmp_path / "plain")
+    wrapped = _rod("yade", tmp_path / "wrapped", yade_wrapper=STEP_WRAPPER,
+                   keep=(BREAK_FILE["yade"],))
+    assert wrapped["IT_over_I0"] == plain["IT_over_I0"]
+    assert wrapped["n_bonds_broken"] == plain["n_bonds_broken"] == 2
+    b = break_steps("yade", os.path.join(tmp_path / "wrapped", BREAK_FILE["yade"]))
+    assert len(b) == 2 and (b.step > 0).all() and (b.step < wrapped["steps"]).all()
+
+
+def test_both_codes_break_the_same_connectors_at_the_same_step(tmp_path):
+    # a lone rod at 100 m/s, eps_f = 0.1%: both connectors fail during the impact; measured
+    # steps 152 / 226 (YADE) and 152 / 223 (the plugin): the failure instant differs by the
+    # two moment laws' second-order rotation terms (docs/bond-mapping.md section 8), 1.3%
+    # here; 3% allows for that, while a misread column (time for step, ids off by one) fails
+    runs = {}
+    for code in ("yade", "lammps"):
+        _rod(code, tmp_path / code, yade_wrapper=STEP_WRAPPER if code == "yade" else None,
+             keep=(BREAK_FILE[code],))
+        runs[code] = break_steps(code, os.path.join(tmp_path / code, BREAK_FILE[code])) \
+            .sort_values(["i", "j"]).reset_index(drop=True)
+    y, lm = runs["yade"], runs["lammps"]
+    assert list(zip(y.i, y.j)) == list(zip(lm.i, lm.j)) == [(0, 1), (1, 2)]
+    for a, b in zip(y.step, lm.step):
+        assert b == pytest.approx(a, rel=0.03)
