@@ -48,3 +48,26 @@ def test_both_codes_break_the_same_connectors_at_the_same_step(tmp_path):
     assert list(zip(y.i, y.j)) == list(zip(lm.i, lm.j)) == [(0, 1), (1, 2)]
     for a, b in zip(y.step, lm.step):
         assert b == pytest.approx(a, rel=0.03)
+
+
+def test_committed_step_gap_says_what_the_report_says():
+    # results/experiments/step_gap (make exp-step-gap), the report's explanation of YADE's
+    # extra failures: the plugin breaks nothing after the impact (t v0/L > 1) at either step;
+    # YADE's failures after it fall with every halving of the step (its moment law's energy
+    # gain); during the impact the two break about as many (the plugin's two steps differ by
+    # 2 of 18-20, a realisation's noise: YADE within 30% of the plugin's mean); the t_e/40
+    # runs are the figures' own, bit for bit
+    from harness.io import read_table
+    from harness.studies.experiments import OUT, STEP_GAP
+    g = read_table(os.path.join(OUT, STEP_GAP, "step_gap.csv"))
+    assert (g.status == "ok").all()
+    lm = g[g.code == "lammps"]
+    y = g[g.code == "yade"].sort_values("dt_over_te", ascending=False)
+    assert len(lm) >= 2 and len(y) >= 2
+    assert (lm.broken_after_tbar1 == 0).all()
+    late = y.broken_after_tbar1.to_numpy()
+    assert (late[1:] < late[:-1]).all(), late
+    during = (g.n_bonds_broken - g.broken_after_tbar1)
+    ref = during[g.code == "lammps"].mean()
+    assert (abs(during[g.code == "yade"] - ref) <= 0.3 * ref).all()
+    assert g[g.dt_over_te == 0.025].same_as_figure_run.astype(bool).all()

@@ -35,6 +35,10 @@ def reading_of(df: pd.DataFrame) -> dict:
 
 
 PLASTIC_NAME = {"yade": CONNECTOR_NAMES["yade"], "lammps": CONNECTOR_NAMES["plugin"]}   # plastic
+# a plastic code whose psi is biased by its step (results/experiments/step_gap: YADE's moment
+# law gains energy at small rotations, and its connectors keep failing after the impact)
+LATE_FAILURES = {"yade": "open: YADE's psi, with the failures its moment law adds after the "
+                         "impact (biased up; experiments/step_gap)"}
 
 
 def _rigid_codes(r: pd.DataFrame) -> str:
@@ -68,8 +72,15 @@ def plot_eps_f(df: pd.DataFrame, shape: str, quantity: str, path: str, title: st
             for code, mk, ls in (("yade", "o", "-"), ("lammps", "D", "--")):
                 pl = at[(at.failure == "plastic") & (at.code == code)].sort_values("eps_f")
                 if len(pl):
+                    # YADE's psi: open, it holds the failures its moment law adds after the
+                    # impact (results/experiments/step_gap); its I_T/I0 is a result
+                    late = q == "psi" and code in LATE_FAILURES
                     ax.plot(pct * pl.eps_f, f * pl[q], mk + ls, color=col, ms=5,
+                            mfc="none" if late else col,
                             label=f"vbar0 = {vb:g} ({v0:.1f} m/s), {PLASTIC_NAME[code]} plastic")
+                    if late:
+                        ax.plot([], [], mk, color="0.35", mfc="none", ms=5,
+                                label=LATE_FAILURES[code])
             for code, mk in (("yade", "s"), ("lammps", "^"), ("lammps plugin", "<"),
                              ("liggghts", "v")):
                 for fail, x in (("brittle", lo), ("elastic", hi)):

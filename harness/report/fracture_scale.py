@@ -10,7 +10,7 @@ import os
 import numpy as np
 import pandas as pd
 
-from ..io import RESULTS
+from ..io import RESULTS, read_table
 from ..model.params import make_model
 from ..run.codes import CONNECTOR_NAMES
 from . import fracture_checks
@@ -213,7 +213,7 @@ def section(r: pd.DataFrame | None, spread: dict | None = None) -> dict:
     if not len(d):
         return {"table": "(no study-scale sweep under another reading yet)", "checks": "",
                 "figures": "", "notes": [], "counts": "", "frame": pd.DataFrame(), "cross": "",
-                "conclusion": []}
+                "conclusion": [], "step_gap": step_gap()}
     t, x = checks(d), against_smoke(d, r)
     f = figure_checks(d, spread or {})
     counts = "; ".join(f"{fig} under {_name(tag)}: {int((g.status == 'ok').sum())} of {len(g)} "
@@ -227,7 +227,42 @@ def section(r: pd.DataFrame | None, spread: dict | None = None) -> dict:
             "notes": summary(d, t, x),
             "figures": _md(f.drop(columns="codes_used").assign(
                 plastic=f.plastic.map(PLASTIC_NAME))) if len(f) else "",
-            "counts": counts, "frame": t, "conclusion": verdict_line(f) if len(f) else []}
+            "counts": counts, "frame": t, "conclusion": verdict_line(f) if len(f) else [],
+            "step_gap": step_gap()}
+
+
+STEP_GAP = os.path.join(RESULTS, "experiments", "step_gap", "step_gap.csv")
+
+
+def step_gap() -> dict:
+    """results/experiments/step_gap (harness/studies/experiments.py): the same study case in
+    YADE and the plugin at three steps, when their connectors broke. 'table': markdown;
+    'words': the numbers the report's paragraph quotes ({} before the experiment ran)"""
+    if not os.path.exists(STEP_GAP):
+        return {"table": "", "words": {}}
+    g = read_table(STEP_GAP)
+    g = g[g.status == "ok"].sort_values(["code", "dt_over_te"], ascending=[False, False])
+    g = g.assign(step=[f"t_e/{1 / x:.0f}" for x in g.dt_over_te],
+                 during=g.n_bonds_broken - g.broken_after_tbar1)
+    t = g[["connector", "step", "n_bonds_broken", "during", "broken_after_tbar1", "psi",
+           "IT_over_I0", "tbar_end"]].rename(columns={
+        "n_bonds_broken": "broken", "during": "broken by t v0/L = 1",
+        "broken_after_tbar1": "broken after", "tbar_end": "run ends at t v0/L"})
+    y, lm = g[g.code == "yade"], g[g.code == "lammps"]
+    words = {"eps_f": f"{100 * g.eps_f.iloc[0]:g}%", "v0": f"{g.v0.iloc[0]:.1f}",
+             "yade": "; ".join(f"{r.step}: {r.n_bonds_broken} broken, {r.broken_after_tbar1} "
+                               "after" for r in y.itertuples()),
+             "plugin": "; ".join(f"{r.step}: {r.n_bonds_broken}" for r in lm.itertuples()),
+             "plugin_late": int(lm.broken_after_tbar1.sum()),
+             "yade_during": _span(y.during), "plugin_during": _span(lm.during),
+             "it_spread": f"{g.IT_over_I0.max() - g.IT_over_I0.min():.4f}",
+             "same": bool(g.same_as_figure_run.dropna().astype(bool).all())}
+    return {"table": _md(t), "words": words}
+
+
+def _span(x: pd.Series) -> str:
+    lo, hi = int(x.min()), int(x.max())
+    return f"{lo}" if lo == hi else f"{lo}-{hi}"
 
 
 def cross_codes(d: pd.DataFrame, spread: dict) -> pd.DataFrame:

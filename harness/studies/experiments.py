@@ -151,7 +151,8 @@ def _plot(df, path):
 STEP_GAP = "step_gap"
 STEP_WRAPPER = "break_times.py"
 STEP_EPS_F = 0.03
-STEP_DT = (0.025, 0.0125)          # the bonded default t_e/40, and half of it
+# the bonded default t_e/40, and half of it; YADE a quarter too (its gain falls with the step)
+STEP_DT = {"yade": (0.025, 0.0125, 0.00625), "lammps": (0.025, 0.0125)}
 BREAK_FILE = {"yade": "case.bonds.csv", "lammps": "bonds.dump"}
 
 
@@ -159,7 +160,7 @@ def step_cases():
     v0 = fracture.v0_of("rod3", VBAR0)
     return [fracture.bonded_case(code, "rod3", "study", v0, "plastic", eps_f=STEP_EPS_F,
                                  **({} if dt == fracture_dt() else {"dt_over_te": dt}))
-            for code in ("yade", "lammps") for dt in STEP_DT]
+            for code in ("yade", "lammps") for dt in STEP_DT[code]]
 
 
 def fracture_dt() -> float:
@@ -221,6 +222,7 @@ def run_step_gap(progress=print) -> pd.DataFrame:
         b = break_steps(c.code, raw)
         write_gz(os.path.join(out, "breaks.csv.gz"), b.to_csv(index=False))
         os.remove(raw)
+        os.remove(os.path.join(out, "forces.csv"))   # the table needs the summary only
         progress(f"step-gap: {c.name}: {s['status']}, {s.get('n_bonds_broken')} broken, "
                  f"I_T/I0 {s.get('IT_over_I0', float('nan')):.4f} ({time.time() - t0:.0f} s)")
     return step_gap_table(cs)
