@@ -2,6 +2,7 @@
 must leave the run as it is, and the failure steps read from each code mean the same thing."""
 import os
 
+import numpy as np
 import pytest
 
 from harness.model.params import make_model
@@ -54,9 +55,10 @@ def test_committed_step_gap_says_what_the_report_says():
     # results/experiments/step_gap (make exp-step-gap), the report's explanation of YADE's
     # extra failures: the plugin breaks nothing after the impact (t v0/L > 1) at either step;
     # YADE's failures after it fall with every halving of the step (its moment law's energy
-    # gain); during the impact the two break about as many (the plugin's two steps differ by
-    # 2 of 18-20, a realisation's noise: YADE within 30% of the plugin's mean); the t_e/40
-    # runs are the figures' own, bit for bit
+    # gain), to none at t_e/160; during the impact the two break about as many: a count N of
+    # rare failures differs by about sqrt(N) between realisations (the plugin's two steps:
+    # 18, 20), so YADE's within 2 sqrt(N) of the plugin's mean; the t_e/40 runs are the
+    # figures' own, bit for bit
     from harness.io import read_table
     from harness.studies.experiments import OUT, STEP_GAP
     g = read_table(os.path.join(OUT, STEP_GAP, "step_gap.csv"))
@@ -66,8 +68,8 @@ def test_committed_step_gap_says_what_the_report_says():
     assert len(lm) >= 2 and len(y) >= 2
     assert (lm.broken_after_tbar1 == 0).all()
     late = y.broken_after_tbar1.to_numpy()
-    assert (late[1:] < late[:-1]).all(), late
+    assert (late[1:] < late[:-1]).all() and late[-1] == 0, late
     during = (g.n_bonds_broken - g.broken_after_tbar1)
     ref = during[g.code == "lammps"].mean()
-    assert (abs(during[g.code == "yade"] - ref) <= 0.3 * ref).all()
+    assert (abs(during[g.code == "yade"] - ref) <= 2 * np.sqrt(ref)).all()
     assert g[g.dt_over_te == 0.025].same_as_figure_run.astype(bool).all()

@@ -154,6 +154,7 @@ STEP_EPS_F = 0.03
 # the bonded default t_e/40, and half of it; YADE a quarter too (its gain falls with the step)
 STEP_DT = {"yade": (0.025, 0.0125, 0.00625), "lammps": (0.025, 0.0125)}
 BREAK_FILE = {"yade": "case.bonds.csv", "lammps": "bonds.dump"}
+LINE_OF_STEP = {40: "-", 80: "--", 160: ":"}
 
 
 def step_cases():
@@ -276,9 +277,10 @@ def _plot_step_gap(cs, path):
             continue
         m = c.model
         tb = np.sort(read_table(f).step.to_numpy() * m.dt * m.v0 / slug_length(c))
+        end = _step_kept(c)["steps"] * m.dt * m.v0 / slug_length(c)   # to the run's end
         den = round(1 / m.dt_over_te)
-        ax.step(np.r_[0.0, tb], np.arange(len(tb) + 1), where="post", color=colour[c.code],
-                ls="-" if m.dt_over_te == fracture_dt() else "--",
+        ax.step(np.r_[0.0, tb, end], np.r_[np.arange(len(tb) + 1), len(tb)], where="post",
+                color=colour[c.code], ls=LINE_OF_STEP.get(den, "-"),
                 label=f"{name[c.code]}, t_e/{den}: {len(tb)}")
     ax.set_xlabel("t v0 / L (from the run's start)")
     ax.set_ylabel("connectors broken")
