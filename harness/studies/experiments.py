@@ -52,10 +52,29 @@ def cases():
     return [fracture.bonded_case("yade", "rod3", "smoke", v0, "plastic", eps_f=e) for e in EPS_F]
 
 
-def _key(case) -> str:
-    with open(os.path.join(codes.YADE_SCRIPTS, WRAPPER)) as f:
-        text = f.read()
+def _experiment_key(case, wrapper=None) -> str:
+    """an experiment run's key: its case's and the YADE wrapper's text (none: the case's own
+    scene)"""
+    text = ""
+    if wrapper:
+        with open(os.path.join(codes.YADE_SCRIPTS, wrapper)) as f:
+            text = f.read()
     return hashlib.sha1((case.key() + text).encode()).hexdigest()[:16]
+
+
+def _kept_at(out: str, key: str):
+    """the summary kept in out under key, or None"""
+    path = os.path.join(out, "summary.json")
+    if os.path.exists(path):
+        with open(path) as f:
+            s = json.load(f)
+        if s.get("experiment_key") == key:
+            return s
+    return None
+
+
+def _key(case) -> str:
+    return _experiment_key(case, WRAPPER)
 
 
 def _out(case) -> str:
@@ -63,13 +82,7 @@ def _out(case) -> str:
 
 
 def _kept(case):
-    path = os.path.join(_out(case), "summary.json")
-    if os.path.exists(path):
-        with open(path) as f:
-            s = json.load(f)
-        if s.get("experiment_key") == _key(case):
-            return s
-    return None
+    return _kept_at(_out(case), _key(case))
 
 
 def run(jobs: int = 1, progress=print):
@@ -170,11 +183,7 @@ def fracture_dt() -> float:
 
 
 def _step_key(case) -> str:
-    text = ""
-    if case.code == "yade":
-        with open(os.path.join(codes.YADE_SCRIPTS, STEP_WRAPPER)) as f:
-            text = f.read()
-    return hashlib.sha1((case.key() + text).encode()).hexdigest()[:16]
+    return _experiment_key(case, STEP_WRAPPER if case.code == "yade" else None)
 
 
 def _step_out(case) -> str:
@@ -182,13 +191,7 @@ def _step_out(case) -> str:
 
 
 def _step_kept(case):
-    path = os.path.join(_step_out(case), "summary.json")
-    if os.path.exists(path):
-        with open(path) as f:
-            s = json.load(f)
-        if s.get("experiment_key") == _step_key(case):
-            return s
-    return None
+    return _kept_at(_step_out(case), _step_key(case))
 
 
 def slug_length(case) -> float:
