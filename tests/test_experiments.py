@@ -73,3 +73,18 @@ def test_committed_step_gap_says_what_the_report_says():
     ref = during[g.code == "lammps"].mean()
     assert (abs(during[g.code == "yade"] - ref) <= 2 * np.sqrt(ref)).all()
     assert g[g.dt_over_te == 0.025].same_as_figure_run.astype(bool).all()
+
+
+def test_yade_plastic_slugs_above_te160_say_their_psi_is_biased():
+    # the step-gap measurement as a rule: YADE plastic slugs above t_e/160 carry psi_biased,
+    # not a refusal (I_T/I0 is a result); at t_e/160, in the plugin, or for one grain: nothing
+    from harness.model.measured_limits import psi_biased
+    m = make_model(grain="rod3-bonded", vbar0=0.226, options={"bond_failure": "plastic"})
+    assert "t_e/160" in psi_biased("yade", m) and "--code lammps" in psi_biased("yade", m)
+    assert psi_biased("yade", m, slug=False) is None
+    assert psi_biased("lammps", m) is None
+    fine = make_model(grain="rod3-bonded", vbar0=0.226, options={"bond_failure": "plastic"},
+                      dt_over_te=0.00625)
+    assert psi_biased("yade", fine) is None
+    brittle = make_model(grain="rod3-bonded", vbar0=0.226, options={"bond_failure": "brittle"})
+    assert psi_biased("yade", brittle) is None

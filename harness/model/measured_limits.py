@@ -22,6 +22,13 @@ from .specs import BONDED_DT_OVER_TE
 # the rule is for slugs. Brittle connectors: stable (fig9, results/error_vs_runtime to t_e/20).
 YADE_PLASTIC_VBAR0_STABLE = 0.226
 YADE_PLASTIC_DT_OVER_TE_STABLE = BONDED_DT_OVER_TE
+# Stable by the run watch is not unbiased: in a slug YADE's plastic connectors keep failing
+# after the impact, while the grains fly off, from the moment law's gain at small rotations
+# (study rods at vbar0 = 0.226, eps_f = 3%: 91 of 106 failures after t v0/L = 1 at t_e/40, 9 of
+# 24 at t_e/80, none of 12 at t_e/160; the plugin none at t_e/40 and t_e/80;
+# results/experiments/step_gap). Not refused (its I_T/I0 is a result: the impulse is delivered
+# before), but every such run says its psi is biased up (psi_biased).
+YADE_PLASTIC_DT_OVER_TE_UNBIASED = 0.00625
 # LIGGGHTS' bond_gran with elastic connectors in a slug: before liggghts_fork/
 # setup_bond_history.patch, smoke rods at t_e/40 gained kinetic energy (x5.6 at vbar0 = 0.113; a
 # sphere outran the box at 0.17), traced by the energy budget to the run setups re-advancing
@@ -79,6 +86,19 @@ def measured_unstable(code: str, m: "Model", slug: bool = True) -> str | None:
                     f"t_e/20 and stable at t_e/40 (docs/bond-mapping.md section 6); allowed for "
                     f"yade: dt_over_te <= {YADE_PLASTIC_DT_OVER_TE_STABLE}, or " + ALTERNATIVE)
     return None
+
+
+def psi_biased(code: str, m: "Model", slug: bool = True) -> str | None:
+    """why this run's psi is biased (None: it is not known to be): YADE's plastic connectors in
+    a slug above dt = t_e/160 (see above)"""
+    if code != "yade" or not m.bonded or not slug or m.options["bond_failure"] != "plastic" \
+            or m.dt_over_te <= YADE_PLASTIC_DT_OVER_TE_UNBIASED * (1 + 1e-9):
+        return None
+    return (f"psi biased up: at dt_over_te = {m.dt_over_te:g} YADE's moment law gains energy at "
+            f"small rotations and its connectors keep failing after the impact (study rods: 91 "
+            f"of 106 failures at t_e/40, 9 of 24 at t_e/80, none at t_e/160; "
+            f"results/experiments/step_gap); I_T/I0 is not affected; an unbiased psi: "
+            f"dt_over_te <= {YADE_PLASTIC_DT_OVER_TE_UNBIASED:g}, or " + ALTERNATIVE)
 
 
 def _plugin_replace(m: "Model") -> str | None:

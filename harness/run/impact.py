@@ -235,6 +235,10 @@ def _run_case(code, grain, alpha, scale, model, out_dir, max_time_over_L, snap_t
     }
     if m.bonded:
         summary.update(fracture_summary(s.p, r.bond_state))
+        from ..model.measured_limits import psi_biased
+        bias = psi_biased(code, m, slug=s.p.n_grains > 1)
+        if bias:
+            summary["psi_biased"] = bias
         if m.options["bond_failure"] == "plastic":
             # the largest psi the slug's kinetic energy can pay for (bonds.energy_bound): a
             # run above it made energy, and is no result
