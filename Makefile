@@ -120,8 +120,8 @@ exp-cumulative-axial: install
 	$(HARNESS) experiment cumulative-axial --jobs $(JOBS)
 
 ## experiment: why YADE breaks more connectors than the LAMMPS plugin on the same slug: study
-## rods (vbar0 0.226, eps_f 3%) at t_e/40 and t_e/80 in both, each failure's step recorded
-## -> results/experiments/step_gap/ (about an hour of one core)
+## rods (vbar0 0.226, eps_f 3%) at t_e/40 and t_e/80 in both, t_e/160 in YADE, each failure's
+## step recorded -> results/experiments/step_gap/ (about 1.5 hours of one core)
 exp-step-gap: install
 	$(HARNESS) experiment step-gap
 

@@ -88,11 +88,17 @@ def measured_unstable(code: str, m: "Model", slug: bool = True) -> str | None:
     return None
 
 
+def plastic_psi_biased_at(code: str, dt_over_te: float) -> bool:
+    """a plastic slug of this code at this step has its psi biased (see above): YADE above
+    t_e/160"""
+    return code == "yade" and dt_over_te > YADE_PLASTIC_DT_OVER_TE_UNBIASED * (1 + 1e-9)
+
+
 def psi_biased(code: str, m: "Model", slug: bool = True) -> str | None:
     """why this run's psi is biased (None: it is not known to be): YADE's plastic connectors in
     a slug above dt = t_e/160 (see above)"""
-    if code != "yade" or not m.bonded or not slug or m.options["bond_failure"] != "plastic" \
-            or m.dt_over_te <= YADE_PLASTIC_DT_OVER_TE_UNBIASED * (1 + 1e-9):
+    if not m.bonded or not slug or m.options["bond_failure"] != "plastic" \
+            or not plastic_psi_biased_at(code, m.dt_over_te):
         return None
     return (f"psi biased up: at dt_over_te = {m.dt_over_te:g} YADE's moment law gains energy at "
             f"small rotations and its connectors keep failing after the impact (study rods: 91 "

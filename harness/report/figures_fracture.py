@@ -7,6 +7,7 @@ import numpy as np
 import pandas as pd
 
 from ..studies.fracture import A1_KB_BAR, EPS_F, RIGID_REF_V0, VBAR0, v0_of
+from ..model.measured_limits import plastic_psi_biased_at
 from ..model.params import BONDED_DT_OVER_TE
 from ..model.specs import READING_DEFAULTS
 from ..run.codes import CONNECTOR_NAMES, NAMES
@@ -35,8 +36,8 @@ def reading_of(df: pd.DataFrame) -> dict:
 
 
 PLASTIC_NAME = {"yade": CONNECTOR_NAMES["yade"], "lammps": CONNECTOR_NAMES["plugin"]}   # plastic
-# a plastic code whose psi is biased by its step (results/experiments/step_gap: YADE's moment
-# law gains energy at small rotations, and its connectors keep failing after the impact)
+# the legend's words for a psi drawn open: biased by its step (measured_limits.
+# plastic_psi_biased_at; results/experiments/step_gap)
 LATE_FAILURES = {"yade": "open: YADE's psi, with the failures its moment law adds after the "
                          "impact (biased up; experiments/step_gap)"}
 
@@ -74,7 +75,8 @@ def plot_eps_f(df: pd.DataFrame, shape: str, quantity: str, path: str, title: st
                 if len(pl):
                     # YADE's psi: open, it holds the failures its moment law adds after the
                     # impact (results/experiments/step_gap); its I_T/I0 is a result
-                    late = q == "psi" and code in LATE_FAILURES
+                    late = q == "psi" and all(plastic_psi_biased_at(code, x)
+                                              for x in pl.dt_over_te)
                     ax.plot(pct * pl.eps_f, f * pl[q], mk + ls, color=col, ms=5,
                             mfc="none" if late else col,
                             label=f"vbar0 = {vb:g} ({v0:.1f} m/s), {PLASTIC_NAME[code]} plastic")

@@ -17,6 +17,7 @@ import pandas as pd
 from . import codes
 from ..io import atomic_write, write_gz, write_json
 from ..model import vec
+from ..model.measured_limits import psi_biased
 from . import energy, impulse
 from .runners import IMP_TOL, RUNNERS, TUNING, V_TOL, Run, Setup, tuning_values
 from .scene import SNAP_DTBAR, contact_time, frame, prepare, read_snapshots, target_size
@@ -235,7 +236,6 @@ def _run_case(code, grain, alpha, scale, model, out_dir, max_time_over_L, snap_t
     }
     if m.bonded:
         summary.update(fracture_summary(s.p, r.bond_state))
-        from ..model.measured_limits import psi_biased
         bias = psi_biased(code, m, slug=s.p.n_grains > 1)
         if bias:
             summary["psi_biased"] = bias

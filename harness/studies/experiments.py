@@ -19,8 +19,8 @@ rods, vbar0 = 0.226, eps_f = 3%: 106 against 18), when a single grain breaks the
 both? Hypothesis: YADE's moment law gains energy at small rotations at the bonded step t_e/40
 (docs/bond-mapping.md section 3: a free rod bent 2e-3 rad gains 3% over 40,000 steps there,
 nothing at t_e/80), and a connector carries no damping, so YADE's grains keep straining their
-connectors after the impact. Test: the same case at t_e/40 and t_e/80 in both codes, each
-connector's failure step recorded (yade_scripts/break_times.py; the plugin's own log). The t_e/40
+connectors after the impact. Test: the same case at t_e/40 and t_e/80 in both codes and at
+t_e/160 in YADE, each connector's failure step recorded (yade_scripts/break_times.py; the plugin's own log). The t_e/40
 runs are the figures' runs again (checked: the same I_T/I0 and broken count as the cached run).
 """
 from __future__ import annotations
@@ -40,6 +40,8 @@ from ..run import codes
 from . import fracture, sweep
 from ..run import impact
 from ..io import RESULTS, out_path, read_table, save_figure, write_gz, write_table
+from ..model.specs import BONDED_DT_OVER_TE
+from ..slug.build import SCALES
 
 OUT = os.path.join(RESULTS, "experiments")
 WRAPPER = "cumulative_axial.py"
@@ -173,13 +175,8 @@ LINE_OF_STEP = {40: "-", 80: "--", 160: ":"}
 def step_cases():
     v0 = fracture.v0_of("rod3", VBAR0)
     return [fracture.bonded_case(code, "rod3", "study", v0, "plastic", eps_f=STEP_EPS_F,
-                                 **({} if dt == fracture_dt() else {"dt_over_te": dt}))
+                                 **({} if dt == BONDED_DT_OVER_TE else {"dt_over_te": dt}))
             for code in ("yade", "lammps") for dt in STEP_DT[code]]
-
-
-def fracture_dt() -> float:
-    from ..model.params import BONDED_DT_OVER_TE
-    return BONDED_DT_OVER_TE
 
 
 def _step_key(case) -> str:
@@ -195,8 +192,15 @@ def _step_kept(case):
 
 
 def slug_length(case) -> float:
-    from ..slug.build import SCALES
     return SCALES[case.scale][1]
+
+
+def failure_times(case):
+    """a kept step-gap run's failure times, sorted, and its end, as t v0 / L from its start"""
+    m = case.model
+    per_step = m.dt * m.v0 / slug_length(case)
+    steps = read_table(os.path.join(_step_out(case), "breaks.csv.gz")).step.to_numpy()
+    return np.sort(steps * per_step), _step_kept(case)["steps"] * per_step
 
 
 def break_steps(code: str, path: str) -> pd.DataFrame:
@@ -242,16 +246,14 @@ def step_gap_table(cs=None) -> pd.DataFrame:
         if s is None:
             continue
         m = c.model
-        b = read_table(os.path.join(_step_out(c), "breaks.csv.gz"))
-        L = slug_length(c)
-        tbar = np.sort(b.step.to_numpy() * m.dt * m.v0 / L)
-        fig = sweep.cached(c) if m.dt_over_te == fracture_dt() else None
+        tbar, end = failure_times(c)
+        fig = sweep.cached(c) if m.dt_over_te == BONDED_DT_OVER_TE else None
         q = (np.quantile(tbar, (0.25, 0.5, 0.75, 1.0)) if len(tbar) else [np.nan] * 4)
         rows.append({
             "code": c.code, "connector": fracture.connector(c), "dt_over_te": m.dt_over_te,
             "eps_f": dict(c.overrides)["eps_f"], "v0": m.v0, "status": s["status"],
             "n_bonds_broken": s["n_bonds_broken"], "psi": s["psi"],
-            "IT_over_I0": s["IT_over_I0"], "tbar_end": s["steps"] * m.dt * m.v0 / L,
+            "IT_over_I0": s["IT_over_I0"], "tbar_end": end,
             "tbar_break_q25": q[0], "tbar_break_q50": q[1], "tbar_break_q75": q[2],
             "tbar_break_last": q[3],
             "broken_after_tbar1": int((tbar > 1.0).sum()),
@@ -275,13 +277,10 @@ def _plot_step_gap(cs, path):
     colour = {"yade": "tab:blue", "lammps": "tab:orange"}
     name = {"yade": "YADE", "lammps": "LAMMPS plugin"}
     for c in cs:
-        f = os.path.join(_step_out(c), "breaks.csv.gz")
-        if not os.path.exists(f):
+        if not os.path.exists(os.path.join(_step_out(c), "breaks.csv.gz")):
             continue
-        m = c.model
-        tb = np.sort(read_table(f).step.to_numpy() * m.dt * m.v0 / slug_length(c))
-        end = _step_kept(c)["steps"] * m.dt * m.v0 / slug_length(c)   # to the run's end
-        den = round(1 / m.dt_over_te)
+        tb, end = failure_times(c)                  # the line runs on to the run's end
+        den = round(1 / c.model.dt_over_te)
         ax.step(np.r_[0.0, tb, end], np.r_[np.arange(len(tb) + 1), len(tb)], where="post",
                 color=colour[c.code], ls=LINE_OF_STEP.get(den, "-"),
                 label=f"{name[c.code]}, t_e/{den}: {len(tb)}")
