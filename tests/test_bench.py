@@ -122,6 +122,19 @@ def test_bad_tuning_refused():
         impact.tuning_values({"collider": 1})
 
 
+def test_adopted_setting_is_per_code_and_grain_and_given_ones_win():
+    # the cubes' skin (SHAPE_TUNING) applies to LIGGGHTS' rigid cubes only; the bench passes
+    # the global settings explicitly, so its "default" is the same setting for every run
+    from harness.run import runners
+    glob = runners.global_tuning()
+    cube = runners.tuning_values(None, "liggghts", "cube8")
+    assert cube == {**glob, **runners.SHAPE_TUNING[("liggghts", "cube8")]} != glob
+    for code, grain in (("yade", "cube8"), ("liggghts", "rod3"), ("liggghts", "cube8-bonded"),
+                        ("liggghts-ms", "cube8")):
+        assert runners.tuning_values(None, code, grain) == glob
+    assert runners.tuning_values(glob, "liggghts", "cube8") == glob
+
+
 def test_profile_table_reads_engine_times():
     """the timed wrapper's line is parsed; the engines' rest is the scene's Python"""
     log = "IMPACT OVER case\nENGINE TIMES " + json.dumps(
@@ -163,8 +176,10 @@ def test_watch_part_pairs_each_paper_case_and_its_table_compares_them():
     import pandas as pd
     from harness.studies import bench
     todo = bench.plan(["watch"], ["paper"], ["sphere", "rod3", "cube8"], 3, 1)
-    assert [(t[1], t[6]) for t in todo] == [(g, v) for g in ("sphere", "rod3", "cube8")
-                                            for v in (bench.SAMPLED, bench.EVERY_STEP)]
+    assert [(t[1], t[6]) for t in todo] == [
+        (g, v) for g in ("sphere", "rod3", "cube8")
+        for v in bench.WATCH_VARIANTS.get(g, (bench.SAMPLED, bench.EVERY_STEP))]
+    assert {t[6][:1] for t in todo if t[1] == "cube8"} == {bench.SAMPLED, bench.EVERY_STEP}
     assert bench.plan(["watch"], ["study"], ["cube8"], 3, 1) == []
     df = pd.DataFrame({"code": "liggghts", "grain": "cube8", "scale": "paper",
                        "tuning": ["sampled = 1", "watch_every = 1", "default"],

@@ -122,9 +122,8 @@ def run_case(code: str, grain: str, alpha: float, scale: str, model, out_dir: st
     keep: experiments only: names of the code's own files in its work folder (a YADE case's
     case.bonds.csv, a LAMMPS deck's bonds.dump) copied into out_dir."""
     np_ = codes.ranks(np)     # refused before anything runs
-    tune = tuning_values(tuning)
-    if tuning:
-        extra = {**(extra or {}), "tuning": tune}
+    tune = tuning_values(tuning, code, grain)
+    extra = {**(extra or {}), "tuning": tune}     # provenance: how contacts were found
     if yade_wrapper:
         if code != "yade" or tune["verlet_dist"] != TUNING["verlet_dist"][0]:
             raise ValueError("yade_wrapper: YADE runs only, without tuning")

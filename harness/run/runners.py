@@ -29,11 +29,23 @@ TUNING = {"skin_over_dp": (0.3, 0.02, 2.0), "binsize_over_dp": (2.6, 0.5, 10.0),
           "verlet_dist": (-0.5, -2.0, -0.02)}
 
 
-def tuning_values(tuning=None) -> dict:
-    """the execution settings with the defaults filled in; unknown names and values outside
-    their range are refused before anything runs"""
+# settings adopted per code and grain where make bench measured a gain with I_T/I0 moved less
+# than the seed spread (results/bench/watch_cut_paper.csv: LIGGGHTS' paper-scale cubes with
+# skin 0.5 d_p; docs/throughput.md); like every setting here, not part of a result's key
+SHAPE_TUNING = {("liggghts", "cube8"): {"skin_over_dp": 0.5}}
+
+
+def global_tuning() -> dict:
+    """the settings before any per-grain choice (the benchmark's reference)"""
+    return {k: v[0] for k, v in TUNING.items()}
+
+
+def tuning_values(tuning=None, code=None, grain=None) -> dict:
+    """the execution settings: the defaults, the code and grain's adopted ones
+    (SHAPE_TUNING), then those given; unknown names and values outside their range are
+    refused before anything runs"""
     from ..model.params import ParameterError
-    out = {k: v[0] for k, v in TUNING.items()}
+    out = {**global_tuning(), **SHAPE_TUNING.get((code, grain), {})}
     for k, v in (tuning or {}).items():
         if k not in TUNING:
             raise ParameterError(f"tuning {k!r}: allowed {', '.join(TUNING)}")

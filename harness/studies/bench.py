@@ -54,7 +54,7 @@ import numpy as np
 import pandas as pd
 
 from . import sweep
-from ..run import codes
+from ..run import codes, runners
 from ..report.bench_tables import (GROUP, engine_times, local_scaling,  # noqa: F401
                            profile_table, scaling, study_seed_spread)
 from ..report.bench_tables import medians as _medians
@@ -89,11 +89,13 @@ PROFILE_SCENES = [("sphere", "study"), ("sphere", "paper"), ("rod3", "study"),
 PROFILE = (("profile", 1),)     # the tuning slot of a profiled run (no setting is changed)
 # the "watch" part (issue 18): the paper-scale cases on the machine of the day, with the run
 # watch sampled (the decks now) and reduced every step (as before the cut), back to back
-# (WATCH_VARIANTS: other settings per grain, none yet)
+# (WATCH_VARIANTS: other settings per grain on top of the sampled watch)
 SAMPLED, EVERY_STEP = (("sampled", 1),), (("watch_every", 1),)
 WATCH_SCENES = [("liggghts", "sphere", "paper"), ("liggghts", "rod3", "paper"),
                 ("liggghts", "cube8", "paper")]
-WATCH_VARIANTS: dict = {}
+# the cubes: skin 0.5 d_p (1.13x on study rods, tuning.csv), since the sampled watch leaves
+# them at the 10-core-minute target's edge
+WATCH_VARIANTS: dict = {"cube8": (SAMPLED, EVERY_STEP, SAMPLED + (("skin_over_dp", 0.5),))}
 
 
 def _codes(grain: str):
@@ -247,7 +249,10 @@ def run(parts, scales, grains, repeats: int, paper_repeats: int, max_case_s=None
             extra = {"case_key": case.key(), "bench": {"stack": stack, "ranks": ranks}}
             kw = {"np": ranks}
             if tune != PROFILE:
-                kw["tuning"] = {n: v for n, v in tune if n not in WATCH_SLOTS} or None
+                # against the global settings, not a grain's adopted ones (SHAPE_TUNING):
+                # "default" keeps one meaning for the kept runs and the new
+                kw["tuning"] = {**runners.global_tuning(),
+                                **{n: v for n, v in tune if n not in WATCH_SLOTS}}
             elif code == "yade":      # LIGGGHTS' summaries carry its timers anyway
                 kw["yade_wrapper"] = "timed.py"
             if stack > 1:   # (the run's time bound follows the given packing's length)
@@ -321,12 +326,17 @@ def watch_table(df: pd.DataFrame) -> pd.DataFrame:
         if not len(base):
             continue
         t0, q0 = float(base.cpu_s.iloc[0]), float(base.IT_over_I0.iloc[0])
+        adopted = runners.SHAPE_TUNING.get((code, grain), {})
+        mine = ", ".join(f"{n} = {v:g}" for n, v in sorted(adopted.items()))
         for r in d.itertuples():
             rows.append({"code": code, "grain": grain, "scale": scale,
-                         "variant": {"sampled = 1": "watch sampled (the decks)",
+                         "variant": {"sampled = 1": "watch sampled (the decks" + (
+                                         ", global settings)" if adopted else ")"),
                                      "watch_every = 1": "watch every step (before the cut)"}.get(
                                          r.tuning, r.tuning.replace("sampled = 1, ",
-                                                                    "watch sampled, ")),
+                                                                    "watch sampled, ")
+                                         + (" (adopted: runners.SHAPE_TUNING)"
+                                            if mine and r.tuning.endswith(mine) else "")),
                          "cpu_s": r.cpu_s, "core_minutes": r.cpu_s / 60,
                          "cpu_over_sampled": r.cpu_s / t0, "IT_over_I0": r.IT_over_I0,
                          "IT_minus_sampled": r.IT_over_I0 - q0})
