@@ -2,11 +2,13 @@
 PY := .venv/bin/python
 HARNESS := $(PY) -m harness
 
-# impact figures: SCALE=study (default, committed), smoke (a minute) or paper (days here);
+# impact figures: SCALE=paper (default, committed: the paper's 14,001-grain slug; LIGGGHTS every
+# case, YADE the mu_T = 1 ones: sweep.PAPER_SCALE_YADE), study (1,750 grains, every case in both
+# codes: results/figN/study/, report_study.md) or smoke (a minute);
 # SEEDS: packings for the mu_T = 1 cases (the seed spread);
 # NP: MPI ranks per LIGGGHTS/LAMMPS run, threads per YADE run (default 1; not part of a
 # result's key); JOBS: cases at once (default: the cores divided by NP)
-SCALE ?= study
+SCALE ?= paper
 SEEDS ?= 1 2 3
 NP ?= 1
 CORES := $(shell nproc 2>/dev/null || echo 1)

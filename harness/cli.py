@@ -207,6 +207,11 @@ def _np_arg(p) -> None:
                         "result's key: 1 and 2 ranks agree within the chaos")
 
 
+def _default_scale() -> str:
+    from .studies import sweep
+    return sweep.DEFAULT_SCALE
+
+
 def _check_results() -> int:
     from .report import check_results
     return check_results.main()
@@ -248,7 +253,7 @@ def build_parser() -> argparse.ArgumentParser:
     sw = sub.add_parser("sweep", help="the impact cases of figures (cached, resumable)")
     sw.add_argument("figures", nargs="+", choices=("fig5", "fig6", "fig7", "fig8", "scale"),
                     help="scale: the scale check (the same cases at every scale; --scale unused)")
-    sw.add_argument("--scale", default="study", choices=SCALE_NAMES)
+    sw.add_argument("--scale", default=_default_scale(), choices=SCALE_NAMES)
     sw.add_argument("--keep-going", action="store_true",
                     help="exit 0 when some cases are not ok (they are listed, never used)")
     sw.add_argument("--seeds", type=int, nargs="+", default=[1],

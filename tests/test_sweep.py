@@ -75,6 +75,22 @@ def test_figure_cases_share_the_snapshot_runs():
     assert all(c.snapshots == sweep.SNAP_TBAR for c in f5 | f7)
 
 
+def test_paper_scale_set_is_liggghts_everything_and_yade_at_mu_1():
+    # issue 18's set: the study scale's cases, less YADE away from mu_T = 1 / packing 1 and
+    # the multisphere check; Figs. 5 and 7 still draw from runs of Figs. 6 and 8
+    seeds = sweep.SPREAD_SEEDS
+    for fig in ("fig6", "fig8"):
+        study = sweep.FIGURE_CASES[fig]("study", seeds)
+        paper = sweep.FIGURE_CASES[fig]("paper", seeds)
+        strip = {(c.code, c.grain, c.alpha, c.mu_T, c.seed) for c in paper}
+        want = {(c.code, c.grain, c.alpha, c.mu_T, c.seed) for c in study
+                if c.code == "liggghts" or (c.code == "yade" and c.mu_T == 1.0 and c.seed == 1)}
+        assert strip == want
+        assert {c.code for c in paper} == {"yade", "liggghts"}
+    for f5, f in (("fig5", "fig6"), ("fig7", "fig8")):
+        assert set(sweep.FIGURE_CASES[f5]("paper")) <= set(sweep.FIGURE_CASES[f]("paper", seeds))
+
+
 def test_time_series_is_exact_where_it_is_sampled():
     rng = np.random.default_rng(3)
     n = 2503

@@ -30,22 +30,25 @@ def _target(what: str):
     return add
 
 
-@_target("Figs. 5-8 and report.md (study scale, from results/runs/study)")
+@_target("Figs. 5-8 and report.md (the default scale, sweep.DEFAULT_SCALE: the paper's slug, "
+         "from results/runs/paper)")
 def _impact():
     from . import figures_impact, impact as report_impact
     from ..studies import sweep
+    seeds = list(map(str, sweep.SPREAD_SEEDS))
     figures_impact.main(["fig5", "fig6", "fig7", "fig8", "--scale", sweep.DEFAULT_SCALE,
-                         "--seeds", *map(str, sweep.SPREAD_SEEDS)])
-    report_impact.main(["--scale", sweep.DEFAULT_SCALE])
+                         "--seeds", *seeds])
+    report_impact.main(["--scale", sweep.DEFAULT_SCALE, "--seeds", *seeds])
 
 
-@_target("Figs. 5-8 and report_paper.md at the paper scale (the runs committed so far, seeds "
-         "1-3 where run)")
-def _impact_paper():
+@_target("Figs. 5-8 and report_study.md at the study scale (results/figN/study/, from "
+         "results/runs/study)")
+def _impact_study():
     from . import figures_impact, impact as report_impact
-    figures_impact.main(["fig5", "fig6", "fig7", "fig8", "--scale", "paper",
-                         "--seeds", "1", "2", "3"])
-    report_impact.main(["--scale", "paper", "--seeds", "1", "2", "3"])
+    from ..studies import sweep
+    seeds = list(map(str, sweep.SPREAD_SEEDS))
+    figures_impact.main(["fig5", "fig6", "fig7", "fig8", "--scale", "study", "--seeds", *seeds])
+    report_impact.main(["--scale", "study", "--seeds", *seeds])
 
 
 @_target("Figs. 9, 11, 12, A1 (from their committed tables) and fracture_report.md")

@@ -125,6 +125,14 @@ def multisphere(agg: pd.DataFrame, df: pd.DataFrame) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
+# what a scale's set of cases leaves out (sweep._in_set), said where the rows show it
+CASE_SET = {"paper": (
+    "The paper scale's set: LIGGGHTS every case, YADE the mu_T = 1 cases of packing 1 (both "
+    "targets, every shape; its runs cost several times LIGGGHTS': Cost, below), so the other rows are "
+    "LIGGGHTS alone (\"one code missing\"); at the study scale both codes run every case "
+    "(results/report_study.md).")}
+
+
 def scale_check() -> str:
     """the scale-check cases (sweep.scale_cases) that have run: momenta and cost by scale."""
     df = fi.summaries(sweep.scale_cases())
@@ -143,13 +151,13 @@ def scale_check() -> str:
             cost = by.wall_s["paper"] / by.wall_s["study"]
             lines.append(f"- {code} {grain}: study minus paper {dI:+.4f} in I_T/I0, {dZ:+.4f} in "
                          f"(I_T^z - I_T^y)/I0; the paper scale costs {cost:.0f} times more")
-    why = ("\n\nWhy the figures are committed at the study scale (6.35 x 25 mm, 1750 grains, "
-           "an eighth of the paper's slug at the paper's grain size): the whole set of 134 runs "
-           "takes about 1.5 hours of one core here, against days at paper scale, and what the scale "
-           "changes is measured:\n\n" + "\n".join(lines)) if lines else ""
-    return ("The same scenes (45 deg target, mu_T = 1, packing seed 1) at the three scales; the "
-            "committed figures use the study scale. `make scale-check` runs them.\n\n" + markdown_table(t)
-            + why)
+    why = ("\n\nWhat the scale changes (study minus paper) and what the paper scale costs:\n\n"
+           + "\n".join(lines)) if lines else ""
+    return ("The same scenes (45 deg target, mu_T = 1, packing seed 1) at the three scales. The "
+            f"committed Figs. 5-8 and report.md are at the {sweep.DEFAULT_SCALE} scale; the study "
+            "scale (6.35 x 25 mm, 1750 grains, an eighth of the paper's slug at the paper's "
+            "grain size; results/figN/study/, report_study.md) is the cheaper setting, smoke the "
+            "CI case. `make scale-check` runs them.\n\n" + markdown_table(t) + why)
 
 
 def _largest(msd: pd.DataFrame) -> str:
@@ -228,6 +236,9 @@ def write(scale: str, seeds) -> str:
                     f"{len(msd)} rows; the largest difference {_largest(msd)}.")
         if len(msd) else "",
         scale_text=scale_check(),
+        make_scale="" if scale == sweep.DEFAULT_SCALE else f" SCALE={scale}",
+        case_set=CASE_SET.get(scale, ""),
+        multisphere_in_set=any(c.code == sweep.MULTISPHERE for c in cases),
         ms_vf=(float(ins.ms_vf.min()), float(ins.ms_vf.max())) if len(ins) else None)
     atomic_write(out, text)
     return out

@@ -235,7 +235,7 @@ CODES = ("yade", "liggghts")     # the two codes on the same packings
 # check of the rigid-body treatment, on the seed-spread cases (mu_T = 1) of rods and cubes
 MULTISPHERE = "liggghts-ms"
 MS_GRAINS = ("rod2", "rod3", "rod4", "cube8")
-DEFAULT_SCALE = "study"           # the committed figures and report (docs/rigid-impacts.md: why)
+DEFAULT_SCALE = "paper"           # the committed Figs. 5-8 and report.md (docs/rigid-impacts.md)
 RIGID = ("sphere", "rod2", "rod3", "rod4", "cube8")
 FIG6_MU = (0.0, 0.5, 1.0)         # "three selected values of mu_T" (not stated: ours)
 FIG8_MU = (0.0, 0.5, 1.0, 2.0)    # "selected values of mu_T", within the issue's 0-2
@@ -258,25 +258,48 @@ def multisphere_cases(alpha: float, scale: str, seeds=(1,)) -> List[Case]:
     return [case(MULTISPHERE, g, alpha, 1.0, scale, s) for g in MS_GRAINS for s in seeds]
 
 
+# the paper scale's set (issue 18): YADE costs about four times LIGGGHTS' CPU there, so it runs
+# the mu_T = 1 cases of packing 1 (both targets, every shape: the cross-code check), LIGGGHTS
+# every case (packings 1-3 at mu_T = 1: the seed spread); LIGGGHTS' multisphere bodies (their own
+# insertion, a statistical check) at the smaller scales only (report_study.md has them)
+PAPER_SCALE_YADE = {"mu_T": (1.0,), "seeds": (1,)}
+
+
+def _in_set(c: Case) -> bool:
+    """whether a case belongs to its scale's set of Figs. 6 and 8"""
+    if c.scale != "paper":
+        return True
+    if c.code == MULTISPHERE:
+        return False
+    return c.code != "yade" or (c.mu_T in PAPER_SCALE_YADE["mu_T"]
+                                and c.seed in PAPER_SCALE_YADE["seeds"])
+
+
+def _impact_cases(alpha: float, mus, scale: str, seeds) -> List[Case]:
+    cs = [case(c, g, alpha, mu, scale, s) for c in CODES for g in RIGID for mu in mus
+          for s in (seeds if mu == 1.0 else (1,))] + multisphere_cases(alpha, scale, seeds)
+    return [c for c in cs if _in_set(c)]
+
+
 def fig6_cases(scale: str, seeds=(1,)) -> List[Case]:
-    return [case(c, g, 90.0, mu, scale, s) for c in CODES for g in RIGID for mu in FIG6_MU
-            for s in (seeds if mu == 1.0 else (1,))] + multisphere_cases(90.0, scale, seeds)
+    return _impact_cases(90.0, FIG6_MU, scale, seeds)
 
 
 def fig8_cases(scale: str, seeds=(1,)) -> List[Case]:
-    return [case(c, g, 45.0, mu, scale, s) for c in CODES for g in RIGID for mu in FIG8_MU
-            for s in (seeds if mu == 1.0 else (1,))] + multisphere_cases(45.0, scale, seeds)
+    return _impact_cases(45.0, FIG8_MU, scale, seeds)
 
 
 def fig5_cases(scale: str, seeds=(1,)) -> List[Case]:
     """Fig. 5: normal target; (a) spheres mu_T = 1, (b) rods Phi = 3 mu_T = 1, (c) same, 0."""
-    return [case(c, g, 90.0, mu, scale) for c in CODES
-            for g, mu in (("sphere", 1.0), ("rod3", 1.0), ("rod3", 0.0))]
+    cs = [case(c, g, 90.0, mu, scale) for c in CODES
+          for g, mu in (("sphere", 1.0), ("rod3", 1.0), ("rod3", 0.0))]
+    return [c for c in cs if _in_set(c)]
 
 
 def fig7_cases(scale: str, seeds=(1,)) -> List[Case]:
     """Fig. 7: 45 deg target, mu_T = 1; (a) spheres, (b) rods Phi = 3."""
-    return [case(c, g, 45.0, 1.0, scale) for c in CODES for g in ("sphere", "rod3")]
+    return [c for c in (case(c, g, 45.0, 1.0, scale) for c in CODES for g in ("sphere", "rod3"))
+            if _in_set(c)]
 
 
 def scale_cases(scales=SCALE_NAMES) -> List[Case]:
