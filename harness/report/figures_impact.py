@@ -80,6 +80,8 @@ def _write_data(fig: str, df: pd.DataFrame, agg: pd.DataFrame, scale: str) -> st
 
 def _series(ax, agg, code, mu, q, color, label, cube=True):
     a = agg[(agg.code == code) & (agg.mu_T == mu)]
+    if not len(a):      # a series the scale's set does not run: no empty legend entry
+        return
     rods = a[a.grain != "cube8"].sort_values("Phi")
     st = STYLE[code]
     err = rods.get(q + "_std")
@@ -97,11 +99,18 @@ def _title(df, what):
     ngr = "" if not len(n) else (f"{int(n.min())} grains" if n.min() == n.max() else
                                  f"{int(n.min())}-{int(n.max())} grains")
     sc = ", ".join(sorted(df.scale.unique()))
-    note = ("\nstudy scale, an eighth of the paper's slug: I_T/I0 at 45 deg comes out 0.016-0.025 "
+    note = ("\nan eighth of the paper's slug: I_T/I0 at 45 deg comes out 0.016-0.025 "
             "above the paper scale (report.md, Scale)" if sc == "study" else "")
+    ms = ("LIGGGHTS multisphere ^ dotted (own insertion), "
+          if (df.code == sweep.MULTISPHERE).any() else "")
     return (f"{what}{note}\n{sc} scale ({ngr}), dt = t_e/10; YADE o solid, LIGGGHTS s dashed "
-            "(same packings), LIGGGHTS multisphere ^ dotted (own insertion), cube8 at Phi = 1 "
-            "(diamonds)")
+            f"(same packings), {ms}cube8 at Phi = 1 (diamonds)")
+
+
+def _legend(ax):
+    """below the panel, never over the data"""
+    ax.legend(fontsize=6.5, ncol=2, loc="upper center", bbox_to_anchor=(0.5, -0.14),
+              frameon=False)
 
 
 def _begin(name: str, cases, scale: str):
@@ -113,7 +122,7 @@ def _begin(name: str, cases, scale: str):
     df = summaries(cases)
     agg = aggregate(df)
     _write_data(name, df, agg, scale)
-    fig, axs = plt.subplots(1, 2, figsize=(11, 4.6))
+    fig, axs = plt.subplots(1, 2, figsize=(11, 6.0))
     return df, agg, fig, axs
 
 
@@ -136,15 +145,15 @@ def fig6(scale: str, seeds=(1,)) -> str:
                 _series(ax, agg, code, mu, q, colors[mu], f"{code} mu_T = {mu:g}")
     for ax, q in zip(axs, ("IT_over_I0", "JT_y_over_I0")):
         _series(ax, agg, sweep.MULTISPHERE, 1.0, q, colors[1.0], "liggghts multisphere mu_T = 1")
-    axs[0].axhline(1.0, color="k", lw=0.8, ls=":")
-    axs[0].text(1.05, 1.003, "paper: I_T/I0 ~ 1 for every Phi, mu_T", fontsize=8)
+    axs[0].axhline(1.0, color="k", lw=0.8, ls=":", label="paper: I_T/I0 ~ 1 for every Phi, mu_T")
     axs[1].plot([1, 2, 3, 4], [0, 0, 0, 0], "k*", ms=10, label="paper: J_T^y = 0 at mu_T = 0")
     axs[0].set_ylabel("I_T / I0")
     axs[1].set_ylabel("J_T^y / I0")
     for ax in axs:
         ax.set_xlabel("aspect ratio Phi")
         ax.set_xticks([1, 2, 3, 4])
-    axs[1].legend(fontsize=7, ncol=2)
+    for ax in axs:
+        _legend(ax)
     return _finish(fig, "fig6", scale, _title(df, "Fig. 6: normal target (alpha = 90 deg)"))
 
 
@@ -178,7 +187,7 @@ def fig8(scale: str, seeds=(1,)) -> str:
     for ax in axs:
         ax.set_xlabel("aspect ratio Phi")
         ax.set_xticks([1, 2, 3, 4])
-        ax.legend(fontsize=6.5, ncol=2)
+        _legend(ax)
     return _finish(fig, "fig8", scale, _title(df, "Fig. 8: inclined target (alpha = 45 deg)"))
 
 
