@@ -11,7 +11,7 @@ import json
 import sys
 
 from .run import codes
-from .studies import hand_runs
+from .studies import hand_runs, sweep
 from .model import params
 from .io import RESULTS, out_path
 from .slug.build import SCALE_NAMES
@@ -166,7 +166,6 @@ def cmd_run(args) -> int:
 
 
 def cmd_sweep(args) -> int:
-    from .studies import sweep
     cases = []
     for fig in args.figures:
         cases += sweep.FIGURE_CASES[fig](args.scale, tuple(args.seeds))
@@ -205,11 +204,6 @@ def _np_arg(p) -> None:
                    help=f"MPI ranks for LIGGGHTS and LAMMPS, threads for YADE (default: "
                         f"${codes.NP_ENV}, which `NP=N make ...` sets, else 1); not part of a "
                         "result's key: 1 and 2 ranks agree within the chaos")
-
-
-def _default_scale() -> str:
-    from .studies import sweep
-    return sweep.DEFAULT_SCALE
 
 
 def _check_results() -> int:
@@ -253,7 +247,7 @@ def build_parser() -> argparse.ArgumentParser:
     sw = sub.add_parser("sweep", help="the impact cases of figures (cached, resumable)")
     sw.add_argument("figures", nargs="+", choices=("fig5", "fig6", "fig7", "fig8", "scale"),
                     help="scale: the scale check (the same cases at every scale; --scale unused)")
-    sw.add_argument("--scale", default=_default_scale(), choices=SCALE_NAMES)
+    sw.add_argument("--scale", default=sweep.DEFAULT_SCALE, choices=SCALE_NAMES)
     sw.add_argument("--keep-going", action="store_true",
                     help="exit 0 when some cases are not ok (they are listed, never used)")
     sw.add_argument("--seeds", type=int, nargs="+", default=[1],

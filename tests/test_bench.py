@@ -178,7 +178,7 @@ def test_watch_part_pairs_each_paper_case_and_its_table_compares_them():
     todo = bench.plan(["watch"], ["paper"], ["sphere", "rod3", "cube8"], 3, 1)
     assert [(t[1], t[6]) for t in todo] == [
         (g, v) for g in ("sphere", "rod3", "cube8")
-        for v in bench.WATCH_VARIANTS.get(g, (bench.SAMPLED, bench.EVERY_STEP))]
+        for v in bench.watch_variants("liggghts", g)]
     assert {t[6][:1] for t in todo if t[1] == "cube8"} == {bench.SAMPLED, bench.EVERY_STEP}
     assert bench.plan(["watch"], ["study"], ["cube8"], 3, 1) == []
     df = pd.DataFrame({"code": "liggghts", "grain": "cube8", "scale": "paper",

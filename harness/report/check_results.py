@@ -30,25 +30,25 @@ def _target(what: str):
     return add
 
 
-@_target("Figs. 5-8 and report.md (the default scale, sweep.DEFAULT_SCALE: the paper's slug, "
-         "from results/runs/paper)")
-def _impact():
+def _impact_at(scale: str):
     from . import figures_impact, impact as report_impact
     from ..studies import sweep
     seeds = list(map(str, sweep.SPREAD_SEEDS))
-    figures_impact.main(["fig5", "fig6", "fig7", "fig8", "--scale", sweep.DEFAULT_SCALE,
-                         "--seeds", *seeds])
-    report_impact.main(["--scale", sweep.DEFAULT_SCALE, "--seeds", *seeds])
+    figures_impact.main(["fig5", "fig6", "fig7", "fig8", "--scale", scale, "--seeds", *seeds])
+    report_impact.main(["--scale", scale, "--seeds", *seeds])
+
+
+@_target("Figs. 5-8 and report.md (the default scale, sweep.DEFAULT_SCALE: the paper's slug, "
+         "from results/runs/paper)")
+def _impact():
+    from ..studies import sweep
+    _impact_at(sweep.DEFAULT_SCALE)
 
 
 @_target("Figs. 5-8 and report_study.md at the study scale (results/figN/study/, from "
          "results/runs/study)")
 def _impact_study():
-    from . import figures_impact, impact as report_impact
-    from ..studies import sweep
-    seeds = list(map(str, sweep.SPREAD_SEEDS))
-    figures_impact.main(["fig5", "fig6", "fig7", "fig8", "--scale", "study", "--seeds", *seeds])
-    report_impact.main(["--scale", "study", "--seeds", *seeds])
+    _impact_at("study")
 
 
 @_target("Figs. 9, 11, 12, A1 (from their committed tables) and fracture_report.md")

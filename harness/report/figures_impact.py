@@ -152,7 +152,6 @@ def fig6(scale: str, seeds=(1,)) -> str:
     for ax in axs:
         ax.set_xlabel("aspect ratio Phi")
         ax.set_xticks([1, 2, 3, 4])
-    for ax in axs:
         _legend(ax)
     return _finish(fig, "fig6", scale, _title(df, "Fig. 6: normal target (alpha = 90 deg)"))
 

@@ -89,13 +89,17 @@ PROFILE_SCENES = [("sphere", "study"), ("sphere", "paper"), ("rod3", "study"),
 PROFILE = (("profile", 1),)     # the tuning slot of a profiled run (no setting is changed)
 # the "watch" part (issue 18): the paper-scale cases on the machine of the day, with the run
 # watch sampled (the decks now) and reduced every step (as before the cut), back to back
-# (WATCH_VARIANTS: other settings per grain on top of the sampled watch)
+# (and, where a grain has adopted settings, the sampled watch with them: watch_variants)
 SAMPLED, EVERY_STEP = (("sampled", 1),), (("watch_every", 1),)
 WATCH_SCENES = [("liggghts", "sphere", "paper"), ("liggghts", "rod3", "paper"),
                 ("liggghts", "cube8", "paper")]
-# the cubes: skin 0.5 d_p (1.13x on study rods, tuning.csv), since the sampled watch leaves
-# them at the 10-core-minute target's edge
-WATCH_VARIANTS: dict = {"cube8": (SAMPLED, EVERY_STEP, SAMPLED + (("skin_over_dp", 0.5),))}
+
+
+def watch_variants(code: str, grain: str) -> tuple:
+    """a watch scene's runs: sampled and every step under the global settings, then sampled
+    with the grain's adopted ones (runners.SHAPE_TUNING), if it has any"""
+    adopted = tuple(sorted(runners.SHAPE_TUNING.get((code, grain), {}).items()))
+    return (SAMPLED, EVERY_STEP) + ((SAMPLED + adopted,) if adopted else ())
 
 
 def _codes(grain: str):
@@ -152,7 +156,7 @@ def plan(parts, scales, grains, repeats, paper_repeats):
     if "watch" in parts:
         todo += [(c, g, sc, 1, 1, 0, v) for c, g, sc in WATCH_SCENES
                  if g in grains and sc in scales
-                 for v in WATCH_VARIANTS.get(g, (SAMPLED, EVERY_STEP))]
+                 for v in watch_variants(c, g)]
     bonded = [g for g in (BONDED, BONDED_PLASTIC) if g in grains]
     if "cost" in parts and bonded:
         # never at paper scale (hours per case here); study scale once
