@@ -20,14 +20,14 @@ FIGS = $(HARNESS) figures --scale $(SCALE) --seeds $(SEEDS)
 .PHONY: install test test-all check-results verify packings packing-figures fig5 fig6 fig7 fig8 report \
         scale-check fig9 fig11 fig12 figA1 readings fracture-report exp-cumulative-axial exp-step-gap bond-checks stability error-vs-runtime bench clean
 
-# fracture figures: FSCALE=smoke (default, committed: a bonded slug at vbar0 = 0.113 lasts
-# 4x longer than a rigid one at 100 m/s, at half the step, with YADE's connector watch in Python);
-# FSCALE=study writes results/fig9/study/ ... (with packings 2 and 3 for the seed spread)
+# fracture figures: each at its committed scale by default (results/fig9/ ...: the study slug,
+# 1,750 grains with packings 2 and 3 for the seed spread; Fig. A1 at the smoke slug:
+# harness/studies/fracture.py TABLE_SCALE); FSCALE=smoke writes results/fig9/smoke/ (the CI case)
 # READING=vbar0_unit=contact,bond_yield=fibre (one value, comma-separated) runs Figs. 9, 11, 12 under another reading of
 # section 4 (results/fig9/<scale>/<reading>/; the readings: harness/model/specs.py)
-FSCALE ?= smoke
+FSCALE ?=
 READING ?=
-FRACTURE = $(HARNESS) fracture --scale $(FSCALE) --jobs $(JOBS) $(if $(READING),--reading $(READING))
+FRACTURE = $(HARNESS) fracture $(if $(FSCALE),--scale $(FSCALE)) --jobs $(JOBS) $(if $(READING),--reading $(READING))
 
 install:
 	@./install.sh
@@ -111,7 +111,7 @@ figA1: install
 ## the readings study: Figs. 9, 11 at vbar0 = 0.226 under each reading of the velocity unit and
 ## of the connector's yield, LAMMPS plugin -> results/readings/
 readings: install
-	$(HARNESS) readings --scale $(FSCALE) --jobs $(JOBS)
+	$(HARNESS) readings --scale $(or $(FSCALE),smoke) --jobs $(JOBS)
 
 fracture-report: install
 	$(HARNESS) fracture-report

@@ -2,6 +2,7 @@
 study shows as ok has its energy budget closed to energy.ENERGY_TOL (1% of the initial kinetic
 energy) where its code judges one, and the code created no more than that by itself; a run
 whose budget opened must be flagged (status unstable), never drawn as a result."""
+import glob
 import os
 
 import pandas as pd
@@ -10,8 +11,11 @@ import pytest
 from harness.io import RESULTS
 from harness.run.energy import ENERGY_TOL
 
-TABLES = ["fig9/fig9.csv", "fig11/fig11.csv", "fig12/fig12.csv", "figA1/figA1.csv",
-          "readings/readings.csv"]
+# every scale's and reading's table of the fracture figures (results/fig9/fig9.csv, the
+# committed scale; fig9/smoke/, fig9/study/contact_sum/, ...) and the readings study
+TABLES = sorted(os.path.relpath(p, RESULTS) for fig in ("fig9", "fig11", "fig12", "figA1")
+                for p in glob.glob(os.path.join(RESULTS, fig, "**", fig + ".csv"),
+                                   recursive=True)) + ["readings/readings.csv"]
 
 
 def _judged(d: pd.DataFrame) -> pd.DataFrame:

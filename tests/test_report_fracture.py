@@ -71,7 +71,7 @@ def test_a_missing_case_gives_no_verdict():
     # and says so in words: a missing case is never printed as 'nan'
     c = rf.paper_checks(df, pd.DataFrame(), pd.DataFrame())
     row = c[c.paper == "rods: psi still ~30% at eps_f = 200% for vbar0 = 0.226"].iloc[0]
-    assert row["here (smoke scale)"] == "no result"
+    assert row["here"] == "no result"
     assert not c.apply(lambda r: "nan" in " ".join(map(str, r.values)), axis=1).any()
 
 

@@ -9,10 +9,10 @@ from .specs import BONDED_DT_OVER_TE
 # NaN), refused before launch (measured_unstable; run.impact.validate_case, the CLI, the
 # fracture sweep) unless run on purpose (allow_unstable: the stability study). Measured:
 # * elastic connectors: unstable at every step tried, 0.25-2 dt_crit, Kb_bar 10-1000, v0 = 100
-#   m/s (results/stability/runs.csv), at t_e/40 at vbar0 = 0.226 (results/fig9/fig9.csv) and
+#   m/s (results/stability/runs.csv), at t_e/40 at vbar0 = 0.226 (results/fig9/smoke/fig9.csv) and
 #   v0 = 101.89 m/s (results/figA1/figA1.csv): CohFrictPhys' moments gain energy at finite
 #   rotations (docs/bond-mapping.md section 3; tests/test_bonded.py, the free rod). Cases that
-#   ended ok (fig9 rods at vbar0 0.113, 0.170; fig11 cubes) did not reach those rotations.
+#   ended ok (smoke fig9 rods at vbar0 0.113, 0.170; fig11 cubes) did not reach those rotations.
 # * plastic connectors: stable at t_e/40 up to vbar0 = 0.226 (every plastic case of
 #   results/fig9, fig11: rods 20.0 m/s, cubes 23.5 m/s); unstable at t_e/20 at vbar0 = 0.17
 #   (docs/bond-mapping.md section 6), and at t_e/40 at v0 = 100 m/s (issue 14: the plain

@@ -55,10 +55,11 @@ def _impact_study():
 def _fracture():
     from ..studies import fracture
     from . import fracture as report_fracture
-    fracture.main(["fig9", "fig11", "fig12", "figA1", "--from-table"])
-    for scale in ("study", "paper"):    # a larger scale's sweep, committed as far as it went
-        figs = [f for f in ("fig9", "fig11", "fig12", "figA1")
-                if os.path.exists(fracture.table_path(f, scale))]
+    every = ("fig9", "fig11", "fig12", "figA1")
+    fracture.main(list(every) + ["--from-table"])       # each at its committed scale
+    for scale in ("smoke", "study", "paper"):   # the other scales' tables (smoke: the CI case)
+        figs = [f for f in every if scale != fracture.table_scale(f)
+                and os.path.exists(fracture.table_path(f, scale))]
         if figs:
             fracture.main(figs + ["--scale", scale, "--from-table"])
     for fig in ("fig9", "fig11", "fig12"):   # the figures under another reading

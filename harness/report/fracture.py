@@ -19,7 +19,8 @@ import numpy as np
 import pandas as pd
 
 from .figures_fracture import who
-from ..studies.fracture import A1_V_OVER_KN, EPS_F, RIGID_REF_V0, VBAR0, table_path
+from ..studies.fracture import (A1_V_OVER_KN, EPS_F, RIGID_REF_V0, SPREAD_EPS_F, TABLE_SCALE,
+                                VBAR0, table_path)
 from .fracture_checks import NOISE_K, SHAPES, at_vbar0, paper_checks
 from .tables import md as _md
 from .fracture_conclusion import markdown as conclusion_md
@@ -32,8 +33,8 @@ from ..run import energy
 
 TEMPLATES = os.path.join(REPO, "templates")
 Q = {"IT_over_I0": "I_T/I0", "IT_z_minus_y_over_I0": "(I_T^z - I_T^y)/I0", "psi": "psi"}
-# the seed spread of the same scene (results/error_vs_runtime, smoke scale): the yardstick of
-# a cross-code difference (two codes are two realisations of a chaotic impact)
+# the seed spread of the same scene (results/error_vs_runtime at the figures' scale): the
+# yardstick of a cross-code difference (two codes are two realisations of a chaotic impact)
 EVR_SCENE = {"rod3": "inclined rods Phi = 3", "cube8": "inclined cubes",
              "bonded": "inclined bonded rods Phi = 3, brittle"}
 
@@ -56,6 +57,15 @@ WHY = {
              "report (results/report.md) finds them within noise at the study scale; here a "
              "single smoke packing, so one realisation of the chaos each",
 }
+
+
+# the verdicts' plastic code at the figures' scale: the LAMMPS plugin (every case of the
+# rods at the study scale, budgets closed; YADE's plastic psi is biased up by its step,
+# fracture_scale.step_gap) with its LAMMPS limits (bpm); YADE and LIGGGHTS' limits beside
+# them where both ends ran. YADE's own verdicts: the study section (fracture_scale)
+PLASTIC, END_CODES, WHERE_RUN = "lammps", ("lammps",), ("yade", "liggghts")
+PLASTIC_WORDS = ("the LAMMPS plugin's plastic connectors with LAMMPS' limits, YADE's and "
+                 "LIGGGHTS' beside them where both ends ran")
 
 
 def read(fig: str) -> pd.DataFrame:
@@ -155,21 +165,69 @@ def two_lammps_summary(two: pd.DataFrame) -> str:
                       else "."))
 
 
-def seed_spread() -> dict:
-    """(scene key, code, quantity) -> sample std over packing seeds 1-3, smoke scale"""
+def seed_spread(tables: dict | None = None, scale: str = TABLE_SCALE) -> dict:
+    """(scene key, code, quantity) -> sample std over packing seeds 1-3 at the figures' scale:
+    the rigid scenes' from results/error_vs_runtime; the bonded rods' from the figures' own
+    plastic rows at vbar0 = 0.226 on packings 1-3 (bonded_spread) where the error study has
+    none at this scale. tables: figure -> its table (read when None)"""
     path = os.path.join(RESULTS, "error_vs_runtime", "errors.csv")
     out = {}
-    if not os.path.exists(path):
-        return out
-    e = pd.read_csv(path)
-    e = e[e.scale == "smoke"]
-    for key, scene in EVR_SCENE.items():
-        for code, d in e[e.scene == scene].groupby("code"):
-            for q in Q:
-                col = f"{q}_seed_spread"
-                if col in d and d[col].notna().any():
-                    out[(key, code, q)] = float(d[col].dropna().iloc[0])
+    if os.path.exists(path):
+        e = pd.read_csv(path)
+        e = e[e.scale == scale]
+        for key, scene in EVR_SCENE.items():
+            for code, d in e[e.scene == scene].groupby("code"):
+                for q in Q:
+                    col = f"{q}_seed_spread"
+                    if col in d and d[col].notna().any():
+                        out[(key, code, q)] = float(d[col].dropna().iloc[0])
+    if not any(k[0] == "bonded" for k in out):
+        out.update(bonded_spread((tables or {}).get("fig9", read("fig9"))))
     return out
+
+
+def scale_bias(scale: str = TABLE_SCALE) -> dict | None:
+    """rigid rods Phi = 3 on the 45 deg target (mu_T = 1, packing 1) at this scale against the
+    paper's slug, mean over YADE and LIGGGHTS (results/runs/<scale>/, the rigid report's scale
+    check): {'IT': I_T/I0 difference, 'ZY': (I_T^z - I_T^y)/I0 difference}, None if not run"""
+    from ..io import read_json
+    diffs = {"IT": [], "ZY": []}
+    for code in ("yade", "liggghts"):
+        s = [read_json(os.path.join(RESULTS, "runs", sc, f"{code}_rod3_a45_mu1_seed1",
+                                    "summary.json")) for sc in (scale, "paper")]
+        if not all(x and x.get("status") == "ok" for x in s):
+            continue
+        diffs["IT"].append(s[0]["IT_over_I0"] - s[1]["IT_over_I0"])
+        diffs["ZY"].append((s[0]["IT_z_over_I0"] - s[0]["IT_y_over_I0"])
+                           - (s[1]["IT_z_over_I0"] - s[1]["IT_y_over_I0"]))
+    return {k: float(np.mean(v)) for k, v in diffs.items()} if diffs["IT"] else None
+
+
+def bonded_spread(d: pd.DataFrame) -> dict:
+    """("bonded", code, quantity) -> the largest sample std over packings 1-3 among the eps_f
+    at which a plastic code ran all three at vbar0 = 0.226 (fracture.SPREAD_EPS_F); a code
+    without its own (YADE part-way) takes the plugin's"""
+    out = {}
+    if not len(d) or "seed" not in d:
+        return out
+    p = at_vbar0(d[(d.failure == "plastic") & (d.status == "ok")], VBAR0[-1], "rod3")
+    for code, g in p.groupby("code"):
+        for q in Q:
+            sd = [x[q].std(ddof=1) for _, x in g.groupby("eps_f") if x.seed.nunique() >= 3]
+            if sd:
+                out[("bonded", code, q)] = float(max(sd))
+    for q in Q:
+        if ("bonded", "lammps", q) in out:
+            out.setdefault(("bonded", "yade", q), out[("bonded", "lammps", q)])
+    return out
+
+
+def spread_source(scale: str = TABLE_SCALE) -> str:
+    """the words for where the bonded scene's seed spread came from (seed_spread)"""
+    return ("the plastic rods at vbar0 = 0.226 on packings 1-3 (the largest spread among "
+            f"eps_f = {', '.join(f'{100 * e:g}%' for e in SPREAD_EPS_F)}; the plugin's "
+            "stands in for YADE's where YADE's packings 2-3 have not run)" if scale != "smoke"
+            else "the brittle bonded rods at vbar0 = 0.226 (results/error_vs_runtime)")
 
 
 def limits_table(df, shape) -> pd.DataFrame:
@@ -238,7 +296,7 @@ def cross_code(df, shape, spread) -> pd.DataFrame:
                     sb = spread.get((key, "lammps", q))   # LAMMPS' bonded spread as proxy
                 noise = (NOISE_K * math.hypot(sa, sb) if sa is not None and sb is not None
                          else float("nan"))
-                src = ("bonded rods, t_e/40" if key == "bonded" else
+                src = (f"bonded rods ({TABLE_SCALE}), t_e/40" if key == "bonded" else
                        f"rigid {shape}, t_e/10" if key == shape and failure == "rigid" else
                        f"rigid {shape} (proxy), t_e/10")
                 verdict = ("-" if not math.isfinite(noise) else
@@ -261,14 +319,18 @@ def write() -> str:
     import jinja2
     tables = {f: read(f) for f in ("fig9", "fig11", "figA1")}
     d9, d11, dA1 = (without_plugin_elastic(tables[f]) for f in ("fig9", "fig11", "figA1"))
-    spread = seed_spread()
+    spread = seed_spread(tables)
     r_cases, r_checks = readings_table()
     readings_md = readings(r_cases, r_checks)
-    study = fracture_scale.section(r_cases, spread)
+    # the conclusion's table is the figures' own reading in PLASTIC at the figures' scale:
+    # the study section's sentence for that pair would repeat it
+    skip = (fracture_scale._name(""), PLASTIC) if TABLE_SCALE == fracture_scale.SCALE else ()
+    study = fracture_scale.section(r_cases, spread, skip)
     budget = measured_budget(tables)
     two = two_lammps(tables)
     m = make_model(grain="rod3-bonded")
-    checks = paper_checks(d9, d11, dA1, spread, dA1_plugin=tables["figA1"])
+    checks = paper_checks(d9, d11, dA1, spread, dA1_plugin=tables["figA1"], plastic=PLASTIC,
+                          end_codes=END_CODES, where_run=WHERE_RUN)
     xc = {s: cross_code(d, s, spread) for s, d in (("rod3", d9), ("cube8", d11))}
     allx = pd.concat([x.assign(shape=s) for s, x in xc.items() if len(x)], ignore_index=True) \
         if any(len(x) for x in xc.values()) else pd.DataFrame()
@@ -295,7 +357,10 @@ def write() -> str:
         dt=BONDED_DT_OVER_TE, vbar0=VBAR0, eps_f=[f"{100 * e:g}%" for e in EPS_F],
         v0={s: [make_model(grain=s + "-bonded", vbar0=vb).v0 for vb in VBAR0] for s in SHAPES},
         E_b={s: make_model(grain=s + "-bonded").beam.E for s in SHAPES},
-        m=m, a1_v=A1_V_OVER_KN, noise_k=NOISE_K, why=WHY,
+        m=m, a1_v=A1_V_OVER_KN, noise_k=NOISE_K, why=WHY, scale=TABLE_SCALE,
+        spread_from=spread_source(), spread=spread, bias=scale_bias(),
+        n_packings=sorted({int(x) for x in d9.seed.dropna()}) if len(d9) and "seed" in d9
+        else [1],
         limits={s: _md(limits_table(d, s)) if len(d) else "(not run)"
                 for s, d in (("rod3", d9), ("cube8", d11))},
         plastic={s: _md(plastic_wide(d, s)) if len(d) else "(not run)"
@@ -317,7 +382,8 @@ def write() -> str:
         budget_liggghts=budget_md(measured_budget_limits(tables), "LIGGGHTS"),
         readings=readings_md[0], readings_note=readings_md[1], study=study,
         conclusion=conclusion_md(checks, r_cases, r_checks, _rigid_at(d9, RIGID_REF_V0),
-                                study["frame"], study["conclusion"]),
+                                study["frame"], study["conclusion"], scale=TABLE_SCALE,
+                                plastic=PLASTIC_WORDS),
         budget_note=budget_note(budget),
         not_measured=energy.NOT_MEASURED,
         n_agree=int((checks.verdict == "agrees").sum()) if len(checks) else 0,

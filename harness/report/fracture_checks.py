@@ -10,7 +10,7 @@ import pandas as pd
 
 from ..model import paper
 from ..model.specs import with_reading_columns
-from ..run.codes import NAMES
+from ..run.codes import CONNECTOR_NAMES, NAMES
 from .figures_fracture import who
 from ..studies.fracture import EPS_F, VBAR0
 
@@ -71,22 +71,27 @@ def codes_used(pairs) -> str:
 
 class Checks:
     """the rows of the table, and the fragmentation trend between a scene's two ends;
-    plastic: the code whose plastic connectors the figures' curves are (YADE; the LAMMPS
-    plugin under a reading YADE cannot run), end_codes: the codes a verdict needs"""
+    plastic: the code whose plastic connectors the verdicts read (the report's PLASTIC),
+    end_codes: the codes a verdict needs, where_run: those beside them where both ends ran"""
 
-    def __init__(self, spread, plastic="yade", end_codes=END_CODES):
+    def __init__(self, spread, plastic="yade", end_codes=END_CODES,
+                 where_run=END_CODES_WHERE_RUN):
         self.spread, self.rows = spread or {}, []
         self.plastic, self.end_codes = plastic, tuple(end_codes)
+        self.where_run = tuple(c for c in where_run if c not in self.end_codes)
+        self.default_codes = ", ".join(_END_NAMES[c] for c in
+                                       dict.fromkeys((plastic,) + self.end_codes))
 
     def add(self, statement, ours, agrees, criterion, pairs=None, codes=""):
         """the codes the conclusion names for the statement: those of ``pairs``, the (vbar0,
         code) pairs of a trend between the limits (end_pairs), or ``codes`` ('' for its
         default, fracture_conclusion._codes)"""
-        self.rows.append({"paper": statement, "here (smoke scale)": ours,
+        self.rows.append({"paper": statement, "here": ours,
                           "criterion": criterion,
                           "verdict": "not resolved" if agrees is None else
                           ("agrees" if agrees else "differs"),
-                          "codes_used": codes_used(pairs) if pairs else codes})
+                          "codes_used": codes_used(pairs) if pairs else
+                          codes or self.default_codes})
 
     @staticmethod
     def ends(d, shape, vb, code, q):
@@ -98,9 +103,9 @@ class Checks:
 
     def end_pairs(self, d, shape, vbs, qs):
         """(vbar0, code) of the pairs a trend compares: end_codes at every vbar0, and
-        END_CODES_WHERE_RUN where both ends of every quantity qs ran"""
+        where_run where both ends of every quantity qs ran"""
         out = [(vb, c) for vb in vbs for c in self.end_codes]
-        out += [(vb, c) for vb in vbs for c in END_CODES_WHERE_RUN
+        out += [(vb, c) for vb in vbs for c in self.where_run
                 if np.isfinite([Checks.ends(d, shape, vb, c, q) for q in qs]).all()]
         return out
 
@@ -222,6 +227,7 @@ def a1_checks(c: Checks, dA1, series="lammps") -> None:
     ok = dA1[dA1.status == "ok"]
     el = ok[(ok.failure == "elastic") & (who(ok) == series)]
     tag = "" if series == "lammps" else f" [{series}]"
+    codes = CONNECTOR_NAMES["bpm" if series == "lammps" else "plugin"]
 
     def a1(kb, r):
         x = el[np.isclose(el.Kb_bar, kb) & np.isclose(el.dp_over_db, r)]
@@ -230,7 +236,8 @@ def a1_checks(c: Checks, dA1, series="lammps") -> None:
     v = a1(10.0, 1.0)
     c.add(paper.RIGID_LIMIT_A1.split(";")[0] + tag,
           f"{v:.4f} against rigid {rig:.4f} ({100 * (v / rig - 1):+.1f}%)",
-          bool(abs(v / rig - 1) <= 0.05) if math.isfinite(v) else None, "within 5%")
+          bool(abs(v / rig - 1) <= 0.05) if math.isfinite(v) else None, "within 5%",
+          codes=codes)
     # one realisation each: a difference within the rods' seed-spread noise gets no verdict
     nz = c.noise("rod3", "IT_z_minus_y_over_I0")
 
@@ -240,7 +247,8 @@ def a1_checks(c: Checks, dA1, series="lammps") -> None:
     c.add("appendix: (I_T^z - I_T^y)/I0 rises with Kb_bar" + tag,
           f"d_p/d_b = 1: Kb_bar 1 {a1(1, 1):.4f}, 10 {a1(10, 1):.4f}, 100 {a1(100, 1):.4f} "
           "(nan: that run was unstable)", beyond(rise),
-          f"Kb_bar 100 above 10 by more than the noise {nz:.4f} I0 (within it: not resolved)")
+          f"Kb_bar 100 above 10 by more than the noise {nz:.4f} I0 (within it: not resolved)",
+          codes=codes)
     fall = [a1(10, r) for r in (1, 2, 4)]
     steps = [beyond(b - a) for a, b in zip(fall, fall[1:])]
     overall = beyond(fall[0] - fall[-1])
@@ -248,15 +256,16 @@ def a1_checks(c: Checks, dA1, series="lammps") -> None:
           "Kb_bar 10: " + ", ".join(f"{x:.4f}" for x in fall) + " at d_p/d_b 1, 2, 4",
           None if overall is None else bool(overall and True not in steps),
           f"from d_p/d_b 1 to 4 by more than the noise {nz:.4f} I0, no step rising by more "
-          "(within it: not resolved)")
+          "(within it: not resolved)", codes=codes)
 
 
 def paper_checks(d9, d11, dA1, spread=None, dA1_plugin=None, plastic="yade",
-                 end_codes=END_CODES) -> pd.DataFrame:
+                 end_codes=END_CODES, where_run=END_CODES_WHERE_RUN) -> pd.DataFrame:
     """each statement of section 4.2 / the appendix: ours, with the criterion of 'agrees';
     a trend smaller than the seed-spread noise everywhere gets no verdict; dA1_plugin: Fig.
-    A1 with the plugin's rows, checked again in that series; plastic, end_codes: Checks'"""
-    c = Checks(spread, plastic, end_codes)
+    A1 with the plugin's rows, checked again in that series; plastic, end_codes, where_run:
+    Checks'"""
+    c = Checks(spread, plastic, end_codes, where_run)
     if len(d9):
         rod_checks(c, d9)
     if len(d11):

@@ -102,16 +102,18 @@ def _at_study(study: pd.DataFrame | None, readings: list, smoke: dict | None = N
     return text
 
 
-def summary(t: pd.DataFrame, r, rt, rigid_100, study: pd.DataFrame | None = None) -> list:
+def summary(t: pd.DataFrame, r, rt, rigid_100, study: pd.DataFrame | None = None,
+            scale: str = "study", plastic: str = "the LAMMPS plugin") -> list:
     """the conclusion's sentences, from the verdicts; r: the readings study's cases, rt: its
     statements judged, rigid_100: the rigid rods' I_T/I0 at 100 m/s (Fig. 9's reference);
-    study: the same statements judged on the study slug (fracture_scale.checks)"""
+    study: the same statements judged on the study slug (fracture_scale.checks); scale,
+    plastic: the figures' scale and the plastic connector their verdicts read"""
     fig = t[FIGURES]
     out = [f"The figures (section 4.1's velocity unit, a plastic hinge per mode, the contact "
-           f"replaced by the connector; YADE and the LAMMPS plugin agree) reproduce "
+           f"replaced by the connector; {plastic}) reproduce "
            f"{int((fig == 'agrees').sum())} of the {int((fig != 'not resolved').sum())} "
-           f"statements resolved at the smoke scale ({int((fig == 'not resolved').sum())} "
-           f"more are within its noise)."]
+           f"statements resolved at the {scale} scale ({int((fig == 'not resolved').sum())} "
+           f"more are within its noise or lack runs)."]
     if rt is None or not len(rt):
         return out + ["The readings study has not run (`make readings`)."]
     b41 = rt[(rt["vbar0 unit"] == "yield") & (rt.statement == "psi ~30% at eps_f = 200%")]
@@ -161,8 +163,9 @@ def summary(t: pd.DataFrame, r, rt, rigid_100, study: pd.DataFrame | None = None
 
 
 def markdown(checks: pd.DataFrame, r, rt, rigid_100: float,
-             study: pd.DataFrame | None = None, more: list = ()) -> str:
-    """more: sentences added at the end (the study scale's: fracture_scale.verdict_line)"""
+             study: pd.DataFrame | None = None, more: list = (), **words) -> str:
+    """more: sentences added at the end (the study scale's: fracture_scale.verdict_line);
+    words: summary's scale and plastic"""
     t = table(checks, rt)
-    return _md(t) + "\n\n" + "\n".join(f"- {s}" for s in summary(t, r, rt, rigid_100, study)
-                                        + list(more))
+    return _md(t) + "\n\n" + "\n".join(f"- {s}" for s in summary(t, r, rt, rigid_100, study,
+                                                                  **words) + list(more))

@@ -11,6 +11,7 @@ import numpy as np
 import pandas as pd
 
 from ..io import RESULTS, read_table
+from ..studies.fracture import table_path
 from ..model.params import make_model
 from ..run.codes import CONNECTOR_NAMES
 from . import fracture_checks
@@ -25,11 +26,11 @@ FIGS = {"fig9": "rod3", "fig11": "cube8"}
 
 
 def tables() -> pd.DataFrame:
-    """every reading's table at the study scale, the default's (results/<fig>/study/) first,
+    """every reading's table at the study scale, the default's (the committed figure's) first,
     one frame ('figure' and 'reading', the folder's tag, '' for the default, added)"""
     out = []
     for fig in FIGS:
-        own = os.path.join(RESULTS, fig, SCALE, fig + ".csv")
+        own = table_path(fig, SCALE)   # the committed figure's, at the study scale
         for path in [own] * os.path.exists(own) + sorted(
                 glob.glob(os.path.join(RESULTS, fig, SCALE, "*", fig + ".csv"))):
             d = pd.read_csv(path)
@@ -187,11 +188,14 @@ PLASTIC_IN = {"lammps": "the LAMMPS plugin (its limits in LAMMPS bpm and LIGGGHT
               "yade": "YADE (its limits in YADE)"}
 
 
-def verdict_line(f: pd.DataFrame) -> list:
+def verdict_line(f: pd.DataFrame, skip: tuple = ()) -> list:
     """the conclusion's sentence per reading and plastic code: how many of the figures'
-    statements the study slug reproduces under it, which not"""
+    statements the study slug reproduces under it, which not; skip: the (reading, code) the
+    conclusion's table gives already"""
     out = []
     for (name, code), g in f.groupby(["reading", "plastic"], sort=False):
+        if (name, code) == skip:
+            continue
         res = g[g.verdict != "not resolved"]
         head = (f"The figures' statements on the study slug (1,750 grains) under {name}, "
                 f"every vbar0, in {PLASTIC_IN[code]}: ")
@@ -206,9 +210,10 @@ def verdict_line(f: pd.DataFrame) -> list:
     return out
 
 
-def section(r: pd.DataFrame | None, spread: dict | None = None) -> dict:
+def section(r: pd.DataFrame | None, spread: dict | None = None, skip: tuple = ()) -> dict:
     """the template's values: 'table', 'checks', 'figures', 'notes' (sentences), 'counts';
-    'frame': the psi statements judged, 'conclusion': sentences (for the conclusion)"""
+    'frame': the psi statements judged, 'conclusion': sentences (for the conclusion, less
+    verdict_line's skip)"""
     d = tables()
     if not len(d):
         return {"table": "(no study-scale sweep under another reading yet)", "checks": "",
@@ -227,7 +232,8 @@ def section(r: pd.DataFrame | None, spread: dict | None = None) -> dict:
             "notes": summary(d, t, x),
             "figures": _md(f.drop(columns="codes_used").assign(
                 plastic=f.plastic.map(PLASTIC_NAME))) if len(f) else "",
-            "counts": counts, "frame": t, "conclusion": verdict_line(f) if len(f) else [],
+            "counts": counts, "frame": t,
+            "conclusion": verdict_line(f, skip) if len(f) else [],
             "step_gap": step_gap()}
 
 
@@ -268,7 +274,7 @@ def _span(x: pd.Series) -> str:
 def cross_codes(d: pd.DataFrame, spread: dict) -> pd.DataFrame:
     """YADE against the LAMMPS plugin (and the limits' pairs) on the study slug under the
     figures' own reading, case by case where both ran (fracture.cross_code; the noise is the
-    smoke slug's seed spread, as the figures' checks take it)"""
+    figures' seed spread, as their checks take it)"""
     from .fracture import cross_code, without_plugin_elastic
     out = [cross_code(without_plugin_elastic(d[(d.figure == fig) & (d.reading == "")]),
                       shape, spread).assign(grain=shape)
@@ -294,7 +300,7 @@ def figure_checks(d: pd.DataFrame, spread: dict) -> pd.DataFrame:
     tables, the reading in each row, judged in each plastic code that ran on its own rows
     (column plastic: the LAMMPS plugin first, the most complete, then YADE where it is not
     refused) with that code's limits: a code part-way through its cases gives no result where
-    it lacks them, not another code's; the noise is the smoke scale's seed spread (spread)"""
+    it lacks them, not another code's; the noise is the figures' seed spread (spread)"""
     from .fracture import without_plugin_elastic
     from .fracture_checks import paper_checks
     out = []
@@ -310,6 +316,5 @@ def figure_checks(d: pd.DataFrame, spread: dict) -> pd.DataFrame:
         for code in [c for c in ("lammps", "yade") if (ok.code == c).any()]:
             c = paper_checks(parts["fig9"], parts["fig11"], pd.DataFrame(), spread,
                              plastic=code, end_codes=(code,))
-            out.append(c.rename(columns={"here (smoke scale)": "here"})
-                       .assign(reading=_name(tag), plastic=code))
+            out.append(c.assign(reading=_name(tag), plastic=code))
     return pd.concat(out, ignore_index=True) if out else pd.DataFrame()

@@ -1,7 +1,11 @@
 """Grains that fracture (section 4 and the appendix): the cases of Figs. 9, 11, 12 and A1, their
 tables and figures -> results/fig9, fig11, fig12, figA1.
 
-    python -m harness fracture fig9 fig11 fig12 figA1 [--scale smoke] [--jobs N]
+    python -m harness fracture fig9 fig11 fig12 figA1 [--scale smoke|study|paper] [--jobs N]
+
+Each figure's committed scale (results/<fig>/) is the default: the study slug for Figs. 9, 11,
+12, the smoke slug for Fig. A1 (TABLE_SCALE, FIG_SCALE); another scale goes to
+results/<fig>/<scale>/ (results/fig9/smoke/: the CI case).
 
 Figs. 9 and 11 (rods Phi = 3, cubes n = 8; 45 deg target, mu_T = 1): I_T/I0 and psi against the
 plastic failure strain eps_f, at three impact velocities vbar0 = v0 / sqrt(Y_b/rho_p). The paper
@@ -85,9 +89,16 @@ def connector(c: sweep.Case) -> str:
 # the paper's rigid reference in Fig. 9a: its rigid grains were run at 100 m/s (section 3; it
 # treats them as independent of v0), ours at each vbar0's v0 as well
 RIGID_REF_V0 = 100.0
-# the scale of the committed Figs. 9, 11, 12, A1 (results/<fig>/): others go to
-# results/<fig>/<scale>/ (the study scale's sweep runs there until it is complete)
-TABLE_SCALE = "smoke"
+# the scale of the committed Figs. 9, 11, 12 (results/<fig>/): the study slug (1,750 grains,
+# packings 1-3 at three eps_f); others go to results/<fig>/<scale>/ (smoke: the CI case).
+# Fig. A1 stays at the smoke scale (FIG_SCALE): its 24 LAMMPS points at 100 m/s-equivalent
+TABLE_SCALE = "study"
+FIG_SCALE = {"figA1": "smoke"}
+
+
+def table_scale(fig: str) -> str:
+    """the scale of a committed figure (results/<fig>/<fig>.csv)"""
+    return FIG_SCALE.get(fig, TABLE_SCALE)
 # above the smoke scale, the plastic rows at vbar0 = 0.226 on two more packings at three eps_f
 # (the seed spread of the connectors' own results)
 SPREAD_SEEDS = (2, 3)
@@ -377,13 +388,14 @@ def _cases_and_summaries(fig: str, a):
     return cases, run_cases(cases, a.jobs, progress=lambda s: print(s, flush=True))
 
 
-def table_path(fig: str, scale: str = TABLE_SCALE, out: bool = False,
+def table_path(fig: str, scale: str | None = None, out: bool = False,
                reading: tuple = ()) -> str:
     """a fracture figure's table: results/<fig>/<fig>.csv at the committed figures' scale and
     reading, results/<fig>/<scale>/<fig>.csv at another scale (a study-scale sweep in
     progress), results/<fig>/<scale>/<reading>/<fig>.csv under another reading; out: where a
-    regenerated one is written (io.out_path)"""
-    parts = (fig,) if scale == TABLE_SCALE and not reading else (fig, scale)
+    regenerated one is written (io.out_path); scale None: the committed figure's"""
+    scale = scale or table_scale(fig)
+    parts = (fig,) if scale == table_scale(fig) and not reading else (fig, scale)
     parts += (reading_tag(reading),) if reading else ()
     return os.path.join(out_path(*parts) if out else os.path.join(RESULTS, *parts), f"{fig}.csv")
 
@@ -399,7 +411,9 @@ def committed(fig: str, scale: str, reading: tuple = ()) -> pd.DataFrame:
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("figures", nargs="+", choices=sorted(FIGURE_CASES))
-    ap.add_argument("--scale", default="smoke", choices=SCALE_NAMES)
+    ap.add_argument("--scale", choices=SCALE_NAMES,
+                    help="default: each figure's committed scale (table_scale: the study "
+                         "scale, Fig. A1 smoke)")
     ap.add_argument("--jobs", type=int, default=1)
     ap.add_argument("--cached-only", action="store_true",
                     help="tables and figures from the finished cases only (a sweep in progress)")
@@ -432,7 +446,9 @@ def main(argv=None) -> int:
     if a.codes and a.rerun_codes:
         ap.error("--codes adds missing cases, --rerun-codes replaces rows: give one")
     from ..report.figures_fracture import plot_a1, plot_eps_f
+    scale = a.scale
     for fig in a.figures:
+        a.scale = scale or table_scale(fig)
         out = os.path.dirname(table_path(fig, a.scale, out=True, reading=a.reading))
         os.makedirs(out, exist_ok=True)
         if a.from_table:
