@@ -358,3 +358,36 @@ def test_study_cross_codes_pair_the_two_plastic_codes_case_by_case():
     row = pl[pl.grains == "plastic 0.1%"].iloc[0]
     assert row.codes == "lammps - yade" and np.isclose(row.difference, -0.1)
     assert row.verdict == "outside noise"                 # 0.1 > 2 sqrt(2) 0.01
+
+
+def test_committed_figures_and_other_scales_have_their_own_tables():
+    """Figs. 9, 11, 12 are committed at the study scale, Fig. A1 at the smoke scale: each at
+    results/<fig>/<fig>.csv, any other scale under results/<fig>/<scale>/"""
+    from harness.studies import fracture
+    assert fracture.table_scale("fig9") == fracture.table_scale("fig12") == "study"
+    assert fracture.table_scale("figA1") == "smoke"
+    assert fracture.table_path("fig9").endswith("results/fig9/fig9.csv")
+    assert fracture.table_path("fig9", "study") == fracture.table_path("fig9")
+    assert fracture.table_path("fig9", "smoke").endswith("results/fig9/smoke/fig9.csv")
+    assert fracture.table_path("figA1", "smoke").endswith("results/figA1/figA1.csv")
+    assert fracture.table_path("figA1", "study").endswith("results/figA1/study/figA1.csv")
+
+
+def test_bonded_spread_is_the_largest_sample_std_over_three_packings():
+    """the study scale's bonded noise: per plastic code and quantity, the sample std (ddof 1)
+    over packings 1-3 at each eps_f where all three ran, the largest of them; an eps_f with
+    fewer packings is left out, and a code without its own (YADE) takes the plugin's"""
+    v0 = v0_of("rod3", VBAR0[-1])
+    rows = []
+    for e, vals in ((0.001, (0.30, 0.32, 0.34)), (0.01, (0.05, 0.06, 0.07)),
+                    (0.1, (0.0, 0.0, 0.9))):     # the last: packing 3 missing below
+        for seed, x in zip((1, 2, 3), vals):
+            if e == 0.1 and seed == 3:
+                continue
+            rows.append({"code": "lammps", "failure": "plastic", "status": "ok", "v0": v0,
+                         "eps_f": e, "seed": seed, "IT_over_I0": 0.8 + x / 10,
+                         "IT_z_minus_y_over_I0": 0.4, "psi": x})
+    s = rf.bonded_spread(pd.DataFrame(rows))
+    assert abs(s[("bonded", "lammps", "psi")] - 0.02) < 1e-12   # std of 0.30, 0.32, 0.34
+    assert abs(s[("bonded", "lammps", "IT_over_I0")] - 0.002) < 1e-12
+    assert s[("bonded", "yade", "psi")] == s[("bonded", "lammps", "psi")]
