@@ -56,3 +56,13 @@ def test_the_cost_of_a_case_is_the_median_of_its_kind(tmp_path, monkeypatch):
     assert catalogue.estimate(fast, index) == 200.0
     assert catalogue.estimate(slow, index) == 900.0
     assert catalogue.estimate(low, index) is None
+
+
+def test_the_default_scale_is_the_make_targets():
+    """`python -m harness cases STUDY` lists what `make STUDY` would run: the paper's slug for
+    Figs. 5-8, the fracture figures' committed scale, smoke for the other studies"""
+    from harness.studies import sweep
+    assert catalogue.default_scale("fig6") == sweep.DEFAULT_SCALE == "paper"
+    assert catalogue.default_scale("fig9") == catalogue.default_scale("fig12") == "study"
+    assert catalogue.default_scale("figA1") == "smoke"
+    assert catalogue.default_scale("readings") == "smoke"

@@ -4,9 +4,12 @@ and BONDED_VARIANTS, error_runtime.SCENES), and where each stands: cached (a sum
 key), stale (a summary whose key no longer matches: it would run again) or not run, and what
 the cases still to run would cost (estimate()).
 
-    python -m harness cases fig9 [--scale study]       one line per case
-    python -m harness cases fig6 --scale paper --seeds 1 2 3 --summary
-    python -m harness cases fig9 --scale study --reading vbar0_unit=contact
+    python -m harness cases fig9 [--scale smoke]       one line per case
+    python -m harness cases fig6 --seeds 1 2 3 --summary
+    python -m harness cases fig9 --reading vbar0_unit=contact
+
+The default scale is the one the study's make target runs (default_scale): the paper's slug
+for Figs. 5-8, each fracture figure's committed scale (study; Fig. A1 smoke), smoke otherwise.
 """
 from __future__ import annotations
 
@@ -36,6 +39,17 @@ def studies(seeds=(1,), reading=()) -> Dict[str, Callable]:
             "readings": readings.cases,
             "stability": lambda sc: stability.cases(grains=sweep.RIGID)[0],   # its own scale
             "error-vs-runtime": lambda sc: error_runtime.cases((sc,))}
+
+
+def default_scale(study: str) -> str:
+    """the scale `make <study>` runs: sweep.DEFAULT_SCALE for Figs. 5-8, the committed scale of
+    a fracture figure (fracture.table_scale), smoke for the other studies"""
+    from . import fracture, sweep
+    if study in sweep.FIGURE_CASES:
+        return sweep.DEFAULT_SCALE
+    if study in fracture.FIGURE_CASES:
+        return fracture.table_scale(study)
+    return "smoke"
 
 
 def state(case) -> str:
@@ -127,7 +141,8 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(prog="python -m harness cases",
                                  description=__doc__.splitlines()[0])
     ap.add_argument("study", choices=names)
-    ap.add_argument("--scale", default="smoke", choices=SCALE_NAMES)
+    ap.add_argument("--scale", choices=SCALE_NAMES,
+                    help="default: the scale the study's make target runs (default_scale)")
     ap.add_argument("--seeds", type=int, nargs="+", default=[1],
                     help="packings of Figs. 5-8's mu_T = 1 cases (default: 1)")
     ap.add_argument("--reading", default="", metavar="NAME=VALUE[,NAME=VALUE]",
@@ -139,6 +154,7 @@ def main(argv=None) -> int:
         reading = parse_reading(a.reading)
     except ParameterError as exc:
         ap.error(str(exc))
+    a.scale = a.scale or default_scale(a.study)
     got = rows(a.study, a.scale, tuple(a.seeds), reading)
     if not a.summary:
         for r in got:
