@@ -309,6 +309,48 @@ def cross_code(df, shape, spread) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
+def fragmentation_words(d9: pd.DataFrame) -> dict:
+    """the numbers "Where we differ" quotes, from the rods' table: where the plugin's psi at
+    vbar0 = 0.226 passes 30% (log-interpolated in eps_f) and the hinge-length factor n that
+    would move it to 200%; the brittle limits' I_T/I0 (LAMMPS, LIGGGHTS) and the rigid rods'
+    at the same v0s; the relative fall of (I_T^z - I_T^y)/I0 from the elastic to the brittle
+    limit (LAMMPS); the brittle limits' loss of I_T/I0 against the rigid rods (cost) and
+    their psi"""
+    out = {"eps_30": None, "n_hinge": None, "brittle_it": "-", "rigid_it": "-", "zy_fall": "-",
+           "cost": "-", "brittle_psi": "-"}
+    if not len(d9):
+        return out
+    ok = d9[d9.status == "ok"]
+    p = at_vbar0(ok[(ok.failure == "plastic") & (ok.code == "lammps") & (ok.seed == 1)],
+                 VBAR0[-1], "rod3").sort_values("eps_f")
+    for (e0, p0), (e1, p1) in zip(zip(p.eps_f, p.psi), list(zip(p.eps_f, p.psi))[1:]):
+        if p0 >= 0.3 > p1:
+            out["eps_30"] = float(math.exp(math.log(e0) + (p0 - 0.3) / (p0 - p1)
+                                           * (math.log(e1) - math.log(e0))))
+            out["n_hinge"] = max(EPS_F) / out["eps_30"]
+            break
+
+    def span(x):
+        x = x.dropna()
+        return f"{x.min():.3f}-{x.max():.3f}" if len(x) else "-"
+    br = ok[(ok.failure == "brittle") & ok.code.isin(("lammps", "liggghts"))]
+    out["brittle_it"] = span(br.IT_over_I0)
+    out["rigid_it"] = span(ok[(ok.failure == "rigid") & ok.v0.isin(br.v0)].IT_over_I0)
+    cost = [100 * (1 - b.IT_over_I0 / r.IT_over_I0.mean()) for _, b in br.iterrows()
+            for r in [ok[(ok.failure == "rigid") & np.isclose(ok.v0, b.v0)]] if len(r)]
+    out["cost"] = f"{min(cost):.1f}-{max(cost):.1f}%" if cost else "-"
+    out["brittle_psi"] = (f"{100 * br.psi.min():.0f}-{100 * br.psi.max():.0f}%" if len(br)
+                          else "-")
+    el = ok[(ok.failure == "elastic") & (ok.code == "lammps") & (who(ok) == "lammps")]
+    bl = br[br.code == "lammps"]
+    if len(el) and len(bl):
+        falls = [1 - b.IT_z_minus_y_over_I0 / e.IT_z_minus_y_over_I0.iloc[0]
+                 for _, b in bl.iterrows() for e in [el[np.isclose(el.v0, b.v0)]] if len(e)]
+        if falls:
+            out["zy_fall"] = f"{100 * min(falls):.0f}-{100 * max(falls):.0f}%"
+    return out
+
+
 def _rigid_at(d: pd.DataFrame, v0: float) -> float:
     """the rigid grains' I_T/I0 at v0, the mean over the codes that ran them"""
     r = d[(d.failure == "rigid") & (d.status == "ok") & np.isclose(d.v0, v0)] if len(d) else d
@@ -359,6 +401,7 @@ def write() -> str:
         E_b={s: make_model(grain=s + "-bonded").beam.E for s in SHAPES},
         m=m, a1_v=A1_V_OVER_KN, noise_k=NOISE_K, why=WHY, scale=TABLE_SCALE,
         spread_from=spread_source(), spread=spread, bias=scale_bias(),
+        frag=fragmentation_words(d9),
         n_packings=sorted({int(x) for x in d9.seed.dropna()}) if len(d9) and "seed" in d9
         else [1],
         limits={s: _md(limits_table(d, s)) if len(d) else "(not run)"
