@@ -42,20 +42,17 @@ WHY = {
     "brittle": "the same springs (measured to 1e-9 in both, make bond-checks) and the same "
                "linear-sum failure rule at the same yield levels; left: leap-frog (YADE) "
                "against velocity Verlet (LAMMPS), the plate as two facets against a block "
-               "region, and the chaos of the slug. The bonded scene's seed spread was "
-               "measured at vbar0 = 0.226, where psi is 99-100%: a fully broken slug scatters "
-               "less than a partly broken one, so at the lower vbar0 it understates the noise, "
-               "and YADE's own step error on that scene (0.002-0.006 I0 between t_e/20 and "
-               "t_e/160, results/error_vs_runtime) is larger than it: the brittle differences "
-               "flagged outside noise (0.002-0.004 I0 in I_T/I0, 1.1 points of psi at 0.170, "
-               "0.012 in (I_T^z - I_T^y)/I0 at 0.113) are within that step error",
+               "region, and the chaos of the slug. YADE's own step error on the brittle "
+               "bonded scene (0.002-0.006 I0 between t_e/20 and t_e/160 on the smoke slug, "
+               "results/error_vs_runtime) is of the size of the noise: a brittle difference "
+               "just outside it is within that step error (on the smoke slug every one was)",
     "elastic": "YADE's CohFrictPhys moments gain energy at finite rotations "
-               "(yade_scripts/bond_rod_vibration.py, tests/test_bonded.py): YADE's elastic "
-               "runs that pass the watch still carry some of that drift; LAMMPS' is the "
-               "elastic limit of the figures",
+               "(yade_scripts/bond_rod_vibration.py, tests/test_bonded.py): its elastic limit "
+               "is refused in slugs (the smoke slug's runs that passed the watch still carried "
+               "some of that drift); LAMMPS' and LIGGGHTS' are the elastic limit of the figures",
     "rigid": "YADE clumps against LIGGGHTS fix rigid on the same packing: the rigid-grain "
-             "report (results/report.md) finds them within noise at the study scale; here a "
-             "single smoke packing, so one realisation of the chaos each",
+             "report (results/report_study.md) finds them within noise at the study scale; "
+             "here a single packing at the bonded step, so one realisation of the chaos each",
 }
 
 
