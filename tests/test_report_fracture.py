@@ -391,3 +391,25 @@ def test_bonded_spread_is_the_largest_sample_std_over_three_packings():
     assert abs(s[("bonded", "lammps", "psi")] - 0.02) < 1e-12   # std of 0.30, 0.32, 0.34
     assert abs(s[("bonded", "lammps", "IT_over_I0")] - 0.002) < 1e-12
     assert s[("bonded", "yade", "psi")] == s[("bonded", "lammps", "psi")]
+
+
+def test_fig_a1_is_judged_against_its_own_slugs_noise():
+    """Fig. A1 (smoke slug) beside Figs. 9, 11 (study slug): its trends take a1_spread, the
+    seed spread of its own scale; a rise of 0.03 I0 with Kb_bar is beyond a 0.005 noise
+    (2 sqrt2 s with s = 0.0018) and within a 0.06 one (s = 0.021)"""
+    rows = [{"code": "lammps", "connector": "bpm", "failure": "elastic", "status": "ok",
+             "Kb_bar": kb, "dp_over_db": r, "IT_z_minus_y_over_I0": 0.43 + 0.03 * (kb == 100),
+             "IT_over_I0": 0.8} for kb in (1.0, 10.0, 100.0) for r in (1.0, 2.0, 4.0)]
+    rows.append({"code": "liggghts", "connector": "", "failure": "rigid", "status": "ok",
+                 "Kb_bar": np.nan, "dp_over_db": np.nan, "IT_z_minus_y_over_I0": 0.45,
+                 "IT_over_I0": 0.8})
+    a1 = pd.DataFrame(rows)
+    small = {("rod3", "yade", "IT_z_minus_y_over_I0"): 0.0018}
+    large = {("rod3", "yade", "IT_z_minus_y_over_I0"): 0.021}
+    key = "appendix: (I_T^z - I_T^y)/I0 rises with Kb_bar"
+
+    def verdict(**kw):
+        c = rf.paper_checks(pd.DataFrame(), pd.DataFrame(), a1, **kw)
+        return dict(zip(c.paper, c.verdict))[key]
+    assert verdict(spread=small) == "agrees"
+    assert verdict(spread=small, a1_spread=large) == "not resolved"

@@ -20,7 +20,7 @@ import pandas as pd
 
 from .figures_fracture import who
 from ..studies.fracture import (A1_V_OVER_KN, EPS_F, RIGID_REF_V0, SPREAD_EPS_F, TABLE_SCALE,
-                                VBAR0, table_path)
+                                VBAR0, table_path, table_scale)
 from .fracture_checks import NOISE_K, SHAPES, at_vbar0, paper_checks
 from .tables import md as _md
 from .fracture_conclusion import markdown as conclusion_md
@@ -368,8 +368,11 @@ def write() -> str:
     budget = measured_budget(tables)
     two = two_lammps(tables)
     m = make_model(grain="rod3-bonded")
+    a1_scale = table_scale("figA1")    # Fig. A1 on its own slug: that slug's noise
     checks = paper_checks(d9, d11, dA1, spread, dA1_plugin=tables["figA1"], plastic=PLASTIC,
-                          end_codes=END_CODES, where_run=WHERE_RUN)
+                          end_codes=END_CODES, where_run=WHERE_RUN,
+                          a1_spread=seed_spread(tables, a1_scale) if a1_scale != TABLE_SCALE
+                          else None)
     xc = {s: cross_code(d, s, spread) for s, d in (("rod3", d9), ("cube8", d11))}
     allx = pd.concat([x.assign(shape=s) for s, x in xc.items() if len(x)], ignore_index=True) \
         if any(len(x) for x in xc.values()) else pd.DataFrame()

@@ -260,12 +260,15 @@ def a1_checks(c: Checks, dA1, series="lammps") -> None:
 
 
 def paper_checks(d9, d11, dA1, spread=None, dA1_plugin=None, plastic="yade",
-                 end_codes=END_CODES, where_run=END_CODES_WHERE_RUN) -> pd.DataFrame:
+                 end_codes=END_CODES, where_run=END_CODES_WHERE_RUN,
+                 a1_spread=None) -> pd.DataFrame:
     """each statement of section 4.2 / the appendix: ours, with the criterion of 'agrees';
     a trend smaller than the seed-spread noise everywhere gets no verdict; dA1_plugin: Fig.
     A1 with the plugin's rows, checked again in that series; plastic, end_codes, where_run:
-    Checks'"""
+    Checks'; a1_spread: the seed spread at Fig. A1's own scale (default: spread)"""
     c = Checks(spread, plastic, end_codes, where_run)
+    a1 = Checks(spread if a1_spread is None else a1_spread, plastic, end_codes, where_run)
+    a1.rows = c.rows      # one table, Fig. A1 judged against its own slug's noise
     if len(d9):
         rod_checks(c, d9)
     if len(d11):
@@ -274,9 +277,9 @@ def paper_checks(d9, d11, dA1, spread=None, dA1_plugin=None, plastic="yade",
         if len(d):
             zy_checks(c, shape, d)
     if len(dA1):
-        a1_checks(c, dA1)
+        a1_checks(a1, dA1)
     if dA1_plugin is not None and len(dA1_plugin):
-        a1_checks(c, dA1_plugin, "lammps plugin")
+        a1_checks(a1, dA1_plugin, "lammps plugin")
     return pd.DataFrame(c.rows)
 
 
