@@ -93,7 +93,7 @@ scale-check: install
 ## grains that fracture (section 4): I_T/I0 and psi against eps_f, rods (fig9) and cubes
 ## (fig11), (I_T^z - I_T^y)/I0 of both (fig12), elastic connectors against d_p/d_b (figA1)
 ## -> results/fig9/ ... (YADE and LAMMPS plastic; brittle and elastic limits in the three codes;
-## rigid marked). `python -m harness cases fig9 --scale study`: what it would run
+## rigid marked; at the study scale: hours a figure). `python -m harness cases fig9`: what it would run
 fig9: install
 	$(FRACTURE) fig9
 
