@@ -333,8 +333,9 @@ def fragmentation_words(d9: pd.DataFrame) -> dict:
     br = ok[(ok.failure == "brittle") & ok.code.isin(("lammps", "liggghts"))]
     out["brittle_it"] = span(br.IT_over_I0)
     out["rigid_it"] = span(ok[(ok.failure == "rigid") & ok.v0.isin(br.v0)].IT_over_I0)
-    cost = [100 * (1 - b.IT_over_I0 / r.IT_over_I0.mean()) for _, b in br.iterrows()
-            for r in [ok[(ok.failure == "rigid") & np.isclose(ok.v0, b.v0)]] if len(r)]
+    rig = {v0: _rigid_at(ok, v0) for v0 in set(br.v0)}
+    cost = [100 * (1 - b.IT_over_I0 / rig[b.v0]) for _, b in br.iterrows()
+            if math.isfinite(rig[b.v0])]
     out["cost"] = f"{min(cost):.1f}-{max(cost):.1f}%" if cost else "-"
     out["brittle_psi"] = (f"{100 * br.psi.min():.0f}-{100 * br.psi.max():.0f}%" if len(br)
                           else "-")
