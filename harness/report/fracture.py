@@ -213,18 +213,25 @@ def bonded_spread(d: pd.DataFrame) -> dict:
             sd = [x[q].std(ddof=1) for _, x in g.groupby("eps_f") if x.seed.nunique() >= 3]
             if sd:
                 out[("bonded", code, q)] = float(max(sd))
+    out[("bonded", "own")] = tuple(sorted({k[1] for k in out}))
     for q in Q:
         if ("bonded", "lammps", q) in out:
             out.setdefault(("bonded", "yade", q), out[("bonded", "lammps", q)])
     return out
 
 
-def spread_source(scale: str = TABLE_SCALE) -> str:
-    """the words for where the bonded scene's seed spread came from (seed_spread)"""
+def spread_source(scale: str = TABLE_SCALE, spread: dict | None = None) -> str:
+    """the words for where the bonded scene's seed spread came from (seed_spread): which
+    plastic codes ran packings 1-3 themselves (bonded_spread records them)"""
+    if scale == "smoke":
+        return "the brittle bonded rods at vbar0 = 0.226 (results/error_vs_runtime)"
+    own = sorted((spread or {}).get(("bonded", "own"), ()))
+    names = {"lammps": "the plugin's", "yade": "YADE's"}
+    who = (" and ".join(names[c] for c in own) + " own" if len(own) > 1 else
+           "the plugin's, standing in for YADE's too" if own == ["lammps"] else
+           f"{names[own[0]]}" if own else "none run yet")
     return ("the plastic rods at vbar0 = 0.226 on packings 1-3 (the largest spread among "
-            f"eps_f = {', '.join(f'{100 * e:g}%' for e in SPREAD_EPS_F)}; the plugin's "
-            "stands in for YADE's where YADE's packings 2-3 have not run)" if scale != "smoke"
-            else "the brittle bonded rods at vbar0 = 0.226 (results/error_vs_runtime)")
+            f"eps_f = {', '.join(f'{100 * e:g}%' for e in SPREAD_EPS_F)}; {who})")
 
 
 def limits_table(df, shape) -> pd.DataFrame:
@@ -401,7 +408,7 @@ def write() -> str:
         v0={s: [make_model(grain=s + "-bonded", vbar0=vb).v0 for vb in VBAR0] for s in SHAPES},
         E_b={s: make_model(grain=s + "-bonded").beam.E for s in SHAPES},
         m=m, a1_v=A1_V_OVER_KN, noise_k=NOISE_K, why=WHY, scale=TABLE_SCALE,
-        spread_from=spread_source(), spread=spread, bias=scale_bias(),
+        spread_from=spread_source(TABLE_SCALE, spread), spread=spread, bias=scale_bias(),
         frag=fragmentation_words(d9),
         n_packings=sorted({int(x) for x in d9.seed.dropna()}) if len(d9) and "seed" in d9
         else [1],
