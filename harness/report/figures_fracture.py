@@ -92,9 +92,10 @@ def plot_eps_f(df: pd.DataFrame, shape: str, quantity: str, path: str, title: st
                         ax.plot([x] * len(d), f * d[q], mk, color=col, mfc="none", ms=8,
                                 label=f"{code} limits: brittle (left), elastic (right)")
             sp = spread[np.isclose(spread.v0, v0) & (spread.failure == "plastic")]
-            if len(sp):
-                ax.plot(pct * sp.eps_f, f * sp[q], "x", color=col, ms=6,
-                        label="plastic, packings 2 and 3 (seed spread)")
+            for code, g in sp.groupby("code"):     # x the plugin's, + YADE's
+                ax.plot(pct * g.eps_f, f * g[q], "+" if code == "yade" else "x", color=col,
+                        ms=7, label=f"{PLASTIC_NAME[code]} plastic, packings 2 and 3 "
+                                    "(seed spread)")
             r = at[at.failure == "rigid"]
             if q != "psi" and len(r):
                 ax.axhline(r[q].mean(), color=col, ls=":", lw=1,
