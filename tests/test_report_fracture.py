@@ -391,15 +391,15 @@ def test_bonded_spread_is_the_largest_sample_std_over_three_packings():
     assert abs(s[("bonded", "lammps", "psi")] - 0.02) < 1e-12   # std of 0.30, 0.32, 0.34
     assert abs(s[("bonded", "lammps", "IT_over_I0")] - 0.002) < 1e-12
     assert s[("bonded", "yade", "psi")] == s[("bonded", "lammps", "psi")]
-    assert s[("bonded", "own")] == ("lammps",)
-    assert "standing in for YADE's" in rf.spread_source("study", s)
+    assert sorted(rf.own_spreads(pd.DataFrame(rows))) == ["lammps"]
+    assert "standing in for YADE's" in rf.spread_source("study", pd.DataFrame(rows))
     # once YADE ran its own three packings, its noise is its own (std of 0.40, 0.44, 0.48)
     rows += [{**r, "code": "yade", "psi": 0.40 + 0.04 * (r["seed"] - 1)}
              for r in rows if r["eps_f"] == 0.001]
     s = rf.bonded_spread(pd.DataFrame(rows))
     assert abs(s[("bonded", "yade", "psi")] - 0.04) < 1e-12
-    assert s[("bonded", "own")] == ("lammps", "yade")
-    assert "YADE's own" in rf.spread_source("study", s)
+    assert sorted(rf.own_spreads(pd.DataFrame(rows))) == ["lammps", "yade"]
+    assert "YADE's own" in rf.spread_source("study", pd.DataFrame(rows))
 
 
 def test_fig_a1_is_judged_against_its_own_slugs_noise():

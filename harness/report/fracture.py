@@ -200,10 +200,9 @@ def scale_bias(scale: str = TABLE_SCALE) -> dict | None:
     return {k: float(np.mean(v)) for k, v in diffs.items()} if diffs["IT"] else None
 
 
-def bonded_spread(d: pd.DataFrame) -> dict:
-    """("bonded", code, quantity) -> the largest sample std over packings 1-3 among the eps_f
-    at which a plastic code ran all three at vbar0 = 0.226 (fracture.SPREAD_EPS_F); a code
-    without its own (YADE part-way) takes the plugin's"""
+def own_spreads(d: pd.DataFrame) -> dict:
+    """plastic code -> {quantity: the largest sample std over packings 1-3 among the eps_f at
+    which it ran all three at vbar0 = 0.226 (fracture.SPREAD_EPS_F)}; only codes that did"""
     out = {}
     if not len(d) or "seed" not in d:
         return out
@@ -212,26 +211,33 @@ def bonded_spread(d: pd.DataFrame) -> dict:
         for q in Q:
             sd = [x[q].std(ddof=1) for _, x in g.groupby("eps_f") if x.seed.nunique() >= 3]
             if sd:
-                out[("bonded", code, q)] = float(max(sd))
-    out[("bonded", "own")] = tuple(sorted({k[1] for k in out}))
-    for q in Q:
-        if ("bonded", "lammps", q) in out:
-            out.setdefault(("bonded", "yade", q), out[("bonded", "lammps", q)])
+                out.setdefault(code, {})[q] = float(max(sd))
     return out
 
 
-def spread_source(scale: str = TABLE_SCALE, spread: dict | None = None) -> str:
+def bonded_spread(d: pd.DataFrame) -> dict:
+    """("bonded", code, quantity) -> each plastic code's own spread (own_spreads); a code
+    without its own (YADE part-way) takes the plugin's"""
+    own = own_spreads(d)
+    own.setdefault("yade", own.get("lammps", {}))
+    return {("bonded", code, q): sd for code, qs in own.items() for q, sd in qs.items()}
+
+
+def spread_source(scale: str = TABLE_SCALE, d9: pd.DataFrame | None = None) -> str:
     """the words for where the bonded scene's seed spread came from (seed_spread): which
-    plastic codes ran packings 1-3 themselves (bonded_spread records them)"""
+    plastic codes ran packings 1-3 themselves (own_spreads of Fig. 9's table)"""
     if scale == "smoke":
         return "the brittle bonded rods at vbar0 = 0.226 (results/error_vs_runtime)"
-    own = sorted((spread or {}).get(("bonded", "own"), ()))
-    names = {"lammps": "the plugin's", "yade": "YADE's"}
-    who = (" and ".join(names[c] for c in own) + " own" if len(own) > 1 else
-           "the plugin's, standing in for YADE's too" if own == ["lammps"] else
-           f"{names[own[0]]}" if own else "none run yet")
+    own = sorted(own_spreads(d9 if d9 is not None else pd.DataFrame()))
+    if own == ["lammps", "yade"]:
+        who = "the plugin's and YADE's own"
+    elif own == ["lammps"]:
+        who = "the plugin's, standing in for YADE's too"
+    else:
+        who = " and ".join({"lammps": "the plugin's", "yade": "YADE's"}[c] for c in own)
     return ("the plastic rods at vbar0 = 0.226 on packings 1-3 (the largest spread among "
-            f"eps_f = {', '.join(f'{100 * e:g}%' for e in SPREAD_EPS_F)}; {who})")
+            f"eps_f = {', '.join(f'{100 * e:g}%' for e in SPREAD_EPS_F)}; "
+            f"{who or 'none run yet'})")
 
 
 def limits_table(df, shape) -> pd.DataFrame:
@@ -408,7 +414,7 @@ def write() -> str:
         v0={s: [make_model(grain=s + "-bonded", vbar0=vb).v0 for vb in VBAR0] for s in SHAPES},
         E_b={s: make_model(grain=s + "-bonded").beam.E for s in SHAPES},
         m=m, a1_v=A1_V_OVER_KN, noise_k=NOISE_K, why=WHY, scale=TABLE_SCALE,
-        spread_from=spread_source(TABLE_SCALE, spread), spread=spread, bias=scale_bias(),
+        spread_from=spread_source(TABLE_SCALE, d9), spread=spread, bias=scale_bias(),
         frag=fragmentation_words(d9),
         n_packings=sorted({int(x) for x in d9.seed.dropna()}) if len(d9) and "seed" in d9
         else [1],
