@@ -422,3 +422,20 @@ def test_fig_a1_is_judged_against_its_own_slugs_noise():
         return dict(zip(c.paper, c.verdict))[key]
     assert verdict(spread=small) == "agrees"
     assert verdict(spread=small, a1_spread=large) == "not resolved"
+
+
+def test_conclusion_says_the_cube_momenta_are_judged_between_the_limits():
+    """the cubes' I_T statements, once resolved, are counted and said to be trends from the
+    brittle to the elastic limit (the plastic cubes hardly fragment under 4.1's unit); a
+    statement not resolved is left out of the count, and none resolved says nothing"""
+    from harness.report import fracture_conclusion as fc
+    papers = ["cubes: I_T/I0 decreases slightly as eps_f grows",
+              "cubes n = 8: (I_T^z - I_T^y)/I0 rises with fragmentation",
+              "cubes n = 8: (I_T^z - I_T^y)/I0 responds to fragmentation more strongly than "
+              "I_T/I0 (Fig. 12)"]
+    t = pd.DataFrame({"paper": papers, fc.FIGURES: ["agrees", "differs", "not resolved"]})
+    (line,) = fc._cube_momenta(t)
+    assert line.startswith("Cubes' momenta: 1 of the 2 statements resolved agree")
+    assert "'(I_T^z - I_T^y)/I0 rises with fragmentation' differs" in line
+    assert "responds" not in line and "brittle limit to its elastic one" in line
+    assert fc._cube_momenta(t.assign(**{fc.FIGURES: "not resolved"})) == []

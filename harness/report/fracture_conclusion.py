@@ -144,6 +144,7 @@ def summary(t: pd.DataFrame, r, rt, rigid_100, study: pd.DataFrame | None = None
                    f"eps_f -> 0 limit of the plastic one); the plastic connector alone "
                    f"reproduces it under: {c['readings that reproduce it (LAMMPS plugin)']}"
                    + (f" (not yet decided: {pending})" if pending else "") + ".")
+    out += _cube_momenta(t)
     never = t[(fig == "differs") & ~t.paper.isin(PSI_STATEMENTS)]
     if len(never):
         it = {k: _low_eps_it(r, k) for k in verdicts if k.startswith(UNIT["contact"])}
@@ -160,6 +161,24 @@ def summary(t: pd.DataFrame, r, rt, rigid_100, study: pd.DataFrame | None = None
                      "paper has it.")
         out.append(line)
     return out
+
+
+def _cube_momenta(t: pd.DataFrame) -> list:
+    """what the cubes' I_T statements are judged on: the trends (fracture_checks.Checks.trend)
+    pair each code's brittle limit with its elastic one, and under 4.1's unit those are the
+    only fragmented cubes (the plastic ones hardly fragment: the cubes' psi statement)"""
+    c = t[t.paper.str.startswith("cubes") & ~t.paper.isin(PSI_STATEMENTS)]
+    res = c[c[FIGURES] != "not resolved"]
+    if not len(res):
+        return []
+    return [f"Cubes' momenta: {int((res[FIGURES] == 'agrees').sum())} of the {len(res)} "
+            f"statements resolved agree ("
+            + "; ".join(f"'{p.split(': ', 1)[1]}' {v}" for p, v in zip(res.paper, res[FIGURES]))
+            + "), each judged as a trend from a code's brittle limit to its elastic one: "
+            "under section 4.1's unit these are the only fragmented cubes (the plastic ones "
+            "hardly fragment, the cubes' psi statement), so the verdicts say what "
+            "fragmentation does to the cubes' momenta, not what eps_f does along the plastic "
+            "curve."]
 
 
 def markdown(checks: pd.DataFrame, r, rt, rigid_100: float,
